@@ -1,0 +1,3 @@
+//! Scene readers and writers, and image writers.
+
+pub mod nff;

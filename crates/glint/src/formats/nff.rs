@@ -1,0 +1,1 @@
+//! NFF reader (placeholder until written).

@@ -1,0 +1,17 @@
+//! glint: a fast ray tracer for NFF scenes and the Standard Procedural
+//! Databases, keeping the classic efficiency schemes as measurable options.
+//!
+//! Data flows `formats` → `Scene` → `geometry` + `accel` → `render` → image.
+//! The library never prints and never exits; errors are `glint::Error`.
+
+pub mod error;
+pub mod formats;
+pub mod math;
+pub mod scene;
+pub mod shapes;
+pub mod stats;
+
+pub use error::{Error, Result};
+pub use math::{Aabb, Color, Ray, Vec3};
+pub use scene::{Camera, Light, Material, Object, Scene};
+pub use shapes::Shape;

@@ -1,0 +1,206 @@
+//! Open truncated cone or cylinder (NFF `c`), without end caps. The surface
+//! is `|q⊥| = r_base + k·s`, where `s` is the distance along the axis from
+//! the base, `q⊥` the offset from the axis and `k` the change of radius per
+//! unit length. Substituting the ray gives a quadratic in `t`; roots outside
+//! `0 ≤ s ≤ length` are off the finite piece.
+
+use crate::math::{Aabb, Ray, Vec3};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cone {
+    pub base: Vec3,
+    pub base_radius: f32,
+    pub apex: Vec3,
+    pub apex_radius: f32,
+    /// Both NFF radii negative: only the inside is visible.
+    pub inside_only: bool,
+    /// Unit axis from base to apex.
+    axis: Vec3,
+    length: f32,
+    /// Radius change per unit of axis length.
+    slope: f32,
+}
+
+impl Cone {
+    /// `base != apex` and radii `>= 0`, not both 0 (the reader checks).
+    pub fn new(
+        base: Vec3,
+        base_radius: f32,
+        apex: Vec3,
+        apex_radius: f32,
+        inside_only: bool,
+    ) -> Cone {
+        let d = apex - base;
+        let length = d.length();
+        Cone {
+            base,
+            base_radius,
+            apex,
+            apex_radius,
+            inside_only,
+            axis: d / length,
+            length,
+            slope: (apex_radius - base_radius) / length,
+        }
+    }
+
+    /// The box around both end discs: each disc of radius r around axis `w`
+    /// extends `r·sqrt(1 − w_i²)` along axis i.
+    pub fn bounds(&self) -> Aabb {
+        let w = self.axis;
+        let spread = (Vec3::ONE - w * w).max(Vec3::ZERO).powf(0.5);
+        let a = Aabb::new(
+            self.base - spread * self.base_radius,
+            self.base + spread * self.base_radius,
+        );
+        let b = Aabb::new(
+            self.apex - spread * self.apex_radius,
+            self.apex + spread * self.apex_radius,
+        );
+        a.union(&b)
+    }
+
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
+        let w = self.axis;
+        let o = ray.origin - self.base;
+        let os = o.dot(w);
+        let ds = ray.dir.dot(w);
+        let o_perp = o - w * os;
+        let d_perp = ray.dir - w * ds;
+        let k = self.slope;
+        let r_at_origin = self.base_radius + k * os;
+        let a = d_perp.length_squared() - k * k * ds * ds;
+        let b = 2.0 * (o_perp.dot(d_perp) - k * r_at_origin * ds);
+        let c = o_perp.length_squared() - r_at_origin * r_at_origin;
+        let on_piece = |t: f32| -> bool {
+            let s = os + t * ds;
+            t > 0.0 && t < t_max && (0.0..=self.length).contains(&s) && self.base_radius + k * s >= 0.0
+        };
+        if a.abs() < 1e-12 {
+            // The ray runs parallel to a line of the surface: one root.
+            if b == 0.0 {
+                return None;
+            }
+            let t = -c / b;
+            return on_piece(t).then_some(t);
+        }
+        let disc = b * b - 4.0 * a * c;
+        if disc < 0.0 {
+            return None;
+        }
+        let q = -0.5 * (b + disc.sqrt().copysign(b));
+        let (mut t0, mut t1) = (q / a, c / q);
+        if t0 > t1 {
+            std::mem::swap(&mut t0, &mut t1);
+        }
+        if on_piece(t0) {
+            Some(t0)
+        } else if on_piece(t1) {
+            Some(t1)
+        } else {
+            None
+        }
+    }
+
+    /// Geometric normal at surface point `p`: outward, or inward when
+    /// inside-only. It tilts against the axis where the cone widens.
+    #[inline]
+    pub fn normal(&self, p: Vec3) -> Vec3 {
+        let q = p - self.base;
+        let radial = q - self.axis * q.dot(self.axis);
+        let n = (radial.normalize_or_zero() - self.axis * self.slope).normalize();
+        if self.inside_only {
+            -n
+        } else {
+            n
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cylinder() -> Cone {
+        Cone::new(Vec3::ZERO, 1.0, Vec3::new(0.0, 0.0, 2.0), 1.0, false)
+    }
+
+    #[test]
+    fn cylinder_hit_distance_and_normal() {
+        let c = cylinder();
+        let r = Ray::new(Vec3::new(-5.0, 0.0, 1.0), Vec3::X);
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        assert!((t - 4.0).abs() < 1e-5);
+        assert!((c.normal(r.at(t)) + Vec3::X).length() < 1e-5);
+    }
+
+    #[test]
+    fn open_ends_let_axial_rays_through() {
+        let c = cylinder();
+        let r = Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
+        assert_eq!(c.intersect(&r, f32::INFINITY), None);
+        // Above the top: misses the finite piece.
+        let high = Ray::new(Vec3::new(-5.0, 0.0, 2.5), Vec3::X);
+        assert_eq!(c.intersect(&high, f32::INFINITY), None);
+    }
+
+    #[test]
+    fn through_an_open_end_hits_the_inside_wall() {
+        let c = cylinder();
+        // Enters through the open top, slanting down: meets the far wall.
+        let r = Ray::new(Vec3::new(0.0, 0.0, 3.0), Vec3::new(1.0, 0.0, -1.0));
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        let p = r.at(t);
+        assert!((p - Vec3::new(1.0, 0.0, 2.0)).length() < 1e-4, "{p:?}");
+        // Outward normal, facing away from the ray.
+        assert!(c.normal(p).dot(r.dir) > 0.0);
+    }
+
+    #[test]
+    fn cone_normal_tilts_and_distance_is_right() {
+        // Radius 1 at z=0 down to 0.5 at z=1: at z=0.5 the radius is 0.75.
+        let c = Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 0.5, false);
+        let r = Ray::new(Vec3::new(-5.0, 0.0, 0.5), Vec3::X);
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        assert!((t - 4.25).abs() < 1e-5);
+        let n = c.normal(r.at(t));
+        let expected = Vec3::new(-1.0, 0.0, 0.5).normalize();
+        assert!((n - expected).length() < 1e-5, "{n:?}");
+    }
+
+    #[test]
+    fn from_inside_and_inside_only() {
+        let c = Cone::new(Vec3::ZERO, 1.0, Vec3::new(0.0, 0.0, 2.0), 1.0, true);
+        let r = Ray::new(Vec3::new(0.0, 0.0, 1.0), Vec3::Y);
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        assert!((t - 1.0).abs() < 1e-5);
+        assert!((c.normal(r.at(t)) + Vec3::Y).length() < 1e-5);
+    }
+
+    #[test]
+    fn behind_origin_and_grazing() {
+        let c = cylinder();
+        let away = Ray::new(Vec3::new(-5.0, 0.0, 1.0), -Vec3::X);
+        assert_eq!(c.intersect(&away, f32::INFINITY), None);
+        let graze = Ray::new(Vec3::new(-5.0, 1.000_1, 1.0), Vec3::X);
+        assert_eq!(c.intersect(&graze, f32::INFINITY), None);
+        let touch = Ray::new(Vec3::new(-5.0, 0.999, 1.0), Vec3::X);
+        assert!(c.intersect(&touch, f32::INFINITY).is_some());
+    }
+
+    #[test]
+    fn bounds_of_tilted_cylinder_hold_its_rims() {
+        let c = Cone::new(Vec3::ZERO, 0.5, Vec3::new(1.0, 1.0, 0.0), 0.25, false);
+        let b = c.bounds();
+        for i in 0..64 {
+            let a = i as f32 * std::f32::consts::TAU / 64.0;
+            let u = Vec3::new(1.0, -1.0, 0.0).normalize();
+            let v = Vec3::Z;
+            for (centre, r) in [(c.base, 0.5), (c.apex, 0.25)] {
+                let p = centre + (u * a.cos() + v * a.sin()) * r;
+                assert!(p.cmpge(b.min - 1e-6).all() && p.cmple(b.max + 1e-6).all());
+            }
+        }
+    }
+}

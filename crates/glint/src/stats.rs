@@ -1,0 +1,246 @@
+//! Statistics of a render, as ray tracing research reports them (SPD
+//! procedure, items 12–14): rays by kind, intersection tests and hits per
+//! primitive type, bounding-box tests, and times.
+//!
+//! Each render thread counts into its own `Counters` (plain integers, no
+//! atomics, so counting costs next to nothing) and the counters are summed
+//! at the end. `StatsReport` is the JSON schema of DESIGN.md; its key names
+//! are part of the interface.
+
+use serde::Serialize;
+use std::ops::AddAssign;
+
+use crate::scene::PrimitiveCounts;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counters {
+    pub eye: u64,
+    pub eye_hit: u64,
+    pub reflect: u64,
+    pub refract: u64,
+    pub shadow: u64,
+    pub shadow_blocked: u64,
+    pub sphere_tests: u64,
+    pub polygon_tests: u64,
+    pub triangle_tests: u64,
+    pub cone_tests: u64,
+    pub bbox_tests: u64,
+    pub sphere_hits: u64,
+    pub polygon_hits: u64,
+    pub triangle_hits: u64,
+    pub cone_hits: u64,
+}
+
+impl AddAssign for Counters {
+    fn add_assign(&mut self, o: Counters) {
+        self.eye += o.eye;
+        self.eye_hit += o.eye_hit;
+        self.reflect += o.reflect;
+        self.refract += o.refract;
+        self.shadow += o.shadow;
+        self.shadow_blocked += o.shadow_blocked;
+        self.sphere_tests += o.sphere_tests;
+        self.polygon_tests += o.polygon_tests;
+        self.triangle_tests += o.triangle_tests;
+        self.cone_tests += o.cone_tests;
+        self.bbox_tests += o.bbox_tests;
+        self.sphere_hits += o.sphere_hits;
+        self.polygon_hits += o.polygon_hits;
+        self.triangle_hits += o.triangle_hits;
+        self.cone_hits += o.cone_hits;
+    }
+}
+
+impl Counters {
+    /// Every ray traced: eye, reflection, refraction and shadow rays.
+    pub fn total_rays(&self) -> u64 {
+        self.eye + self.reflect + self.refract + self.shadow
+    }
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SettingsReport {
+    pub accel: String,
+    pub spd: bool,
+    pub max_depth: u32,
+    pub threads: usize,
+    pub shadow_cache: String,
+    pub samples: u32,
+    pub two_sided: bool,
+    pub polygons: String,
+}
+
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct RaysReport {
+    pub eye: u64,
+    pub eye_hit: u64,
+    pub reflect: u64,
+    pub refract: u64,
+    pub shadow: u64,
+    pub shadow_blocked: u64,
+    pub total: u64,
+}
+
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct PerTypeReport {
+    pub sphere: u64,
+    pub polygon: u64,
+    pub triangle: u64,
+    pub cone: u64,
+}
+
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct TestsReport {
+    pub sphere: u64,
+    pub polygon: u64,
+    pub triangle: u64,
+    pub cone: u64,
+    pub bbox: u64,
+}
+
+/// Seconds spent in each phase. `parse` includes generating a procedural
+/// scene; `build` is the acceleration structure; `write` the image file.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct Times {
+    pub parse: f64,
+    pub build: f64,
+    pub trace: f64,
+    pub write: f64,
+    pub total: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct StatsReport {
+    pub scene: String,
+    pub width: u32,
+    pub height: u32,
+    pub settings: SettingsReport,
+    pub primitives: PrimitiveCounts,
+    pub rays: RaysReport,
+    pub tests: TestsReport,
+    /// Tests that found an intersection (not necessarily the nearest).
+    pub hits: PerTypeReport,
+    pub time_s: Times,
+}
+
+impl StatsReport {
+    pub fn new(
+        scene: String,
+        (width, height): (u32, u32),
+        settings: SettingsReport,
+        primitives: PrimitiveCounts,
+        c: &Counters,
+        time_s: Times,
+    ) -> StatsReport {
+        StatsReport {
+            scene,
+            width,
+            height,
+            settings,
+            primitives,
+            rays: RaysReport {
+                eye: c.eye,
+                eye_hit: c.eye_hit,
+                reflect: c.reflect,
+                refract: c.refract,
+                shadow: c.shadow,
+                shadow_blocked: c.shadow_blocked,
+                total: c.total_rays(),
+            },
+            tests: TestsReport {
+                sphere: c.sphere_tests,
+                polygon: c.polygon_tests,
+                triangle: c.triangle_tests,
+                cone: c.cone_tests,
+                bbox: c.bbox_tests,
+            },
+            hits: PerTypeReport {
+                sphere: c.sphere_hits,
+                polygon: c.polygon_hits,
+                triangle: c.triangle_hits,
+                cone: c.cone_hits,
+            },
+            time_s,
+        }
+    }
+
+    /// Millions of rays per second of tracing time.
+    pub fn mrays_per_s(&self) -> f64 {
+        if self.time_s.trace > 0.0 {
+            self.rays.total as f64 / self.time_s.trace / 1e6
+        } else {
+            0.0
+        }
+    }
+
+    /// The readable report of `glint render --stats`.
+    pub fn to_text(&self) -> String {
+        let r = &self.rays;
+        let t = &self.tests;
+        let h = &self.hits;
+        let p = &self.primitives;
+        let s = &self.settings;
+        let pct = |a: u64, b: u64| if b == 0 { 0.0 } else { 100.0 * a as f64 / b as f64 };
+        let mut out = String::new();
+        use std::fmt::Write;
+        let _ = writeln!(out, "scene        {} ({} x {})", self.scene, self.width, self.height);
+        let _ = writeln!(
+            out,
+            "settings     accel {}, {}, depth {}, {} thread(s), {} sample(s){}",
+            s.accel,
+            if s.spd { "SPD procedure" } else { "pixel centres" },
+            s.max_depth,
+            s.threads,
+            s.samples,
+            if s.two_sided { ", two-sided" } else { "" }
+        );
+        let _ = writeln!(
+            out,
+            "primitives   {} total: {} spheres, {} polygons, {} patches, {} cones",
+            p.total, p.sphere, p.polygon, p.patch, p.cone
+        );
+        let _ = writeln!(out, "rays         {:>14} total", r.total);
+        let _ = writeln!(out, "  eye        {:>14}   hit {:>12} ({:.1} %)", r.eye, r.eye_hit, pct(r.eye_hit, r.eye));
+        let _ = writeln!(out, "  reflection {:>14}", r.reflect);
+        let _ = writeln!(out, "  refraction {:>14}", r.refract);
+        let _ = writeln!(
+            out,
+            "  shadow     {:>14}   blocked {:>8} ({:.1} %)",
+            r.shadow,
+            r.shadow_blocked,
+            pct(r.shadow_blocked, r.shadow)
+        );
+        let _ = writeln!(out, "tests        {:>14}   hits", "");
+        for (name, tests, hits) in [
+            ("sphere", t.sphere, h.sphere),
+            ("polygon", t.polygon, h.polygon),
+            ("triangle", t.triangle, h.triangle),
+            ("cone", t.cone, h.cone),
+        ] {
+            if tests > 0 {
+                let _ = writeln!(out, "  {name:<10} {tests:>14}   {hits:>12} ({:.1} %)", pct(hits, tests));
+            }
+        }
+        let _ = writeln!(out, "  bbox       {:>14}", t.bbox);
+        let per_ray = |x: u64| if r.total == 0 { 0.0 } else { x as f64 / r.total as f64 };
+        let _ = writeln!(
+            out,
+            "per ray      {:.2} object tests, {:.2} box tests",
+            per_ray(t.sphere + t.polygon + t.triangle + t.cone),
+            per_ray(t.bbox)
+        );
+        let tm = &self.time_s;
+        let _ = writeln!(
+            out,
+            "time         preprocessing {:.3} s (parse {:.3}, build {:.3}), ray tracing {:.3} s, write {:.3} s, total {:.3} s",
+            tm.parse + tm.build,
+            tm.parse,
+            tm.build,
+            tm.trace,
+            tm.write,
+            tm.total
+        );
+        let _ = writeln!(out, "speed        {:.2} Mrays/s", self.mrays_per_s());
+        out
+    }
+}
