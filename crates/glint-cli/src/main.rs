@@ -1,1 +1,71 @@
-fn main(){}
+//! The `glint` command: subcommands over the library, a progress bar, and
+//! exit codes: 0 success, 2 bad input (unreadable or malformed scene, bad
+//! option), 1 any other failure (e.g. the output cannot be written).
+
+mod bench_cmd;
+mod info_cmd;
+mod options;
+mod progress;
+mod render_cmd;
+mod source;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "glint",
+    version,
+    about = "A fast ray tracer for NFF scenes and the Standard Procedural Databases"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Render a scene to an image
+    Render(render_cmd::RenderArgs),
+    /// Time scenes and print a table
+    Bench(bench_cmd::BenchArgs),
+    /// Print what a scene holds: primitives, bounds, camera, lights, materials
+    Info(info_cmd::InfoArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Render(a) => render_cmd::run(a),
+        Command::Bench(a) => bench_cmd::run(a),
+        Command::Info(a) => info_cmd::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("{}", failure.error);
+            ExitCode::from(failure.code)
+        }
+    }
+}
+
+/// An error and the exit status it earns.
+pub struct Failure {
+    pub error: glint::Error,
+    pub code: u8,
+}
+
+impl Failure {
+    /// Writing an output failed: status 1.
+    pub fn output(error: glint::Error) -> Failure {
+        Failure { error, code: 1 }
+    }
+}
+
+/// Anything the library reports while reading or preparing is bad input.
+impl From<glint::Error> for Failure {
+    fn from(error: glint::Error) -> Failure {
+        Failure { error, code: 2 }
+    }
+}

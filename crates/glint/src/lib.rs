@@ -4,14 +4,22 @@
 //! Data flows `formats` → `Scene` → `geometry` + `accel` → `render` → image.
 //! The library never prints and never exits; errors are `glint::Error`.
 
+pub mod accel;
 pub mod error;
 pub mod formats;
+pub mod geometry;
 pub mod math;
+pub mod pipeline;
+pub mod render;
 pub mod scene;
 pub mod shapes;
 pub mod stats;
 
+pub use accel::{Accel, AccelKind};
 pub use error::{Error, Result};
+pub use geometry::{Geometry, PolygonMode};
 pub use math::{Aabb, Color, Ray, Vec3};
+pub use render::{render, Image, RenderSettings, Window};
 pub use scene::{Camera, Light, Material, Object, Scene};
 pub use shapes::Shape;
+pub use stats::{Counters, StatsReport};

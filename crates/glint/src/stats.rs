@@ -180,15 +180,29 @@ impl StatsReport {
         let h = &self.hits;
         let p = &self.primitives;
         let s = &self.settings;
-        let pct = |a: u64, b: u64| if b == 0 { 0.0 } else { 100.0 * a as f64 / b as f64 };
+        let pct = |a: u64, b: u64| {
+            if b == 0 {
+                0.0
+            } else {
+                100.0 * a as f64 / b as f64
+            }
+        };
         let mut out = String::new();
         use std::fmt::Write;
-        let _ = writeln!(out, "scene        {} ({} x {})", self.scene, self.width, self.height);
+        let _ = writeln!(
+            out,
+            "scene        {} ({} x {})",
+            self.scene, self.width, self.height
+        );
         let _ = writeln!(
             out,
             "settings     accel {}, {}, depth {}, {} thread(s), {} sample(s){}",
             s.accel,
-            if s.spd { "SPD procedure" } else { "pixel centres" },
+            if s.spd {
+                "SPD procedure"
+            } else {
+                "pixel centres"
+            },
             s.max_depth,
             s.threads,
             s.samples,
@@ -200,7 +214,13 @@ impl StatsReport {
             p.total, p.sphere, p.polygon, p.patch, p.cone
         );
         let _ = writeln!(out, "rays         {:>14} total", r.total);
-        let _ = writeln!(out, "  eye        {:>14}   hit {:>12} ({:.1} %)", r.eye, r.eye_hit, pct(r.eye_hit, r.eye));
+        let _ = writeln!(
+            out,
+            "  eye        {:>14}   hit {:>12} ({:.1} %)",
+            r.eye,
+            r.eye_hit,
+            pct(r.eye_hit, r.eye)
+        );
         let _ = writeln!(out, "  reflection {:>14}", r.reflect);
         let _ = writeln!(out, "  refraction {:>14}", r.refract);
         let _ = writeln!(
@@ -218,11 +238,21 @@ impl StatsReport {
             ("cone", t.cone, h.cone),
         ] {
             if tests > 0 {
-                let _ = writeln!(out, "  {name:<10} {tests:>14}   {hits:>12} ({:.1} %)", pct(hits, tests));
+                let _ = writeln!(
+                    out,
+                    "  {name:<10} {tests:>14}   {hits:>12} ({:.1} %)",
+                    pct(hits, tests)
+                );
             }
         }
         let _ = writeln!(out, "  bbox       {:>14}", t.bbox);
-        let per_ray = |x: u64| if r.total == 0 { 0.0 } else { x as f64 / r.total as f64 };
+        let per_ray = |x: u64| {
+            if r.total == 0 {
+                0.0
+            } else {
+                x as f64 / r.total as f64
+            }
+        };
         let _ = writeln!(
             out,
             "per ray      {:.2} object tests, {:.2} box tests",

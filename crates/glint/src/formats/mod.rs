@@ -1,3 +1,5 @@
 //! Scene readers and writers, and image writers.
 
+pub mod atomic;
+pub mod image;
 pub mod nff;

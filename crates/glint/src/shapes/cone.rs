@@ -75,7 +75,10 @@ impl Cone {
         let c = o_perp.length_squared() - r_at_origin * r_at_origin;
         let on_piece = |t: f32| -> bool {
             let s = os + t * ds;
-            t > 0.0 && t < t_max && (0.0..=self.length).contains(&s) && self.base_radius + k * s >= 0.0
+            t > 0.0
+                && t < t_max
+                && (0.0..=self.length).contains(&s)
+                && self.base_radius + k * s >= 0.0
         };
         if a.abs() < 1e-12 {
             // The ray runs parallel to a line of the surface: one root.

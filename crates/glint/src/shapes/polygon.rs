@@ -83,7 +83,11 @@ impl Polygon {
         let mut since_last_ear = 0usize;
         while remaining.len() > 3 {
             let m = remaining.len();
-            let (ip, ic, inx) = (remaining[(i + m - 1) % m], remaining[i % m], remaining[(i + 1) % m]);
+            let (ip, ic, inx) = (
+                remaining[(i + m - 1) % m],
+                remaining[i % m],
+                remaining[(i + 1) % m],
+            );
             let (p, c, nx) = (pts[ip as usize], pts[ic as usize], pts[inx as usize]);
             let turn = sign * cross2(p, c, nx);
             let is_ear = if turn == 0.0 {
@@ -124,7 +128,12 @@ impl Polygon {
         }
         for w in 1..remaining.len().saturating_sub(1) {
             let tri = [remaining[0], remaining[w], remaining[w + 1]];
-            if cross2(pts[tri[0] as usize], pts[tri[1] as usize], pts[tri[2] as usize]) != 0.0 {
+            if cross2(
+                pts[tri[0] as usize],
+                pts[tri[1] as usize],
+                pts[tri[2] as usize],
+            ) != 0.0
+            {
                 out.push(tri);
             }
         }

@@ -173,9 +173,21 @@ mod tests {
     #[test]
     fn every_dominant_axis_agrees_with_a_direct_solution() {
         let cases = [
-            (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.1), Vec3::new(0.0, 0.2, 1.0)),
-            (Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.1, 0.0, 1.0), Vec3::new(0.9, 0.2, 0.0)),
-            (Vec3::new(0.0, 0.0, 3.0), Vec3::new(1.0, -0.2, 3.3), Vec3::new(-0.3, 1.0, 2.9)),
+            (
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.1),
+                Vec3::new(0.0, 0.2, 1.0),
+            ),
+            (
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(0.1, 0.0, 1.0),
+                Vec3::new(0.9, 0.2, 0.0),
+            ),
+            (
+                Vec3::new(0.0, 0.0, 3.0),
+                Vec3::new(1.0, -0.2, 3.3),
+                Vec3::new(-0.3, 1.0, 2.9),
+            ),
         ];
         for (a, b, c) in cases {
             let t = Triangle::new(a, b, c).unwrap();

@@ -1,0 +1,79 @@
+//! `glint info`: what a scene holds, without rendering it.
+
+use clap::Args;
+
+use crate::source;
+
+#[derive(Args, Debug)]
+pub struct InfoArgs {
+    /// NFF scene file, or - for standard input (default: the built-in scene)
+    pub scene: Option<String>,
+    /// Skip unknown NFF keywords with a warning instead of failing
+    #[arg(long)]
+    pub lenient: bool,
+}
+
+fn v3(v: glint::Vec3) -> String {
+    format!("{} {} {}", v.x, v.y, v.z)
+}
+
+pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
+    let loaded = source::load(args.scene.as_deref(), args.lenient)?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
+    let s = &loaded.scene;
+    let p = s.primitive_counts();
+    println!("scene       {}", s.name);
+    println!(
+        "primitives  {} total: {} spheres, {} polygons, {} patches, {} cones",
+        p.total, p.sphere, p.polygon, p.patch, p.cone
+    );
+    let b = s.bounds();
+    if b.is_empty() {
+        println!("bounds      (empty)");
+    } else {
+        println!("bounds      {}  to  {}", v3(b.min), v3(b.max));
+    }
+    let c = &s.camera;
+    println!(
+        "camera      from {}  at {}  up {}",
+        v3(c.from),
+        v3(c.at),
+        v3(c.up)
+    );
+    println!(
+        "            angle {}°  hither {}  resolution {} x {}",
+        c.angle, c.hither, c.width, c.height
+    );
+    println!("background  {}", v3(s.background));
+    println!(
+        "lights      {} (each and the ambient at intensity {:.4})",
+        s.lights.len(),
+        s.light_intensity()
+    );
+    for (i, l) in s.lights.iter().enumerate() {
+        println!("  {:>3}  at {}  colour {}", i, v3(l.position), v3(l.color));
+    }
+    let mut used = vec![0u64; s.materials.len()];
+    for o in &s.objects {
+        if let Some(u) = used.get_mut(o.material as usize) {
+            *u += 1;
+        }
+    }
+    println!("materials   {}", s.materials.len());
+    for (i, (m, n)) in s.materials.iter().zip(&used).enumerate() {
+        println!(
+            "  {:>3}  colour {}  Kd {} Ks {} Shine {} T {} ior {}  ({} objects)",
+            i,
+            v3(m.color),
+            m.kd,
+            m.ks,
+            m.shine,
+            m.transmittance,
+            m.ior,
+            n
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,88 @@
+//! `glint render`: one scene to one image, with optional statistics.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::Args;
+use glint::formats::atomic::write_atomically;
+use glint::formats::image::{write_image, ImageFormat};
+use glint::stats::{StatsReport, Times};
+use glint::Error;
+
+use crate::options::TraceOptions;
+use crate::progress::Bar;
+use crate::source;
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// NFF scene file, or - for standard input (default: the built-in scene)
+    pub scene: Option<String>,
+    /// Output image; the format follows the extension (.png, .ppm)
+    #[arg(short, long, default_value = "glint.png")]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub trace: TraceOptions,
+    /// Print a statistics report after the render
+    #[arg(long)]
+    pub stats: bool,
+    /// Write the statistics as JSON to FILE
+    #[arg(long, value_name = "FILE")]
+    pub stats_json: Option<PathBuf>,
+    /// No progress bar and no warnings
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
+    let start = Instant::now();
+    // Refuse a bad output name before doing any work.
+    ImageFormat::from_path(&args.output)?;
+    let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
+    if !args.quiet {
+        for w in &loaded.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
+    let scene = loaded.scene;
+    let settings = args.trace.settings(&scene);
+    let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+    let bar = Bar::new(args.quiet);
+    let trace_start = Instant::now();
+    let out = glint::render(
+        &scene,
+        &prepared.geometry,
+        &prepared.accel,
+        &settings,
+        None,
+        &bar,
+    )?;
+    let trace = trace_start.elapsed().as_secs_f64();
+    bar.finish();
+    let write_start = Instant::now();
+    write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
+    let write = write_start.elapsed().as_secs_f64();
+    let report = StatsReport::new(
+        scene.name.clone(),
+        (settings.width, settings.height),
+        args.trace.report(&settings),
+        scene.primitive_counts(),
+        &out.counters,
+        Times {
+            parse: loaded.seconds,
+            build: prepared.build_seconds,
+            trace,
+            write,
+            total: start.elapsed().as_secs_f64(),
+        },
+    );
+    if let Some(path) = &args.stats_json {
+        let mut json = serde_json::to_string_pretty(&report)
+            .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;
+        json.push('\n');
+        write_atomically(path, json.as_bytes()).map_err(crate::Failure::output)?;
+    }
+    if args.stats {
+        print!("{}", report.to_text());
+    }
+    Ok(())
+}

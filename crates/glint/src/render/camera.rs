@@ -1,0 +1,86 @@
+//! Eye rays from the NFF view. The field of view spans the centres of the
+//! top and bottom pixel rows (nff.md), so one pixel subtends
+//! `2 tan(angle/2) / (height − 1)` on the image plane at unit distance, the
+//! same horizontally (square pixels). Image coordinates are continuous:
+//! `(x, y)` with `x` in `[0, width]` to the right and `y` in `[0, height]`
+//! downwards; pixel `(i, j)` has its centre at `(i + ½, j + ½)` and its
+//! corners at integer coordinates.
+
+use crate::math::{Ray, Vec3};
+use crate::scene::Camera;
+
+#[derive(Clone, Copy, Debug)]
+pub struct EyeRays {
+    origin: Vec3,
+    forward: Vec3,
+    right: Vec3,
+    up: Vec3,
+    half_width: f32,
+    half_height: f32,
+}
+
+impl EyeRays {
+    /// Eye rays for an image of `width × height` pixels seen by `camera`.
+    pub fn new(camera: &Camera, width: u32, height: u32) -> EyeRays {
+        let forward = (camera.at - camera.from).normalize();
+        let right = forward.cross(camera.up).normalize();
+        let up = right.cross(forward);
+        let span = 2.0 * (camera.angle.to_radians() * 0.5).tan();
+        let pixel = span / (height.max(2) - 1) as f32;
+        EyeRays {
+            origin: camera.from,
+            forward,
+            right: right * pixel,
+            up: up * pixel,
+            half_width: width as f32 * 0.5,
+            half_height: height as f32 * 0.5,
+        }
+    }
+
+    /// The eye ray through image point `(x, y)`.
+    #[inline]
+    pub fn ray(&self, x: f32, y: f32) -> Ray {
+        let dir =
+            self.forward + self.right * (x - self.half_width) + self.up * (self.half_height - y);
+        Ray::new(self.origin, dir)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn camera() -> Camera {
+        Camera {
+            from: Vec3::new(0.0, 0.0, 10.0),
+            at: Vec3::ZERO,
+            up: Vec3::new(0.0, 3.0, 1.0), // not perpendicular, not unit
+            angle: 90.0,
+            hither: 1.0,
+            width: 101,
+            height: 101,
+        }
+    }
+
+    #[test]
+    fn centre_looks_at_the_target_and_rows_span_the_angle() {
+        let eye = EyeRays::new(&camera(), 101, 101);
+        let centre = eye.ray(50.5, 50.5);
+        assert!((centre.dir - -Vec3::Z).length() < 1e-6);
+        // Centre of the top row: 45° up; of the bottom row: 45° down.
+        let top = eye.ray(50.5, 0.5);
+        assert!((top.dir - Vec3::new(0.0, 1.0, -1.0).normalize()).length() < 1e-6);
+        let bottom = eye.ray(50.5, 100.5);
+        assert!((bottom.dir - Vec3::new(0.0, -1.0, -1.0).normalize()).length() < 1e-6);
+        // Right of the image is +x when looking down -z with y up.
+        assert!(eye.ray(100.5, 50.5).dir.x > 0.0);
+    }
+
+    #[test]
+    fn wide_images_keep_square_pixels() {
+        let eye = EyeRays::new(&camera(), 201, 101);
+        let r = eye.ray(200.5, 100.5 * 0.5);
+        // 100 pixels right of centre, each 2/100 wide at unit distance.
+        assert!((r.dir.x / -r.dir.z - 2.0).abs() < 1e-5);
+    }
+}

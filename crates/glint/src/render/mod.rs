@@ -1,0 +1,286 @@
+//! The renderer: policy on top of a scene, its compiled geometry and an
+//! accelerator. `render` cuts the image (or a window of it) into tiles and
+//! traces them in parallel on a thread pool of its own; each pixel depends
+//! only on its position and the seed, so the image is identical for any
+//! number of threads.
+//!
+//! Two sampling modes: pixel centres (with optional stratified jittered
+//! supersampling), and the SPD procedure, which shoots rays through the
+//! pixel corners — (w+1)·(h+1) eye rays — and averages each pixel's four.
+
+mod camera;
+mod image;
+mod sampling;
+mod tracer;
+
+pub use camera::EyeRays;
+pub use image::{quantize, Image};
+pub use sampling::{random_pair, sample_offset, strata};
+pub use tracer::Tracer;
+
+use rayon::prelude::*;
+
+use crate::accel::Accel;
+use crate::geometry::Geometry;
+use crate::math::Color;
+use crate::scene::Scene;
+use crate::stats::Counters;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderSettings {
+    pub width: u32,
+    pub height: u32,
+    /// Follow the SPD testing procedure: corner rays averaged.
+    pub spd: bool,
+    /// Eye rays have depth 1; 1 means eye rays and their shadow rays only.
+    pub max_depth: u32,
+    /// Samples per pixel (pixel-centre mode).
+    pub samples: u32,
+    /// Make opaque surfaces two-sided.
+    pub two_sided: bool,
+    pub seed: u64,
+    /// Worker threads; 0 means one per core.
+    pub threads: usize,
+    /// Tile edge in pixels.
+    pub tile_size: u32,
+}
+
+impl RenderSettings {
+    /// Defaults for a scene: its own resolution, depth 5, one sample.
+    pub fn for_scene(scene: &Scene) -> RenderSettings {
+        RenderSettings {
+            width: scene.camera.width,
+            height: scene.camera.height,
+            spd: false,
+            max_depth: 5,
+            samples: 1,
+            two_sided: false,
+            seed: 0,
+            threads: 0,
+            tile_size: 16,
+        }
+    }
+
+    /// The number of threads a render will use.
+    pub fn thread_count(&self) -> usize {
+        if self.threads == 0 {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        } else {
+            self.threads
+        }
+    }
+}
+
+/// A rectangle of pixels `[x0, x1) × [y0, y1)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Window {
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
+}
+
+impl Window {
+    pub fn full(width: u32, height: u32) -> Window {
+        Window {
+            x0: 0,
+            y0: 0,
+            x1: width,
+            y1: height,
+        }
+    }
+
+    pub fn width(&self) -> u32 {
+        self.x1 - self.x0
+    }
+
+    pub fn height(&self) -> u32 {
+        self.y1 - self.y0
+    }
+}
+
+/// Told about each finished tile (from worker threads).
+pub trait Progress: Sync {
+    fn start(&self, _tiles: usize) {}
+    /// A tile is done; `rays` is the number of rays it traced.
+    fn tile_done(&self, _rays: u64) {}
+}
+
+/// Reports nothing.
+pub struct NoProgress;
+impl Progress for NoProgress {}
+
+pub struct RenderOutput {
+    /// The window's pixels (the whole image unless a window was asked for).
+    pub image: Image,
+    pub counters: Counters,
+}
+
+/// Renders `window` (default: the whole image) of the scene.
+pub fn render(
+    scene: &Scene,
+    geometry: &Geometry,
+    accel: &Accel,
+    settings: &RenderSettings,
+    window: Option<Window>,
+    progress: &dyn Progress,
+) -> crate::Result<RenderOutput> {
+    let window = window.unwrap_or(Window::full(settings.width, settings.height));
+    if window.x1 > settings.width
+        || window.y1 > settings.height
+        || window.x0 >= window.x1
+        || window.y0 >= window.y1
+    {
+        return Err(crate::Error::Invalid(format!(
+            "window {}..{} x {}..{} is not inside the {} x {} image",
+            window.x0, window.x1, window.y0, window.y1, settings.width, settings.height
+        )));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(settings.thread_count())
+        .build()
+        .map_err(|e| crate::Error::Invalid(format!("cannot start render threads: {e}")))?;
+    let tracer = Tracer::new(
+        scene,
+        geometry,
+        accel,
+        settings.max_depth,
+        settings.two_sided,
+    );
+    let eye = EyeRays::new(&scene.camera, settings.width, settings.height);
+    // In SPD mode the samples are the corners of the window's pixels.
+    let grid = if settings.spd {
+        Window {
+            x1: window.x1 + 1,
+            y1: window.y1 + 1,
+            ..window
+        }
+    } else {
+        window
+    };
+    let tiles = tiles_of(grid, settings.tile_size.max(1));
+    progress.start(tiles.len());
+    let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
+        tiles
+            .par_iter()
+            .map(|tile| {
+                let mut c = Counters::default();
+                let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
+                for y in tile.y0..tile.y1 {
+                    for x in tile.x0..tile.x1 {
+                        colors.push(if settings.spd {
+                            tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), &mut c)
+                        } else {
+                            pixel_color(&tracer, &eye, settings, x, y, &mut c)
+                        });
+                    }
+                }
+                progress.tile_done(c.total_rays());
+                (colors, c)
+            })
+            .collect()
+    });
+    let mut samples = Image::new(grid.width(), grid.height());
+    let mut counters = Counters::default();
+    for (tile, (colors, c)) in tiles.iter().zip(results) {
+        counters += c;
+        for (row, chunk) in colors.chunks(tile.width() as usize).enumerate() {
+            let start = (tile.y0 - grid.y0 + row as u32) as usize * grid.width() as usize
+                + (tile.x0 - grid.x0) as usize;
+            samples.pixels[start..start + chunk.len()].copy_from_slice(chunk);
+        }
+    }
+    let image = if settings.spd {
+        average_corners(&samples)
+    } else {
+        samples
+    };
+    Ok(RenderOutput { image, counters })
+}
+
+/// The average of the pixel's samples (centre, or stratified jittered).
+fn pixel_color(
+    tracer: &Tracer,
+    eye: &EyeRays,
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+    c: &mut Counters,
+) -> Color {
+    let n = settings.samples.max(1);
+    let mut sum = Color::ZERO;
+    for s in 0..n {
+        let (u, v) = sample_offset(settings.seed, x, y, s, n);
+        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), c);
+    }
+    sum / n as f32
+}
+
+/// Pixels from a grid of corner samples one larger in each direction.
+fn average_corners(corners: &Image) -> Image {
+    let (w, h) = (corners.width - 1, corners.height - 1);
+    let mut image = Image::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            let sum = corners.get(x, y)
+                + corners.get(x + 1, y)
+                + corners.get(x, y + 1)
+                + corners.get(x + 1, y + 1);
+            image.pixels[(y * w + x) as usize] = sum * 0.25;
+        }
+    }
+    image
+}
+
+/// Tiles covering `w` in rows from the top.
+fn tiles_of(w: Window, size: u32) -> Vec<Window> {
+    let mut tiles = Vec::new();
+    let mut y = w.y0;
+    while y < w.y1 {
+        let mut x = w.x0;
+        while x < w.x1 {
+            tiles.push(Window {
+                x0: x,
+                y0: y,
+                x1: (x + size).min(w.x1),
+                y1: (y + size).min(w.y1),
+            });
+            x += size;
+        }
+        y += size;
+    }
+    tiles
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tiles_cover_the_window_once() {
+        let w = Window {
+            x0: 3,
+            y0: 5,
+            x1: 40,
+            y1: 22,
+        };
+        let tiles = tiles_of(w, 16);
+        let area: u32 = tiles.iter().map(|t| t.width() * t.height()).sum();
+        assert_eq!(area, w.width() * w.height());
+        assert!(tiles
+            .iter()
+            .all(|t| t.x0 >= 3 && t.x1 <= 40 && t.y0 >= 5 && t.y1 <= 22));
+    }
+
+    #[test]
+    fn corners_average_into_pixels() {
+        let mut corners = Image::new(3, 2);
+        for (i, p) in corners.pixels.iter_mut().enumerate() {
+            *p = Color::splat(i as f32);
+        }
+        let img = average_corners(&corners);
+        assert_eq!((img.width, img.height), (2, 1));
+        assert_eq!(img.get(0, 0), Color::splat((0.0 + 1.0 + 3.0 + 4.0) / 4.0));
+        assert_eq!(img.get(1, 0), Color::splat((1.0 + 2.0 + 4.0 + 5.0) / 4.0));
+    }
+}

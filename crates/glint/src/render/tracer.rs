@@ -1,0 +1,145 @@
+//! Whitted ray tracing with the shading model of nff.md: ambient, Lambert
+//! and Phong per unshadowed light, mirror reflection weighted by Ks,
+//! refraction weighted by T with Snell's law, and the SPD rules for which
+//! rays are spawned (spd-procedure.md, items 7–10): every ray that hits a
+//! reflector or a transmitter spawns a reflection ray below the depth limit,
+//! whatever its weight, and no shadow ray goes to a light behind the normal.
+
+use crate::accel::{Accel, Accelerator};
+use crate::geometry::Geometry;
+use crate::math::{offset_origin, reflect, refract, Color, Ray, Vec3};
+use crate::scene::Scene;
+use crate::stats::Counters;
+
+pub struct Tracer<'a> {
+    scene: &'a Scene,
+    geometry: &'a Geometry,
+    accel: &'a Accel,
+    /// Eye rays have depth 1; rays at this depth spawn no further rays.
+    max_depth: u32,
+    two_sided: bool,
+    /// The SPD light and ambient intensity.
+    intensity: f32,
+}
+
+/// The origin for a ray leaving a surface point along `dir`: pushed to the
+/// side of the geometric normal that `dir` goes into.
+#[inline]
+fn leave(point: Vec3, geometric_normal: Vec3, dir: Vec3) -> Vec3 {
+    if dir.dot(geometric_normal) >= 0.0 {
+        offset_origin(point, geometric_normal)
+    } else {
+        offset_origin(point, -geometric_normal)
+    }
+}
+
+impl<'a> Tracer<'a> {
+    pub fn new(
+        scene: &'a Scene,
+        geometry: &'a Geometry,
+        accel: &'a Accel,
+        max_depth: u32,
+        two_sided: bool,
+    ) -> Self {
+        Tracer {
+            scene,
+            geometry,
+            accel,
+            max_depth: max_depth.max(1),
+            two_sided,
+            intensity: scene.light_intensity(),
+        }
+    }
+
+    /// The colour seen along an eye ray (counted here).
+    pub fn trace_eye_ray(&self, ray: &Ray, c: &mut Counters) -> Color {
+        c.eye += 1;
+        self.trace(ray, 1, c)
+    }
+
+    fn trace(&self, ray: &Ray, depth: u32, c: &mut Counters) -> Color {
+        let Some(hit) = self.accel.nearest(self.geometry, ray, f32::INFINITY, c) else {
+            return self.scene.background;
+        };
+        if depth == 1 {
+            c.eye_hit += 1;
+        }
+        let s = self.geometry.surface(&hit, ray);
+        let m = &self.scene.materials[s.material as usize];
+        let transmitter = m.is_transmitter();
+        let entering = ray.dir.dot(s.geometric_normal) < 0.0;
+        // One-sided opaque surfaces keep their outward normal; transmitters
+        // and two-sided surfaces face the normal toward the incoming ray.
+        let n = if !entering && (transmitter || self.two_sided) {
+            -s.shading_normal
+        } else {
+            s.shading_normal
+        };
+        let p = s.point;
+        let ng = s.geometric_normal;
+        let view = -ray.dir;
+        let i = self.intensity;
+
+        let mut color = m.color * (m.kd * i);
+        for light in &self.scene.lights {
+            let to_light = light.position - p;
+            let distance = to_light.length();
+            let l = to_light / distance;
+            let n_dot_l = n.dot(l);
+            if n_dot_l <= 0.0 {
+                continue;
+            }
+            c.shadow += 1;
+            let origin = leave(p, ng, l);
+            let shadow = Ray { origin, dir: l };
+            // The light itself is at `distance`; nothing beyond blocks.
+            let t_max = (light.position - origin).length();
+            if self.accel.blocked(self.geometry, &shadow, t_max, c) {
+                c.shadow_blocked += 1;
+                continue;
+            }
+            let mut lit = m.color * (m.kd * n_dot_l);
+            if m.ks > 0.0 {
+                let r = n * (2.0 * n_dot_l) - l;
+                let r_dot_v = r.dot(view);
+                if r_dot_v > 0.0 {
+                    lit += Vec3::splat(m.ks * r_dot_v.powf(m.shine));
+                }
+            }
+            color += light.color * lit * i;
+        }
+
+        if depth >= self.max_depth || !(m.ks > 0.0 || transmitter) {
+            return color;
+        }
+        let refracted = if transmitter {
+            let eta = if entering { 1.0 / m.ior } else { m.ior };
+            refract(ray.dir, n, eta)
+        } else {
+            None
+        };
+        let total_internal = transmitter && refracted.is_none();
+        let reflect_weight = if total_internal {
+            m.ks.max(m.transmittance)
+        } else {
+            m.ks
+        };
+        let dir = reflect(ray.dir, n).normalize();
+        c.reflect += 1;
+        let bounced = Ray {
+            origin: leave(p, ng, dir),
+            dir,
+        };
+        color += self.trace(&bounced, depth + 1, c) * reflect_weight;
+        if let Some(dir) = refracted {
+            let dir = dir.normalize();
+            c.refract += 1;
+            let bent = Ray {
+                origin: leave(p, ng, dir),
+                dir,
+            };
+            color += self.trace(&bent, depth + 1, c) * m.transmittance;
+        }
+        color
+    }
+}
