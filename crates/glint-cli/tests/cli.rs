@@ -1,0 +1,298 @@
+//! The `glint` binary as a user meets it: commands, outputs, exit codes and
+//! error messages.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use std::path::Path;
+
+fn glint() -> Command {
+    Command::cargo_bin("glint").unwrap()
+}
+
+const VIEW: &str = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 32 24\n";
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+#[test]
+fn render_with_no_arguments_writes_the_built_in_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    glint()
+        .current_dir(dir.path())
+        .arg("render")
+        .assert()
+        .success();
+    let img = image::open(dir.path().join("glint.png")).unwrap();
+    assert_eq!((img.width(), img.height()), (640, 480));
+}
+
+#[test]
+fn ppm_output_and_size_override() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("small.ppm");
+    glint()
+        .args(["render", "--width", "40", "--height", "30", "--quiet", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let bytes = std::fs::read(&out).unwrap();
+    assert!(bytes.starts_with(b"P6\n40 30\n255\n"));
+    assert_eq!(bytes.len(), 13 + 40 * 30 * 3);
+}
+
+#[test]
+fn same_image_for_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = |threads: &str, name: &str| {
+        let out = dir.path().join(name);
+        glint()
+            .args([
+                "render",
+                "--width",
+                "80",
+                "--height",
+                "60",
+                "--samples",
+                "4",
+                "--threads",
+                threads,
+                "-o",
+            ])
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read(out).unwrap()
+    };
+    assert_eq!(render("1", "a.ppm"), render("2", "b.ppm"));
+}
+
+#[test]
+fn scene_from_standard_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("stdin.ppm");
+    let scene = format!("b 1 0 0\n{VIEW}");
+    glint()
+        .args(["render", "-", "-o"])
+        .arg(&out)
+        .write_stdin(scene)
+        .assert()
+        .success();
+    let bytes = std::fs::read(&out).unwrap();
+    // An empty scene is all background.
+    assert!(bytes[15..].chunks(3).all(|p| p == [255, 0, 0]));
+}
+
+#[test]
+fn stats_json_has_the_schema_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let json_path = dir.path().join("stats.json");
+    glint()
+        .current_dir(dir.path())
+        .args(["render", "--width", "64", "--height", "48", "--stats-json"])
+        .arg(&json_path)
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json_path).unwrap()).unwrap();
+    for key in [
+        "scene",
+        "width",
+        "height",
+        "settings",
+        "primitives",
+        "rays",
+        "tests",
+        "time_s",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    for key in [
+        "accel",
+        "spd",
+        "max_depth",
+        "threads",
+        "shadow_cache",
+        "samples",
+    ] {
+        assert!(v["settings"].get(key).is_some(), "missing settings.{key}");
+    }
+    for key in ["sphere", "polygon", "patch", "cone", "total"] {
+        assert!(v["primitives"][key].is_u64(), "missing primitives.{key}");
+    }
+    for key in [
+        "eye",
+        "eye_hit",
+        "reflect",
+        "refract",
+        "shadow",
+        "shadow_blocked",
+        "total",
+    ] {
+        assert!(v["rays"][key].is_u64(), "missing rays.{key}");
+    }
+    for key in ["sphere", "polygon", "triangle", "cone", "bbox"] {
+        assert!(v["tests"][key].is_u64(), "missing tests.{key}");
+    }
+    for key in ["parse", "build", "trace", "write", "total"] {
+        assert!(v["time_s"][key].is_f64(), "missing time_s.{key}");
+    }
+    assert_eq!(v["width"], 64);
+    assert_eq!(v["rays"]["eye"], 64 * 48);
+    assert_eq!(v["primitives"]["sphere"], 4);
+    assert_eq!(v["settings"]["accel"], "bvh");
+    let r = &v["rays"];
+    let sum = ["eye", "reflect", "refract", "shadow"]
+        .iter()
+        .map(|k| r[k].as_u64().unwrap())
+        .sum::<u64>();
+    assert_eq!(r["total"].as_u64().unwrap(), sum);
+}
+
+#[test]
+fn stats_report_is_readable() {
+    let dir = tempfile::tempdir().unwrap();
+    glint()
+        .current_dir(dir.path())
+        .args(["render", "--width", "32", "--height", "24", "--stats"])
+        .assert()
+        .success()
+        .stdout(
+            predicate::str::contains("eye")
+                .and(predicate::str::contains("Mrays/s"))
+                .and(predicate::str::contains("shadow")),
+        );
+}
+
+#[test]
+fn info_describes_the_scene() {
+    glint().arg("info").assert().success().stdout(
+        predicate::str::contains("4 spheres")
+            .and(predicate::str::contains("2 polygons"))
+            .and(predicate::str::contains("2 cones"))
+            .and(predicate::str::contains("1 patches"))
+            .and(predicate::str::contains("lights      3")),
+    );
+}
+
+#[test]
+fn bench_prints_a_table_and_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "one.nff",
+        &format!("{VIEW}l 0 0 5\nf 1 1 1 1 0 1 0 1\ns 0 0 0 1\n"),
+    );
+    glint()
+        .args(["bench", "--runs", "2", &scene])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("Mrays/s").and(predicate::str::contains("one.nff")));
+    let out = glint()
+        .args(["bench", "--runs", "1", "--json", &scene])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v[0]["primitives"], 1);
+    assert_eq!(v[0]["trace_ms_runs"].as_array().unwrap().len(), 1);
+}
+
+/// Renders `text` as `bad.nff`: exit 2, `bad.nff:LINE:` first, no image.
+fn assert_rejected(text: &str, line: usize, column: Option<usize>) {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(dir.path(), "bad.nff", text);
+    let out = dir.path().join("out.png");
+    let assert = glint()
+        .args(["render", &scene, "-o"])
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    let prefix = match column {
+        Some(c) => format!("{scene}:{line}:{c}: "),
+        None => format!("{scene}:{line}:"),
+    };
+    assert!(
+        stderr.starts_with(&prefix),
+        "expected '{prefix}…', got: {stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1, "one line per error: {stderr}");
+    assert!(!out.exists(), "no output after an error");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "no partial files"
+    );
+}
+
+#[test]
+fn bad_input_is_rejected_with_file_line_and_column() {
+    assert_rejected(&format!("{VIEW}s 0 0 abc 1\n"), 8, Some(7));
+    assert_rejected(&format!("{VIEW}s 0 0 0\n"), 9, None);
+    assert_rejected(&format!("{VIEW}p 2\n0 0 0\n1 0 0\n"), 8, Some(3));
+    assert_rejected(&format!("{VIEW}p 4\n0 0 0\n1 0 0\n1 1 0\n"), 12, None);
+    assert_rejected(&format!("{VIEW}s 0 0 0 0\n"), 8, Some(9));
+    assert_rejected(&format!("{VIEW}p 3\n0 0 0\n1 0 0\n2 0 0\n"), 8, None);
+    assert_rejected("s 0 0 0 1\n", 1, Some(1));
+    assert_rejected(&format!("{VIEW}s 0 0 nan 1\n"), 8, Some(7));
+    assert_rejected(&format!("{VIEW}s 0 0 0 inf\n"), 8, Some(9));
+    assert_rejected(&format!("{VIEW}sphere 0 0 0 1\n"), 8, Some(1));
+    assert_rejected(&format!("{VIEW}p 1000000000\n0 0 0\n"), 9, None);
+}
+
+#[test]
+fn lenient_mode_skips_unknown_keywords_with_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "odd.nff",
+        &format!("{VIEW}zz 1 2 3\ns 0 0 0 1\n"),
+    );
+    let out = dir.path().join("odd.png");
+    glint()
+        .args(["render", "--lenient", &scene, "-o"])
+        .arg(&out)
+        .assert()
+        .success()
+        .stderr(predicate::str::contains(":8:"));
+    assert!(out.exists());
+}
+
+#[test]
+fn missing_scene_file_exits_2_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    glint()
+        .args(["render", "no/such/scene.nff", "-o"])
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("no/such/scene.nff"));
+    assert!(!out.exists());
+}
+
+#[test]
+fn unknown_image_extension_is_refused_before_rendering() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.gif");
+    glint()
+        .args(["render", "-o"])
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("x.gif"));
+    assert!(!out.exists());
+}
+
+#[test]
+fn unwritable_output_exits_1() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("missing").join("x.png");
+    glint()
+        .args(["render", "--width", "8", "--height", "8", "-o"])
+        .arg(&out)
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("x.png"));
+}

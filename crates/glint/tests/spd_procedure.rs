@@ -1,0 +1,128 @@
+//! The SPD testing procedure on the reference scenes: ray counts against the
+//! table of spd-procedure.md (a difference above 2 % is a bug), and the
+//! hierarchy against the plain list on many random rays.
+
+mod common;
+
+use glint::accel::{Accel, AccelKind, Accelerator};
+use glint::pipeline::prepare;
+use glint::render::{random_pair, render, EyeRays, NoProgress, RenderSettings};
+use glint::{Counters, PolygonMode, Ray, Scene, Vec3};
+
+fn spd_counts(scene: &Scene, two_sided: bool) -> Counters {
+    let settings = RenderSettings {
+        spd: true,
+        two_sided,
+        ..RenderSettings::for_scene(scene)
+    };
+    let p = prepare(scene, AccelKind::Bvh, PolygonMode::Triangulate);
+    render(scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
+        .unwrap()
+        .counters
+}
+
+fn assert_within_2_percent(what: &str, got: u64, reference: u64) {
+    let diff = (got as f64 - reference as f64).abs() / reference.max(1) as f64;
+    assert!(
+        diff <= 0.02,
+        "{what}: {got} vs reference {reference} ({:.2} %)",
+        diff * 100.0
+    );
+}
+
+#[test]
+fn tetra_counts_match_the_reference_table() {
+    let Some(scene) = common::spd_scene("tetra") else {
+        return;
+    };
+    let c = spd_counts(&scene, false);
+    assert_eq!(c.eye, 513 * 513);
+    assert_within_2_percent("eye hits", c.eye_hit, 49_788);
+    assert_within_2_percent("shadow rays", c.shadow, 46_112);
+    assert_eq!((c.reflect, c.refract), (0, 0));
+}
+
+#[test]
+fn balls_counts_match_the_reference_table() {
+    let Some(scene) = common::spd_scene("balls") else {
+        return;
+    };
+    let c = spd_counts(&scene, false);
+    assert_eq!(c.eye, 513 * 513);
+    assert_within_2_percent("eye hits", c.eye_hit, 263_169);
+    assert_within_2_percent("reflection rays", c.reflect, 175_095);
+    assert_within_2_percent("shadow rays", c.shadow, 954_368);
+    assert_eq!(c.refract, 0);
+}
+
+/// Rays from the eye through random image points, and from random points in
+/// the scene box in random directions.
+fn random_rays(scene: &Scene, n: u32) -> Vec<Ray> {
+    let eye = EyeRays::new(&scene.camera, scene.camera.width, scene.camera.height);
+    let b = scene.bounds();
+    (0..n)
+        .map(|i| {
+            let (u, v) = random_pair(42, i, 0, 0);
+            if i % 2 == 0 {
+                eye.ray(
+                    u * scene.camera.width as f32,
+                    v * scene.camera.height as f32,
+                )
+            } else {
+                let (a, c) = random_pair(43, i, 0, 0);
+                let origin = b.min + b.extent() * Vec3::new(u, v, a);
+                let (theta, z) = (
+                    c * std::f32::consts::TAU,
+                    random_pair(44, i, 0, 0).0 * 2.0 - 1.0,
+                );
+                let r = (1.0 - z * z).sqrt();
+                Ray::new(origin, Vec3::new(r * theta.cos(), r * theta.sin(), z))
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
+    for name in [
+        "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice",
+        "jacks", "sombrero",
+    ] {
+        let Some(scene) = common::spd_scene(name) else {
+            return;
+        };
+        let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
+        let (geometry, boxes) = glint::Geometry::compile(&scene, PolygonMode::Triangulate);
+        let list = Accel::build(AccelKind::List, boxes);
+        let mut c = Counters::default();
+        let (mut hits, mut agree_t) = (0, 0);
+        let rays = random_rays(&scene, 300);
+        for (i, ray) in rays.iter().enumerate() {
+            let want = list.nearest(&geometry, ray, f32::INFINITY, &mut c);
+            let got = p.accel.nearest(&p.geometry, ray, f32::INFINITY, &mut c);
+            assert_eq!(want.is_some(), got.is_some(), "{name} ray {i}");
+            if let (Some(w), Some(g)) = (want, got) {
+                hits += 1;
+                // Same distance; the primitive may differ only where two touch.
+                assert!(
+                    (w.t - g.t).abs() <= 1e-5 * w.t.max(1.0),
+                    "{name} ray {i}: {} vs {}",
+                    w.t,
+                    g.t
+                );
+                agree_t += (w.prim == g.prim) as u32;
+            }
+            let t_max = want.map_or(10.0, |h| h.t * 0.99);
+            assert_eq!(
+                list.blocked(&geometry, ray, t_max, &mut c),
+                p.accel.blocked(&p.geometry, ray, t_max, &mut c),
+                "{name} ray {i}"
+            );
+        }
+        assert!(hits > 30, "{name}: too few hits to mean anything ({hits})");
+        assert!(
+            agree_t * 100 >= hits * 95,
+            "{name}: primitives differ too often"
+        );
+    }
+}
