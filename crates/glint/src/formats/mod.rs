@@ -1,3 +1,4 @@
 //! Scene readers and writers, and image writers.
 
 pub mod nff;
+mod nff_tokens;
