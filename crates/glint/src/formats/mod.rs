@@ -2,3 +2,4 @@
 
 pub mod nff;
 mod nff_tokens;
+pub mod nff_write;

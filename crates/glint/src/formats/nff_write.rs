@@ -1,0 +1,340 @@
+//! NFF writer: prints a `Scene` as NFF that the SPD tools and other NFF
+//! readers accept (nff.md, "Writing NFF"), and that `formats::nff` reads
+//! back into an equal `Scene`.
+//!
+//! Layout follows the SPD programs' output: `b`, the `v` block with one
+//! sub-keyword per line, the lights, then the objects, with an `f` line
+//! wherever the material changes. Every number is printed in the shortest
+//! form that reads back to the same `f32`, so nothing is lost.
+
+use std::fmt;
+use std::io::{self, Write};
+
+use crate::math::Vec3;
+use crate::scene::{Material, Scene};
+use crate::shapes::Shape;
+
+/// Writes `scene` as NFF to `out`.
+///
+/// Non-finite numbers, which no NFF reader accepts, are printed as Rust
+/// spells them (`NaN`, `inf`) and so fail on reading, not here.
+pub fn write(scene: &Scene, out: &mut impl Write) -> io::Result<()> {
+    // Callers may hand in an unbuffered file; NFF is many tiny writes.
+    let mut out = io::BufWriter::new(out);
+    let c = &scene.camera;
+    let bg = scene.background;
+    writeln!(out, "b {} {} {}", Num(bg.x), Num(bg.y), Num(bg.z))?;
+    writeln!(out, "v")?;
+    writeln!(out, "from {}", Xyz(c.from))?;
+    writeln!(out, "at {}", Xyz(c.at))?;
+    writeln!(out, "up {}", Xyz(c.up))?;
+    writeln!(out, "angle {}", Num(c.angle))?;
+    writeln!(out, "hither {}", Num(c.hither))?;
+    writeln!(out, "resolution {} {}", c.width, c.height)?;
+    for light in &scene.lights {
+        if light.color == Vec3::ONE {
+            writeln!(out, "l {}", Xyz(light.position))?;
+        } else {
+            writeln!(out, "l {} {}", Xyz(light.position), Xyz(light.color))?;
+        }
+    }
+
+    // The reader adds a material per `f`, in file order. Materials are
+    // therefore written in table order, including any no object uses (as
+    // after two `f` in a row), so that a read scene reads back with the same
+    // table and indices. Only an object whose material comes earlier in the
+    // table than one already written needs that `f` repeated.
+    let mut written = 0usize;
+    let mut current: Option<u32> = None;
+    for object in &scene.objects {
+        if current != Some(object.material) {
+            let index = object.material as usize;
+            match scene.materials.get(index) {
+                // Past the table: a bug in whoever made the scene; the
+                // default is what a reader would have used.
+                None => write_material(&mut out, &Material::default())?,
+                Some(_) if index >= written => {
+                    for material in &scene.materials[written..=index] {
+                        write_material(&mut out, material)?;
+                    }
+                    written = index + 1;
+                }
+                Some(material) => write_material(&mut out, material)?,
+            }
+            current = Some(object.material);
+        }
+        write_shape(&mut out, &object.shape)?;
+    }
+    for material in scene.materials.get(written..).unwrap_or_default() {
+        write_material(&mut out, material)?;
+    }
+    out.flush()
+}
+
+/// The NFF text of `scene`.
+pub fn to_string(scene: &Scene) -> String {
+    let mut bytes = Vec::new();
+    // Writing to memory cannot fail, and every byte written is UTF-8.
+    let _ = write(scene, &mut bytes);
+    String::from_utf8(bytes).unwrap_or_default()
+}
+
+fn write_material(out: &mut impl Write, m: &Material) -> io::Result<()> {
+    writeln!(
+        out,
+        "f {} {} {} {} {} {}",
+        Xyz(m.color),
+        Num(m.kd),
+        Num(m.ks),
+        Num(m.shine),
+        Num(m.transmittance),
+        Num(m.ior)
+    )
+}
+
+fn write_shape(out: &mut impl Write, shape: &Shape) -> io::Result<()> {
+    match shape {
+        Shape::Sphere(s) => {
+            let r = if s.inside_only { -s.radius } else { s.radius };
+            writeln!(out, "s {} {}", Xyz(s.center), Num(r))
+        }
+        Shape::Cone(c) => {
+            // Both radii negative mark an inside-only cone.
+            let sign = if c.inside_only { -1.0 } else { 1.0 };
+            writeln!(
+                out,
+                "c {} {} {} {}",
+                Xyz(c.base),
+                Num(sign * c.base_radius),
+                Xyz(c.apex),
+                Num(sign * c.apex_radius)
+            )
+        }
+        Shape::Polygon(p) => {
+            writeln!(out, "p {}", p.vertices.len())?;
+            for &v in &p.vertices {
+                writeln!(out, "{}", Xyz(v))?;
+            }
+            Ok(())
+        }
+        Shape::Patch(p) => {
+            writeln!(out, "pp {}", p.vertices.len())?;
+            for (&v, &n) in p.vertices.iter().zip(&p.normals) {
+                writeln!(out, "{} {}", Xyz(v), Xyz(n))?;
+            }
+            Ok(())
+        }
+    }
+}
+
+/// An `f32` in the shortest text that reads back to the same value. Plain
+/// `{}` for ordinary magnitudes, as the SPD files print them; exponent form
+/// far from 1, where `{}` would spell out dozens of zeros (`1e-30`).
+struct Num(f32);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude != 0.0 && !(1e-5..1e16).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+/// Three numbers separated by spaces: a point, vector or colour.
+struct Xyz(Vec3);
+
+impl fmt::Display for Xyz {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "{} {} {}", Num(self.0.x), Num(self.0.y), Num(self.0.z))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::formats::nff::{parse, NffOptions};
+    use crate::math::Color;
+    use crate::scene::{Camera, Light, Object};
+    use crate::shapes::{Cone, Patch, Polygon, Sphere};
+
+    fn read(text: &str) -> Scene {
+        match parse(text, "t.nff", &NffOptions::default()) {
+            Ok(s) => s.scene,
+            Err(e) => panic!("{e}\n{text}"),
+        }
+    }
+
+    /// Written and read back, `scene` must come back equal.
+    fn assert_round_trip(scene: &Scene) {
+        let text = to_string(scene);
+        let mut again = read(&text);
+        again.name = scene.name.clone();
+        assert_eq!(&again, scene, "{text}");
+    }
+
+    const EVERYTHING: &str = "b 0.078 0.361 0.753\nv\nfrom 1.02285 -3.17715 -2.17451\nat -0.004103 -0.004103 0.216539\n\
+        up -0.816497 -0.816497 0.816497\nangle 45\nhither 1\nresolution 640 480\nl 2 -18 -5\nl 1 1 1 0.5 0.25 0.125\n\
+        s 0 0 0 1\nf 1 0.2 0.2 1 0 100000 0 0\ns 1 2 3 -0.5\nc 0 0 0 -1 0 0 2 -0.25\nc 0 0 0 1 0 0 2 0\n\
+        f 1 1 1 0.5 0.5 4.81884 0 0\nf 0.5 0.5 0.5 0.5 0.5 4.81884 0.9 1.5\np 4\n-4 -4 0\n4 -4 0\n4 4 0\n-4 4 0\n\
+        pp 3\n1.4 0 2.4 -0.902861 -0 -0.429934\n1.3 0.5 2.4 -0.8 0.3 -0.5\n1.4 0.1 2.3 0.1 0.2 0.3\n\
+        s 5.14416e-18 1e-30 -3e30 1e-7\nf 0 0 0 0 0 0 0 0\n";
+
+    #[test]
+    fn a_read_scene_reads_back_equal() {
+        let scene = read(EVERYTHING);
+        // The unused material between two `f` lines and the trailing one
+        // survive too.
+        assert_eq!(scene.materials.len(), 5);
+        assert_round_trip(&scene);
+    }
+
+    #[test]
+    fn writing_is_stable() {
+        let once = to_string(&read(EVERYTHING));
+        assert_eq!(to_string(&read(&once)), once);
+    }
+
+    #[test]
+    fn layout_matches_the_spd_programs() {
+        let scene = read("b 0.1 0.2 0.3\nv from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1 resolution 4 2\nl 1 2 3\n\
+             f 1 0.2 0.2 1 0 100000 0 0\ns 0 0 0 -1\nc 0 0 0 1 0 0 1 0.5\np 3 0 0 0 1 0 0 0 1 0\npp 3 0 0 0 0 0 1 1 0 0 0 0 1 0 1 0 0 0 1\n");
+        let expected = "b 0.1 0.2 0.3\nv\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 4 2\nl 1 2 3\n\
+             f 1 0.2 0.2 1 0 100000 0 0\ns 0 0 0 -1\nc 0 0 0 1 0 0 1 0.5\np 3\n0 0 0\n1 0 0\n0 1 0\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n";
+        assert_eq!(to_string(&scene), expected);
+    }
+
+    #[test]
+    fn extreme_magnitudes_use_exponents_and_round_trip() {
+        for v in [
+            5.14416e-18f32,
+            1e-30,
+            -3e30,
+            f32::MAX,
+            f32::MIN_POSITIVE,
+            1e-45,
+            123456.79,
+            0.1,
+            -0.0,
+        ] {
+            let text = Num(v).to_string();
+            assert_eq!(
+                text.parse::<f32>().unwrap().to_bits(),
+                v.to_bits(),
+                "{text}"
+            );
+            assert!(text.len() <= 15, "{text}");
+        }
+        assert_eq!(Num(0.5).to_string(), "0.5");
+        assert_eq!(Num(100000.0).to_string(), "100000");
+        assert_eq!(Num(5.14416e-18).to_string(), "5.14416e-18");
+    }
+
+    #[test]
+    fn a_built_scene_with_inside_only_shapes_and_material_changes_round_trips() {
+        let red = Material {
+            color: Color::new(1.0, 0.0, 0.0),
+            ..Material::default()
+        };
+        let glass = Material {
+            color: Color::ONE,
+            kd: 0.1,
+            ks: 0.9,
+            shine: 30.0,
+            transmittance: 0.8,
+            ior: 1.52,
+        };
+        let objects = vec![
+            Object {
+                shape: Shape::Sphere(Sphere::new(Vec3::new(1.0, 2.0, 3.0), 0.75, true)),
+                material: 0,
+            },
+            Object {
+                shape: Shape::Cone(Cone::new(
+                    Vec3::ZERO,
+                    1.0,
+                    Vec3::new(0.0, 1.0 / 3.0, 2.0),
+                    0.0,
+                    true,
+                )),
+                material: 0,
+            },
+            Object {
+                shape: Shape::Polygon(Polygon::new(vec![
+                    Vec3::ZERO,
+                    Vec3::X,
+                    Vec3::new(0.1, 0.7, 0.0),
+                ])),
+                material: 1,
+            },
+            Object {
+                shape: Shape::Patch(Patch::new(
+                    vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+                    vec![Vec3::new(0.3, 0.1, 1.0), Vec3::Z, Vec3::new(-0.2, 0.4, 0.9)],
+                )),
+                material: 1,
+            },
+            Object {
+                shape: Shape::Sphere(Sphere::new(Vec3::ZERO, 0.1, false)),
+                material: 0,
+            },
+        ];
+        let scene = Scene {
+            name: "built".into(),
+            camera: Camera {
+                width: 320,
+                height: 200,
+                angle: 30.5,
+                ..Camera::default()
+            },
+            background: Color::new(0.0, 0.25, 1.0 / 3.0),
+            lights: vec![
+                Light {
+                    position: Vec3::new(-1.0, 10.0, 5.5),
+                    color: Color::ONE,
+                },
+                Light {
+                    position: Vec3::new(3.0, 3.0, 3.0),
+                    color: Color::new(0.9, 0.8, 0.7),
+                },
+            ],
+            materials: vec![red, glass],
+            objects,
+        };
+        // The last object goes back to material 0, which the writer repeats;
+        // reading back then adds a third material. Everything but the table
+        // layout must survive.
+        let again = read(&to_string(&scene));
+        assert_eq!(again.camera, scene.camera);
+        assert_eq!(again.background, scene.background);
+        assert_eq!(again.lights, scene.lights);
+        assert_eq!(again.materials, [red, glass, red]);
+        for (a, b) in again.objects.iter().zip(&scene.objects) {
+            assert_eq!(a.shape, b.shape);
+            assert_eq!(
+                again.materials[a.material as usize],
+                scene.materials[b.material as usize]
+            );
+        }
+        assert_eq!(again.objects.len(), scene.objects.len());
+        // Objects in table order round-trip exactly.
+        let mut ordered = scene.clone();
+        ordered.objects.pop();
+        assert_round_trip(&ordered);
+    }
+
+    #[test]
+    fn a_material_index_past_the_table_writes_the_default() {
+        let scene = Scene {
+            objects: vec![Object {
+                shape: Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
+                material: 7,
+            }],
+            ..Scene::default()
+        };
+        let again = read(&to_string(&scene));
+        assert_eq!(again.materials, [Material::default()]);
+    }
+}
