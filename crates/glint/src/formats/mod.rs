@@ -3,3 +3,5 @@
 pub mod atomic;
 pub mod image;
 pub mod nff;
+mod nff_tokens;
+pub mod nff_write;
