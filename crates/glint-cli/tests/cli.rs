@@ -82,7 +82,9 @@ fn scene_from_standard_input() {
         .success();
     let bytes = std::fs::read(&out).unwrap();
     // An empty scene is all background.
-    assert!(bytes[15..].chunks(3).all(|p| p == [255, 0, 0]));
+    let header = b"P6\n32 24\n255\n";
+    assert!(bytes.starts_with(header));
+    assert!(bytes[header.len()..].chunks(3).all(|p| p == [255, 0, 0]));
 }
 
 #[test]
@@ -238,7 +240,7 @@ fn bad_input_is_rejected_with_file_line_and_column() {
     assert_rejected(&format!("{VIEW}s 0 0 nan 1\n"), 8, Some(7));
     assert_rejected(&format!("{VIEW}s 0 0 0 inf\n"), 8, Some(9));
     assert_rejected(&format!("{VIEW}sphere 0 0 0 1\n"), 8, Some(1));
-    assert_rejected(&format!("{VIEW}p 1000000000\n0 0 0\n"), 9, None);
+    assert_rejected(&format!("{VIEW}p 1000000000\n0 0 0\n"), 10, Some(1));
 }
 
 #[test]

@@ -96,7 +96,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         let list = Accel::build(AccelKind::List, boxes);
         let mut c = Counters::default();
         let (mut hits, mut agree_t) = (0, 0);
-        let rays = random_rays(&scene, 300);
+        let rays = random_rays(&scene, 600);
         for (i, ray) in rays.iter().enumerate() {
             let want = list.nearest(&geometry, ray, f32::INFINITY, &mut c);
             let got = p.accel.nearest(&p.geometry, ray, f32::INFINITY, &mut c);
@@ -119,7 +119,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
                 "{name} ray {i}"
             );
         }
-        assert!(hits > 30, "{name}: too few hits to mean anything ({hits})");
+        assert!(hits >= 30, "{name}: too few hits to mean anything ({hits})");
         assert!(
             agree_t * 100 >= hits * 95,
             "{name}: primitives differ too often"
