@@ -20,6 +20,8 @@ pub struct Counters {
     pub refract: u64,
     pub shadow: u64,
     pub shadow_blocked: u64,
+    /// Hits on transmitters where no refraction ray could leave.
+    pub total_internal: u64,
     pub sphere_tests: u64,
     pub polygon_tests: u64,
     pub triangle_tests: u64,
@@ -39,6 +41,7 @@ impl AddAssign for Counters {
         self.refract += o.refract;
         self.shadow += o.shadow;
         self.shadow_blocked += o.shadow_blocked;
+        self.total_internal += o.total_internal;
         self.sphere_tests += o.sphere_tests;
         self.polygon_tests += o.polygon_tests;
         self.triangle_tests += o.triangle_tests;
@@ -79,6 +82,9 @@ pub struct RaysReport {
     pub shadow: u64,
     pub shadow_blocked: u64,
     pub total: u64,
+    /// Total internal reflections: transmitter hits that spawned no
+    /// refraction ray (the SPD reference table counts them as refraction).
+    pub total_internal: u64,
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -146,6 +152,7 @@ impl StatsReport {
                 shadow: c.shadow,
                 shadow_blocked: c.shadow_blocked,
                 total: c.total_rays(),
+                total_internal: c.total_internal,
             },
             tests: TestsReport {
                 sphere: c.sphere_tests,
@@ -222,7 +229,11 @@ impl StatsReport {
             pct(r.eye_hit, r.eye)
         );
         let _ = writeln!(out, "  reflection {:>14}", r.reflect);
-        let _ = writeln!(out, "  refraction {:>14}", r.refract);
+        let _ = writeln!(
+            out,
+            "  refraction {:>14}   total internal reflections {}",
+            r.refract, r.total_internal
+        );
         let _ = writeln!(
             out,
             "  shadow     {:>14}   blocked {:>8} ({:.1} %)",

@@ -55,6 +55,27 @@ fn balls_counts_match_the_reference_table() {
     assert_eq!(c.refract, 0);
 }
 
+#[test]
+fn gears_counts_match_the_reference_table() {
+    let Some(scene) = common::spd_scene("gears") else {
+        return;
+    };
+    let c = spd_counts(&scene, false);
+    assert_within_2_percent("eye hits", c.eye_hit, 245_086);
+    assert_within_2_percent("reflection rays", c.reflect, 304_643);
+    assert_within_2_percent("shadow rays", c.shadow, 2_246_955);
+    // The reference counts a refraction ray at every transmitter hit below
+    // the depth limit, total internal reflection included; glint spawns
+    // none under total internal reflection (spd-procedure.md, rule 9) and
+    // counts those apart.
+    assert_within_2_percent(
+        "refraction rays + total internal reflections",
+        c.refract + c.total_internal,
+        207_564,
+    );
+    assert!(c.total_internal > 0);
+}
+
 /// Rays from the eye through random image points, and from random points in
 /// the scene box in random directions.
 fn random_rays(scene: &Scene, n: u32) -> Vec<Ray> {

@@ -119,6 +119,7 @@ impl<'a> Tracer<'a> {
             None
         };
         let total_internal = transmitter && refracted.is_none();
+        c.total_internal += total_internal as u64;
         let reflect_weight = if total_internal {
             m.ks.max(m.transmittance)
         } else {

@@ -63,7 +63,13 @@ impl Cone {
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
         let w = self.axis;
-        let o = ray.origin - self.base;
+        // Solve from the point of the ray nearest the cone's middle: from a
+        // distant origin the quadratic's terms are large and nearly cancel,
+        // and the roots lose most of their digits (then reflected rays find
+        // the surface they leave). Distances are `shift + t`.
+        let middle = self.base + w * (0.5 * self.length);
+        let shift = (middle - ray.origin).dot(ray.dir);
+        let o = ray.origin + ray.dir * shift - self.base;
         let os = o.dot(w);
         let ds = ray.dir.dot(w);
         let o_perp = o - w * os;
@@ -75,8 +81,8 @@ impl Cone {
         let c = o_perp.length_squared() - r_at_origin * r_at_origin;
         let on_piece = |t: f32| -> bool {
             let s = os + t * ds;
-            t > 0.0
-                && t < t_max
+            t + shift > 0.0
+                && t + shift < t_max
                 && (0.0..=self.length).contains(&s)
                 && self.base_radius + k * s >= 0.0
         };
@@ -86,7 +92,7 @@ impl Cone {
                 return None;
             }
             let t = -c / b;
-            return on_piece(t).then_some(t);
+            return on_piece(t).then_some(t + shift);
         }
         let disc = b * b - 4.0 * a * c;
         if disc < 0.0 {
@@ -98,9 +104,9 @@ impl Cone {
             std::mem::swap(&mut t0, &mut t1);
         }
         if on_piece(t0) {
-            Some(t0)
+            Some(t0 + shift)
         } else if on_piece(t1) {
-            Some(t1)
+            Some(t1 + shift)
         } else {
             None
         }
@@ -190,6 +196,26 @@ mod tests {
         assert_eq!(c.intersect(&graze, f32::INFINITY), None);
         let touch = Ray::new(Vec3::new(-5.0, 0.999, 1.0), Vec3::X);
         assert!(c.intersect(&touch, f32::INFINITY).is_some());
+    }
+
+    #[test]
+    fn thin_cylinder_seen_from_afar_is_hit_precisely() {
+        // Far away, the plain quadratic loses the digits of the
+        // discriminant; a ray reflected off the hit then re-hits the surface.
+        let c = Cone::new(
+            Vec3::new(-4.0, 18.0, 6.8),
+            0.074,
+            Vec3::new(-3.0, 18.0, 6.8),
+            0.074,
+            false,
+        );
+        let origin = Vec3::new(-1.0, -2.6, 0.5);
+        let target = Vec3::new(-3.5, 18.0 - 0.05, 6.8 + 0.04);
+        let r = Ray::new(origin, target - origin);
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        let p = r.at(t);
+        let radial = Vec3::new(0.0, p.y - 18.0, p.z - 6.8).length();
+        assert!((radial - 0.074).abs() < 2e-6, "{radial}");
     }
 
     #[test]
