@@ -1,43 +1,97 @@
-//! Bounding volume hierarchy over the primitives' boxes, built top-down with
-//! the binned surface area heuristic (Wald, "On fast Construction of
-//! SAH-based Bounding Volume Hierarchies", 2007): centroids are binned along
-//! each axis, the split with the least estimated cost is taken, and a node
-//! becomes a leaf when splitting would cost more than testing its primitives.
+//! Bounding volume hierarchy, 4 wide: a binary SAH tree (`sah.rs`) is
+//! collapsed so that each node holds the boxes of up to four children, and
+//! one SIMD slab test (glam's `Vec4`) meets all four at once. The children
+//! of each binary node are opened greedily, largest surface area first, as
+//! in the usual BVH2 → BVH4 collapse.
 //!
-//! Nodes are 32 bytes, stored depth-first: an interior node's first child
-//! follows it, the index of the second is stored. Traversal tests both
-//! children's boxes, descends into the nearer and keeps the farther on a
-//! stack with its entry distance, so that it is skipped once a closer hit is
-//! known. Shadow rays stop at the first blocker.
+//! Nodes store boxes as structure-of-arrays, and the slab test takes the
+//! near and far planes by the sign of the ray direction, so it needs no
+//! min/max per axis. Leaves live in their parent's slots. Traversal keeps a
+//! stack of (child, entry distance); the children a ray meets are pushed
+//! farthest first, so the nearest is visited next and a subtree is skipped
+//! when a closer hit is already known. Shadow rays stop at the first
+//! blocker.
 
+use glam::{BVec4A, Vec4};
+
+use super::sah::{self, BinaryTree};
 use super::Accelerator;
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
-use crate::math::{Aabb, Ray, Vec3};
+use crate::math::{Aabb, Ray};
 use crate::stats::Counters;
 
-/// Estimated cost of visiting a node, relative to one primitive test.
-const TRAVERSAL_COST: f32 = 1.0;
-const INTERSECTION_COST: f32 = 1.2;
-const BINS: usize = 16;
-/// Leaves hold at most this many primitives unless they cannot be split.
-const MAX_LEAF: usize = 8;
-/// Deeper than this, nodes become leaves; the traversal stack fits it.
-const MAX_DEPTH: usize = 60;
+const WIDTH: usize = 4;
+/// A 4-wide tree over a binary tree of depth ≤ 60 never needs more.
+const STACK: usize = 3 * sah::MAX_DEPTH + WIDTH;
 
 #[derive(Clone, Copy, Debug)]
+#[repr(C, align(16))]
 struct Node {
-    min: Vec3,
-    /// Leaf: index of the first primitive. Interior: index of second child.
-    first_or_second: u32,
-    max: Vec3,
-    /// Number of primitives; 0 for an interior node.
-    count: u32,
+    /// Box planes of the four children: [axis][child]; empty slots hold an
+    /// inverted box that no ray meets.
+    min: [Vec4; 3],
+    max: [Vec4; 3],
+    /// Interior child: its node index. Leaf: its first primitive.
+    child: [u32; WIDTH],
+    /// Leaf: number of primitives; 0 for an interior child or empty slot.
+    count: [u8; WIDTH],
+    /// Slots in use.
+    slots: u32,
 }
 
 impl Node {
+    fn empty() -> Node {
+        Node {
+            min: [Vec4::splat(f32::INFINITY); 3],
+            max: [Vec4::splat(f32::NEG_INFINITY); 3],
+            child: [u32::MAX; WIDTH],
+            count: [0; WIDTH],
+            slots: 0,
+        }
+    }
+
+    fn set_box(&mut self, slot: usize, b: &Aabb) {
+        for axis in 0..3 {
+            self.min[axis][slot] = b.min[axis];
+            self.max[axis][slot] = b.max[axis];
+        }
+    }
+}
+
+/// A ray prepared for slab tests against four boxes at a time.
+struct SlabRay {
+    origin: [Vec4; 3],
+    inv_dir: [Vec4; 3],
+    /// Per axis: whether the direction is negative, so the near plane is max.
+    negative: [bool; 3],
+}
+
+impl SlabRay {
     #[inline(always)]
-    fn entry(&self, origin: Vec3, inv_dir: Vec3, t_max: f32) -> Option<f32> {
-        Aabb::new(self.min, self.max).entry(origin, inv_dir, t_max)
+    fn new(ray: &Ray) -> SlabRay {
+        let inv = ray.dir.recip();
+        SlabRay {
+            origin: [0, 1, 2].map(|a| Vec4::splat(ray.origin[a])),
+            inv_dir: [0, 1, 2].map(|a| Vec4::splat(inv[a])),
+            negative: [0, 1, 2].map(|a| ray.dir[a] < 0.0),
+        }
+    }
+
+    /// Entry distances of the four children and which are met in [0, t_max].
+    #[inline(always)]
+    fn test(&self, node: &Node, t_max: f32) -> (Vec4, BVec4A) {
+        let mut near = Vec4::ZERO;
+        let mut far = Vec4::splat(t_max);
+        for axis in 0..3 {
+            let (lo, hi) = if self.negative[axis] {
+                (node.max[axis], node.min[axis])
+            } else {
+                (node.min[axis], node.max[axis])
+            };
+            near = near.max((lo - self.origin[axis]) * self.inv_dir[axis]);
+            far = far.min((hi - self.origin[axis]) * self.inv_dir[axis]);
+        }
+        (near, near.cmple(far))
     }
 }
 
@@ -47,98 +101,28 @@ pub struct Bvh {
     prims: Vec<PrimId>,
 }
 
-/// A primitive during construction.
-#[derive(Clone, Copy)]
-struct Item {
-    bounds: Aabb,
-    centroid: Vec3,
-    id: PrimId,
-}
-
-#[derive(Clone, Copy)]
-struct Bin {
-    bounds: Aabb,
-    count: usize,
-}
-
 impl Bvh {
     pub fn build(prims: Vec<PrimBox>) -> Bvh {
-        let mut items: Vec<Item> = prims
-            .into_iter()
-            .map(|p| Item {
-                bounds: p.bounds,
-                centroid: p.bounds.centroid(),
-                id: p.id,
-            })
-            .collect();
-        let mut bvh = Bvh {
-            nodes: Vec::with_capacity(items.len().max(1) * 2 / MAX_LEAF.min(4)),
-            prims: Vec::new(),
-        };
-        if !items.is_empty() {
-            bvh.nodes.push(Node {
-                min: Vec3::ZERO,
-                max: Vec3::ZERO,
-                first_or_second: 0,
-                count: 0,
-            });
-            bvh.build_node(0, &mut items, 0, 0);
-        }
-        bvh.nodes.shrink_to_fit();
-        bvh.prims = items.into_iter().map(|i| i.id).collect();
-        bvh
-    }
-
-    /// Fills `self.nodes[index]` for `items`, which start at `first` in the
-    /// final primitive order.
-    fn build_node(&mut self, index: usize, items: &mut [Item], first: usize, depth: usize) {
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds));
-        let leaf = Node {
-            min: bounds.min,
-            max: bounds.max,
-            first_or_second: first as u32,
-            count: items.len() as u32,
-        };
-        let n = items.len();
-        if n <= 1 || depth >= MAX_DEPTH {
-            self.nodes[index] = leaf;
-            return;
-        }
-        let split = match best_split(items, &bounds) {
-            Some((axis, position, cost)) => {
-                if cost >= n as f32 * INTERSECTION_COST && n <= MAX_LEAF {
-                    self.nodes[index] = leaf;
-                    return;
-                }
-                partition(items, |i| i.centroid[axis] < position)
+        let tree = sah::build(prims);
+        let mut nodes = Vec::with_capacity(tree.nodes.len() / 2 + 1);
+        if let Some(root) = tree.nodes.first() {
+            if root.count > 0 {
+                // A single leaf: one node with one slot.
+                let mut n = Node::empty();
+                n.set_box(0, &root.bounds);
+                n.child[0] = root.first_or_second;
+                n.count[0] = root.count as u8;
+                n.slots = 1;
+                nodes.push(n);
+            } else {
+                collapse(&tree, 0, &mut nodes);
             }
-            // All centroids coincide: no split helps, but leaves stay small.
-            None if n <= MAX_LEAF * 2 => {
-                self.nodes[index] = leaf;
-                return;
-            }
-            None => n / 2,
-        };
-        // A binned split can leave one side empty only through rounding.
-        let split = if split == 0 || split == n {
-            n / 2
-        } else {
-            split
-        };
-        let (left, right) = items.split_at_mut(split);
-        let left_index = self.nodes.len();
-        debug_assert_eq!(left_index, index + 1);
-        self.nodes.push(leaf);
-        self.build_node(left_index, left, first, depth + 1);
-        let right_index = self.nodes.len();
-        self.nodes.push(leaf);
-        self.build_node(right_index, right, first + split, depth + 1);
-        self.nodes[index] = Node {
-            min: bounds.min,
-            max: bounds.max,
-            first_or_second: right_index as u32,
-            count: 0,
-        };
+        }
+        nodes.shrink_to_fit();
+        Bvh {
+            nodes,
+            prims: tree.prims,
+        }
     }
 
     pub fn node_count(&self) -> usize {
@@ -146,180 +130,140 @@ impl Bvh {
     }
 
     pub fn heap_bytes(&self) -> usize {
-        self.nodes.capacity() * std::mem::size_of::<Node>()
-            + self.prims.capacity() * std::mem::size_of::<PrimId>()
+        self.nodes.capacity() * std::mem::size_of::<Node>() + self.prims.capacity() * std::mem::size_of::<PrimId>()
     }
 
-    /// Depth-first walk shared by both queries. `on_leaf` tests a leaf's
-    /// primitives and returns the new `t_max`, or `None` to stop at once.
     #[inline(always)]
-    fn traverse(
-        &self,
-        ray: &Ray,
-        mut t_max: f32,
-        c: &mut Counters,
-        mut on_leaf: impl FnMut(&[PrimId], f32, &mut Counters) -> Option<f32>,
-    ) {
-        let Some(root) = self.nodes.first() else {
-            return;
-        };
-        let inv_dir = ray.dir.recip();
-        let origin = ray.origin;
-        c.bbox_tests += 1;
-        if root.entry(origin, inv_dir, t_max).is_none() {
-            return;
-        }
-        let mut stack = [(0u32, 0f32); MAX_DEPTH + 4];
-        let mut top = 0usize;
-        let mut index = 0usize;
-        loop {
-            let node = &self.nodes[index];
-            if node.count > 0 {
-                let first = node.first_or_second as usize;
-                let leaf = &self.prims[first..first + node.count as usize];
-                match on_leaf(leaf, t_max, c) {
-                    Some(t) => t_max = t,
-                    None => return,
-                }
-            } else {
-                let (a, b) = (index + 1, node.first_or_second as usize);
-                let (na, nb) = (&self.nodes[a], &self.nodes[b]);
-                c.bbox_tests += 2;
-                let ta = na.entry(origin, inv_dir, t_max);
-                let tb = nb.entry(origin, inv_dir, t_max);
-                match (ta, tb) {
-                    (Some(ta), Some(tb)) => {
-                        let (near, far, t_far) = if ta <= tb { (a, b, tb) } else { (b, a, ta) };
-                        stack[top] = (far as u32, t_far);
-                        top += 1;
-                        index = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        index = a;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        index = b;
-                        continue;
-                    }
-                    (None, None) => {}
-                }
-            }
-            // Pop the next subtree that may still hold a closer hit.
-            loop {
-                if top == 0 {
-                    return;
-                }
-                top -= 1;
-                let (i, t_entry) = stack[top];
-                if t_entry < t_max {
-                    index = i as usize;
-                    break;
-                }
-            }
-        }
+    fn leaf(&self, first: u32, count: u8) -> &[PrimId] {
+        &self.prims[first as usize..first as usize + count as usize]
     }
 }
 
+/// Appends the 4-wide node for interior binary node `index`; returns its
+/// index.
+fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
+    let bin = &tree.nodes;
+    let mut kids = [0usize; WIDTH];
+    kids[0] = index + 1;
+    kids[1] = bin[index].first_or_second as usize;
+    let mut len = 2;
+    while len < WIDTH {
+        // Open the interior child with the largest surface area.
+        let widest = (0..len)
+            .filter(|&i| bin[kids[i]].count == 0)
+            .max_by(|&a, &b| bin[kids[a]].bounds.surface_area().total_cmp(&bin[kids[b]].bounds.surface_area()));
+        let Some(i) = widest else { break };
+        let k = kids[i];
+        kids[i] = k + 1;
+        kids[len] = bin[k].first_or_second as usize;
+        len += 1;
+    }
+    let me = out.len();
+    out.push(Node::empty());
+    let mut node = Node::empty();
+    node.slots = len as u32;
+    for (slot, &k) in kids[..len].iter().enumerate() {
+        node.set_box(slot, &bin[k].bounds);
+        if bin[k].count > 0 {
+            node.child[slot] = bin[k].first_or_second;
+            node.count[slot] = bin[k].count as u8;
+        } else {
+            node.child[slot] = collapse(tree, k, out);
+        }
+    }
+    out[me] = node;
+    me as u32
+}
+
 impl Accelerator for Bvh {
-    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> Option<Hit> {
+    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, c: &mut Counters) -> Option<Hit> {
+        if self.nodes.is_empty() {
+            return None;
+        }
+        let slab = SlabRay::new(ray);
         let mut best = None;
-        self.traverse(ray, t_max, c, |leaf, mut t, c| {
-            for &id in leaf {
-                if let Some(h) = geom.intersect(id, ray, t, c) {
-                    t = h.t;
-                    best = Some(h);
-                }
+        // Entries: (child, leaf count or 0 for a node, entry distance).
+        let mut stack = [(0u32, 0u8, 0f32); STACK];
+        let mut top = 1usize;
+        while top > 0 {
+            top -= 1;
+            let (child, count, t_entry) = stack[top];
+            if t_entry >= t_max {
+                continue;
             }
-            Some(t)
-        });
+            if count > 0 {
+                for &id in self.leaf(child, count) {
+                    if let Some(h) = geom.intersect(id, ray, t_max, c) {
+                        t_max = h.t;
+                        best = Some(h);
+                    }
+                }
+                continue;
+            }
+            let node = &self.nodes[child as usize];
+            c.bbox_tests += node.slots as u64;
+            let (near, met) = slab.test(node, t_max);
+            let mut mask = met.bitmask();
+            if mask == 0 {
+                continue;
+            }
+            // Order the met children by entry distance, farthest pushed
+            // first (at most four: insertion sort).
+            let mut order = [(0f32, 0usize); WIDTH];
+            let mut n = 0;
+            while mask != 0 {
+                let slot = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let t = near[slot];
+                let mut j = n;
+                while j > 0 && order[j - 1].0 < t {
+                    order[j] = order[j - 1];
+                    j -= 1;
+                }
+                order[j] = (t, slot);
+                n += 1;
+            }
+            for &(t, slot) in &order[..n] {
+                stack[top] = (node.child[slot], node.count[slot], t);
+                top += 1;
+            }
+        }
         best
     }
 
     fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> bool {
-        let mut blocked = false;
-        self.traverse(ray, t_max, c, |leaf, t, c| {
-            if leaf
-                .iter()
-                .any(|&id| geom.intersect(id, ray, t, c).is_some())
-            {
-                blocked = true;
-                None
-            } else {
-                Some(t)
-            }
-        });
-        blocked
-    }
-}
-
-/// The cheapest binned split of `items`: (axis, centroid position, cost).
-fn best_split(items: &[Item], bounds: &Aabb) -> Option<(usize, f32, f32)> {
-    let centroids = items
-        .iter()
-        .fold(Aabb::EMPTY, |b, i| b.grow_point(i.centroid));
-    let extent = centroids.extent();
-    let parent_area = bounds.surface_area().max(f32::MIN_POSITIVE);
-    let mut best: Option<(usize, f32, f32)> = None;
-    for axis in 0..3 {
-        if !(extent[axis] > 0.0) {
-            continue;
+        if self.nodes.is_empty() {
+            return false;
         }
-        let lo = centroids.min[axis];
-        let scale = BINS as f32 / extent[axis];
-        let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
-        let mut bins = [Bin {
-            bounds: Aabb::EMPTY,
-            count: 0,
-        }; BINS];
-        for item in items {
-            let b = &mut bins[bin_of(item.centroid[axis])];
-            b.bounds = b.bounds.union(&item.bounds);
-            b.count += 1;
-        }
-        // Sweep from the right to know each suffix, then from the left.
-        let mut right_area = [0f32; BINS];
-        let mut right_count = [0usize; BINS];
-        let mut acc = Aabb::EMPTY;
-        let mut count = 0;
-        for i in (1..BINS).rev() {
-            acc = acc.union(&bins[i].bounds);
-            count += bins[i].count;
-            right_area[i] = acc.surface_area();
-            right_count[i] = count;
-        }
-        let mut acc = Aabb::EMPTY;
-        let mut count = 0;
-        for i in 0..BINS - 1 {
-            acc = acc.union(&bins[i].bounds);
-            count += bins[i].count;
-            let (nl, nr) = (count, right_count[i + 1]);
-            if nl == 0 || nr == 0 {
-                continue;
-            }
-            let cost = TRAVERSAL_COST
-                + INTERSECTION_COST
-                    * (acc.surface_area() * nl as f32 + right_area[i + 1] * nr as f32)
-                    / parent_area;
-            if best.is_none_or(|(_, _, c)| cost < c) {
-                best = Some((axis, lo + (i + 1) as f32 / scale, cost));
+        let slab = SlabRay::new(ray);
+        let mut stack = [0u32; STACK];
+        let mut top = 1usize;
+        while top > 0 {
+            top -= 1;
+            let node = &self.nodes[stack[top] as usize];
+            c.bbox_tests += node.slots as u64;
+            let (_, met) = slab.test(node, t_max);
+            let mut mask = met.bitmask();
+            while mask != 0 {
+                let slot = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let count = node.count[slot];
+                if count > 0 {
+                    if self
+                        .leaf(node.child[slot], count)
+                        .iter()
+                        .any(|&id| geom.intersect(id, ray, t_max, c).is_some())
+                    {
+                        return true;
+                    }
+                } else {
+                    stack[top] = node.child[slot];
+                    top += 1;
+                }
             }
         }
+        false
     }
-    best
-}
-
-/// Moves the items satisfying `left` to the front; returns how many.
-fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> usize {
-    let mut i = 0;
-    for j in 0..items.len() {
-        if left(&items[j]) {
-            items.swap(i, j);
-            i += 1;
-        }
-    }
-    i
 }
 
 #[cfg(test)]
@@ -327,6 +271,7 @@ mod tests {
     use super::*;
     use crate::accel::ListAccel;
     use crate::geometry::PolygonMode;
+    use crate::math::Vec3;
     use crate::scene::{Object, Scene};
     use crate::shapes::{Shape, Sphere};
 
@@ -355,71 +300,63 @@ mod tests {
 
     #[test]
     fn nearest_and_blocked_agree_with_the_list() {
-        let scene = cloud(500);
-        let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
-        let bvh = Bvh::build(boxes.clone());
-        let list = ListAccel::build(boxes);
-        let mut c = Counters::default();
-        let mut hits = 0;
-        for i in 0..2000 {
-            let a = i as f32 * 0.618;
-            let origin =
-                Vec3::new(5.0, 5.0, 5.0) + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 12.0;
-            let target = Vec3::new(
-                (a * 1.7).sin() * 5.0 + 5.0,
-                5.0,
-                (a * 2.3).cos() * 5.0 + 5.0,
-            );
-            let ray = Ray::new(origin, target - origin);
-            let want = list.nearest(&geom, &ray, f32::INFINITY, &mut c);
-            let got = bvh.nearest(&geom, &ray, f32::INFINITY, &mut c);
-            assert_eq!(want.map(|h| h.prim), got.map(|h| h.prim), "ray {i}");
-            hits += want.is_some() as usize;
-            for t_max in [1.0, 8.0, 20.0] {
-                assert_eq!(
-                    list.blocked(&geom, &ray, t_max, &mut c),
-                    bvh.blocked(&geom, &ray, t_max, &mut c)
-                );
+        for n in [1, 3, 7, 500] {
+            let scene = cloud(n);
+            let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
+            let bvh = Bvh::build(boxes.clone());
+            let list = ListAccel::build(boxes);
+            let mut c = Counters::default();
+            let mut hits = 0;
+            for i in 0..2000 {
+                let a = i as f32 * 0.618;
+                let origin = Vec3::new(5.0, 5.0, 5.0) + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 12.0;
+                let target = Vec3::new((a * 1.7).sin() * 5.0 + 5.0, 5.0, (a * 2.3).cos() * 5.0 + 5.0);
+                let ray = Ray::new(origin, target - origin);
+                let want = list.nearest(&geom, &ray, f32::INFINITY, &mut c);
+                let got = bvh.nearest(&geom, &ray, f32::INFINITY, &mut c);
+                assert_eq!(want.map(|h| h.prim), got.map(|h| h.prim), "{n} spheres, ray {i}");
+                hits += want.is_some() as usize;
+                for t_max in [1.0, 8.0, 20.0] {
+                    assert_eq!(
+                        list.blocked(&geom, &ray, t_max, &mut c),
+                        bvh.blocked(&geom, &ray, t_max, &mut c)
+                    );
+                }
+            }
+            if n == 500 {
+                assert!(hits > 500, "the test should exercise hits: {hits}");
             }
         }
-        assert!(hits > 500, "the test should exercise hits: {hits}");
     }
 
     #[test]
-    fn every_primitive_is_in_exactly_one_leaf_and_leaves_are_small() {
+    fn nodes_are_full_and_hold_every_primitive_once() {
         let scene = cloud(3000);
         let (_, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
         let bvh = Bvh::build(boxes);
         let mut seen = vec![0; 3000];
-        for n in bvh.nodes.iter().filter(|n| n.count > 0) {
-            assert!(n.count as usize <= MAX_LEAF);
-            for id in &bvh.prims[n.first_or_second as usize..(n.first_or_second + n.count) as usize]
-            {
-                seen[id.index()] += 1;
+        for n in &bvh.nodes {
+            for slot in 0..n.slots as usize {
+                if n.count[slot] > 0 {
+                    for id in bvh.leaf(n.child[slot], n.count[slot]) {
+                        seen[id.index()] += 1;
+                    }
+                }
             }
         }
         assert!(seen.iter().all(|&s| s == 1));
+        // Wide nodes: on average well over two children each.
+        let slots: u32 = bvh.nodes.iter().map(|n| n.slots).sum();
+        assert!(slots as f32 / bvh.nodes.len() as f32 > 3.0);
+        assert_eq!(std::mem::size_of::<Node>(), 128);
     }
 
     #[test]
-    fn coincident_primitives_and_empty_scenes_build() {
-        let same: Vec<PrimBox> = (0..100)
-            .map(|i| PrimBox {
-                id: PrimId::new(crate::geometry::PrimKind::Sphere, i),
-                bounds: Aabb::new(Vec3::ZERO, Vec3::ONE),
-            })
-            .collect();
-        let bvh = Bvh::build(same);
-        assert!(bvh.nodes.iter().all(|n| n.count as usize <= MAX_LEAF * 2));
+    fn empty_scene_has_no_hits() {
         let empty = Bvh::build(Vec::new());
         let ray = Ray::new(Vec3::ZERO, Vec3::X);
-        assert!(empty
-            .nearest(
-                &Geometry::default(),
-                &ray,
-                f32::INFINITY,
-                &mut Counters::default()
-            )
-            .is_none());
+        let mut c = Counters::default();
+        assert!(empty.nearest(&Geometry::default(), &ray, f32::INFINITY, &mut c).is_none());
+        assert!(!empty.blocked(&Geometry::default(), &ray, f32::INFINITY, &mut c));
     }
 }

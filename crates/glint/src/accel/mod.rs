@@ -6,6 +6,7 @@
 
 mod bvh;
 mod list;
+mod sah;
 
 pub use bvh::Bvh;
 pub use list::ListAccel;
@@ -27,7 +28,7 @@ pub trait Accelerator: Send + Sync {
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum AccelKind {
-    /// Bounding volume hierarchy, binned SAH.
+    /// Bounding volume hierarchy: binned SAH, 4 wide.
     #[default]
     Bvh,
     /// Every primitive tested: the ground truth.
