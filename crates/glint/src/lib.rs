@@ -13,6 +13,7 @@ pub mod pipeline;
 pub mod render;
 pub mod scene;
 pub mod shapes;
+pub mod spd;
 pub mod stats;
 
 pub use accel::{Accel, AccelKind};

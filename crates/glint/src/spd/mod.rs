@@ -1,0 +1,404 @@
+//! The Standard Procedural Databases (Eric Haines, SPD 3.14): eleven
+//! generators of benchmark scenes whose purpose is that everyone renders the
+//! same scenes. Each generator lives in its own file and reproduces the
+//! original program's output entity for entity, in the same order and with
+//! the same numbers, as specified in `spec/spd-generators.md`.
+//!
+//! A generator streams its entities into a `SceneSink` (`Generator::emit`),
+//! so that huge sizes need not fit in memory; `Generator::generate` collects
+//! them into a `Scene`.
+
+mod common;
+mod sink;
+mod tessellate;
+
+mod balls;
+mod gears;
+mod mount;
+mod rings;
+mod teapot;
+mod teapot_data;
+mod tetra;
+mod tree;
+
+pub use sink::{SceneBuilder, SceneSink};
+
+use crate::error::{Error, Result};
+use crate::scene::{PrimitiveCounts, Scene};
+use common::Emitter;
+
+/// What a generator writes in curves mode, by kind (spd-generators.md §4).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Census {
+    pub spheres: u64,
+    pub cones: u64,
+    pub polygons: u64,
+    pub patches: u64,
+}
+
+/// One SPD database program.
+pub struct Generator {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// The size factor the original program uses when given none.
+    pub default_size: u32,
+    /// The largest size accepted: where the database would pass 2⁴⁰
+    /// primitives, or (mount) where the original arithmetic stops being
+    /// defined.
+    pub max_size: u32,
+    /// The tessellation resolution of `--tessellate`: the SPD default 3,
+    /// except that jacks always uses 2.
+    tessellation: u32,
+    run: fn(&mut Emitter, u32),
+    census: fn(u32) -> Census,
+}
+
+impl std::fmt::Debug for Generator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Generator")
+            .field("name", &self.name)
+            .field("default_size", &self.default_size)
+            .field("max_size", &self.max_size)
+            .finish_non_exhaustive()
+    }
+}
+
+/// How to run a generator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GenOptions {
+    /// The SPD size factor; what it controls differs per generator (its
+    /// recursion depth, grid size, number of steps...).
+    pub size: u32,
+    /// Spheres and cones as smooth-shaded triangles instead of true
+    /// primitives (the SPD's `-t`).
+    pub tessellate: bool,
+}
+
+static GENERATORS: [Generator; 7] = [
+    Generator {
+        name: "balls",
+        description: "sphereflake: a fractal of spheres on spheres (depth)",
+        default_size: 4,
+        max_size: 12,
+        tessellation: 3,
+        run: balls::emit,
+        census: balls::census,
+    },
+    Generator {
+        name: "gears",
+        description: "an n × n × n array of glass and opaque gears",
+        default_size: 4,
+        max_size: 1960,
+        tessellation: 3,
+        run: gears::emit,
+        census: gears::census,
+    },
+    Generator {
+        name: "mount",
+        description: "fractal mountain with four glass spheres (levels)",
+        default_size: 6,
+        max_size: 15,
+        tessellation: 3,
+        run: mount::emit,
+        census: mount::census,
+    },
+    Generator {
+        name: "rings",
+        description: "a pyramid of rings of cylinders and spheres (layers)",
+        default_size: 7,
+        max_size: 3801,
+        tessellation: 3,
+        run: rings::emit,
+        census: rings::census,
+    },
+    Generator {
+        name: "teapot",
+        description: "the Newell teapot on a checkerboard (steps per patch)",
+        default_size: 6,
+        max_size: 130059,
+        tessellation: 3,
+        run: teapot::emit,
+        census: teapot::census,
+    },
+    Generator {
+        name: "tetra",
+        description: "Sierpinski tetrahedron of triangles (depth)",
+        default_size: 6,
+        max_size: 20,
+        tessellation: 3,
+        run: tetra::emit,
+        census: tetra::census,
+    },
+    Generator {
+        name: "tree",
+        description: "a branching tree of cones and spheres (depth)",
+        default_size: 11,
+        max_size: 38,
+        tessellation: 3,
+        run: tree::emit,
+        census: tree::census,
+    },
+];
+
+/// Every generator, in the SPD's order: the seven benchmark databases
+/// first.
+pub fn generators() -> &'static [Generator] {
+    &GENERATORS
+}
+
+/// The generator called `name` (ASCII case ignored).
+pub fn find(name: &str) -> Option<&'static Generator> {
+    GENERATORS
+        .iter()
+        .find(|g| g.name.eq_ignore_ascii_case(name))
+}
+
+/// Above this many objects `generate` lets the object list grow as it goes
+/// instead of reserving it all up front.
+const MAX_RESERVE: u64 = 1 << 26;
+
+impl Generator {
+    /// The options the original program runs with when given none.
+    pub fn default_options(&self) -> GenOptions {
+        GenOptions {
+            size: self.default_size,
+            tessellate: false,
+        }
+    }
+
+    fn check(&self, size: u32) -> Result<()> {
+        if (1..=self.max_size).contains(&size) {
+            Ok(())
+        } else {
+            Err(Error::Invalid(format!(
+                "spd {}: size {size} is out of range 1..={}",
+                self.name, self.max_size
+            )))
+        }
+    }
+
+    /// The database as a `Scene`, named `spd:NAME`, or `spd:NAME:SIZE` for
+    /// a size other than the default.
+    pub fn generate(&self, options: &GenOptions) -> Result<Scene> {
+        let counts = self.primitive_counts(options)?;
+        let name = if options.size == self.default_size {
+            format!("spd:{}", self.name)
+        } else {
+            format!("spd:{}:{}", self.name, options.size)
+        };
+        let mut builder = SceneBuilder::new(name);
+        builder.reserve(counts.total.min(MAX_RESERVE) as usize);
+        self.emit(options, &mut builder)?;
+        Ok(builder.finish())
+    }
+
+    /// Streams the entities to `sink` in file order without building a
+    /// `Scene` (for huge sizes: balls at size 7 has 5.4 million spheres).
+    pub fn emit(&self, options: &GenOptions, sink: &mut dyn SceneSink) -> Result<()> {
+        self.check(options.size)?;
+        let tessellation = options.tessellate.then_some(self.tessellation);
+        let mut emitter = Emitter::new(sink, tessellation);
+        (self.run)(&mut emitter, options.size);
+        Ok(())
+    }
+
+    /// The number of primitives (`s`, `c`, `p` and `pp` entities together)
+    /// written at `size` in curves mode (spd-generators.md §4); 0 for a size
+    /// the generator rejects.
+    pub fn primitive_count(&self, size: u32) -> u64 {
+        self.primitive_counts(&GenOptions {
+            size,
+            tessellate: false,
+        })
+        .map_or(0, |c| c.total)
+    }
+
+    /// The primitives `generate` would produce, by kind; with `tessellate`,
+    /// every sphere counts as 12·U² patches and every cone as 8·U.
+    pub fn primitive_counts(&self, options: &GenOptions) -> Result<PrimitiveCounts> {
+        self.check(options.size)?;
+        let c = (self.census)(options.size);
+        let counts = if options.tessellate {
+            let u = self.tessellation;
+            PrimitiveCounts {
+                polygon: c.polygons,
+                patch: c.patches
+                    + c.spheres * tessellate::sphere_triangles(u)
+                    + c.cones * tessellate::cone_triangles(u),
+                ..PrimitiveCounts::default()
+            }
+        } else {
+            PrimitiveCounts {
+                sphere: c.spheres,
+                polygon: c.polygons,
+                patch: c.patches,
+                cone: c.cones,
+                total: 0,
+            }
+        };
+        Ok(PrimitiveCounts {
+            total: counts.sphere + counts.polygon + counts.patch + counts.cone,
+            ..counts
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::Shape;
+
+    fn gen(name: &str) -> &'static Generator {
+        find(name).unwrap()
+    }
+
+    fn options(size: u32, tessellate: bool) -> GenOptions {
+        GenOptions { size, tessellate }
+    }
+
+    #[test]
+    fn registry_lists_the_generators_in_spd_order() {
+        let names: Vec<_> = generators().iter().map(|g| g.name).collect();
+        assert_eq!(
+            names,
+            ["balls", "gears", "mount", "rings", "teapot", "tetra", "tree"]
+        );
+        assert_eq!(find("Teapot").map(|g| g.name), Some("teapot"));
+        assert!(find("sphereflake").is_none());
+    }
+
+    /// spd-generators.md §4, "Concrete values": (name, size, spheres,
+    /// cones, polygons, patches).
+    const TABLE: &[(&str, u32, u64, u64, u64, u64)] = &[
+        ("balls", 1, 10, 0, 1, 0),
+        ("balls", 2, 91, 0, 1, 0),
+        ("balls", 3, 820, 0, 1, 0),
+        ("balls", 4, 7381, 0, 1, 0),
+        ("gears", 1, 0, 0, 147, 0),
+        ("gears", 2, 0, 0, 1169, 0),
+        ("gears", 3, 0, 0, 3943, 0),
+        ("gears", 4, 0, 0, 9345, 0),
+        ("mount", 1, 4, 0, 8, 0),
+        ("mount", 3, 4, 0, 128, 0),
+        ("mount", 6, 4, 0, 8192, 0),
+        ("rings", 1, 30, 30, 1, 0),
+        ("rings", 3, 420, 420, 1, 0),
+        ("rings", 7, 4200, 4200, 1, 0),
+        ("teapot", 1, 0, 0, 1, 56),
+        ("teapot", 2, 0, 0, 4, 240),
+        ("teapot", 3, 0, 0, 9, 552),
+        ("teapot", 6, 0, 0, 36, 2256),
+        ("tetra", 1, 0, 0, 4, 0),
+        ("tetra", 3, 0, 0, 64, 0),
+        ("tetra", 6, 0, 0, 4096, 0),
+        ("tree", 1, 3, 3, 1, 0),
+        ("tree", 3, 15, 15, 1, 0),
+        ("tree", 11, 4095, 4095, 1, 0),
+    ];
+
+    #[test]
+    fn counts_follow_the_spd_table_and_the_generated_scenes() {
+        for &(name, size, sphere, cone, polygon, patch) in TABLE {
+            let g = gen(name);
+            let total = sphere + cone + polygon + patch;
+            assert_eq!(g.primitive_count(size), total, "{name} {size}");
+            let scene = g.generate(&options(size, false)).unwrap();
+            let got = scene.primitive_counts();
+            assert_eq!(
+                (got.sphere, got.cone, got.polygon, got.patch, got.total),
+                (sphere, cone, polygon, patch, total),
+                "{name} {size}"
+            );
+        }
+    }
+
+    #[test]
+    fn sizes_out_of_range_are_rejected() {
+        for g in generators() {
+            for size in [0, g.max_size + 1] {
+                assert!(
+                    matches!(g.generate(&options(size, false)), Err(Error::Invalid(_))),
+                    "{} {size}",
+                    g.name
+                );
+                assert_eq!(g.primitive_count(size), 0);
+            }
+        }
+        assert!(gen("mount").primitive_counts(&options(16, false)).is_err());
+    }
+
+    #[test]
+    fn size_limits_sit_where_the_database_passes_two_to_the_forty() {
+        for g in generators() {
+            let at_max = (g.census)(g.max_size);
+            let total = at_max.spheres + at_max.cones + at_max.polygons + at_max.patches;
+            assert!(total <= 1 << 40, "{}", g.name);
+            if g.name != "mount" {
+                let over = (g.census)(g.max_size + 1);
+                let total = over.spheres + over.cones + over.polygons + over.patches;
+                assert!(total > 1 << 40, "{}", g.name);
+            }
+        }
+    }
+
+    #[test]
+    fn tessellated_balls_and_tree_are_only_polygons_and_patches() {
+        for (name, size, spheres, cones) in [("balls", 2, 91, 0), ("tree", 3, 15, 15)] {
+            let o = options(size, true);
+            let scene = gen(name).generate(&o).unwrap();
+            let c = scene.primitive_counts();
+            assert_eq!((c.sphere, c.cone, c.polygon), (0, 0, 1), "{name}");
+            // Resolution 3: 12·3² triangles per sphere, 8·3 per cone.
+            assert_eq!(c.patch, spheres * 108 + cones * 24, "{name}");
+            assert_eq!(gen(name).primitive_counts(&o).unwrap(), c);
+            for o in &scene.objects {
+                if let Shape::Patch(p) = &o.shape {
+                    assert_eq!(p.vertices.len(), 3);
+                    assert!(p.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-5));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn tessellation_keeps_each_sphere_on_its_sphere() {
+        let curves = gen("balls").generate(&options(1, false)).unwrap();
+        let tess = gen("balls").generate(&options(1, true)).unwrap();
+        let spheres: Vec<_> = curves
+            .objects
+            .iter()
+            .filter_map(|o| match &o.shape {
+                Shape::Sphere(s) => Some(*s),
+                _ => None,
+            })
+            .collect();
+        let patches: Vec<_> = tess.objects[1..].iter().collect();
+        for (k, chunk) in patches.chunks(108).enumerate() {
+            let s = spheres[k];
+            for o in chunk {
+                let Shape::Patch(p) = &o.shape else {
+                    panic!("not a patch")
+                };
+                for v in &p.vertices {
+                    assert!(((*v - s.center).length() - s.radius).abs() < 1e-5);
+                }
+            }
+        }
+        // The same materials, in the same places.
+        assert_eq!(curves.materials, tess.materials);
+    }
+
+    #[test]
+    fn scene_names_mention_sizes_other_than_the_default() {
+        let g = gen("tetra");
+        assert_eq!(g.generate(&g.default_options()).unwrap().name, "spd:tetra");
+        assert_eq!(g.generate(&options(2, false)).unwrap().name, "spd:tetra:2");
+    }
+
+    #[test]
+    fn materials_mirror_the_f_lines() {
+        // rings: one wall material and six per ring object.
+        let scene = gen("rings").generate(&options(2, false)).unwrap();
+        assert_eq!(scene.materials.len(), 1 + 6 * 5);
+    }
+}
