@@ -14,8 +14,12 @@ mod tessellate;
 
 mod balls;
 mod gears;
+mod jacks;
+mod lattice;
 mod mount;
 mod rings;
+mod shells;
+mod sombrero;
 mod teapot;
 mod teapot_data;
 mod tetra;
@@ -74,7 +78,7 @@ pub struct GenOptions {
     pub tessellate: bool,
 }
 
-static GENERATORS: [Generator; 7] = [
+static GENERATORS: [Generator; 11] = [
     Generator {
         name: "balls",
         description: "sphereflake: a fractal of spheres on spheres (depth)",
@@ -137,6 +141,42 @@ static GENERATORS: [Generator; 7] = [
         tessellation: 3,
         run: tree::emit,
         census: tree::census,
+    },
+    Generator {
+        name: "shells",
+        description: "a seashell spiral of spheres (steps 180·2^n)",
+        default_size: 5,
+        max_size: 32,
+        tessellation: 3,
+        run: shells::emit,
+        census: shells::census,
+    },
+    Generator {
+        name: "lattice",
+        description: "a cubic lattice of spheres joined by cylinders (cells)",
+        default_size: 12,
+        max_size: 6501,
+        tessellation: 3,
+        run: lattice::emit,
+        census: lattice::census,
+    },
+    Generator {
+        name: "jacks",
+        description: "recursive jacks of cylinders and spheres (levels)",
+        default_size: 1,
+        max_size: 13,
+        tessellation: 2,
+        run: jacks::emit,
+        census: jacks::census,
+    },
+    Generator {
+        name: "sombrero",
+        description: "a height field of triangles (grid 32·2^(n−1))",
+        default_size: 1,
+        max_size: 15,
+        tessellation: 3,
+        run: sombrero::emit,
+        census: sombrero::census,
     },
 ];
 
@@ -257,11 +297,14 @@ mod tests {
     }
 
     #[test]
-    fn registry_lists_the_generators_in_spd_order() {
+    fn registry_lists_the_eleven_in_spd_order() {
         let names: Vec<_> = generators().iter().map(|g| g.name).collect();
         assert_eq!(
             names,
-            ["balls", "gears", "mount", "rings", "teapot", "tetra", "tree"]
+            [
+                "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice",
+                "jacks", "sombrero"
+            ]
         );
         assert_eq!(find("Teapot").map(|g| g.name), Some("teapot"));
         assert!(find("sphereflake").is_none());
@@ -294,6 +337,18 @@ mod tests {
         ("tree", 1, 3, 3, 1, 0),
         ("tree", 3, 15, 15, 1, 0),
         ("tree", 11, 4095, 4095, 1, 0),
+        ("shells", 1, 361, 0, 0, 0),
+        ("shells", 3, 1441, 0, 0, 0),
+        ("shells", 5, 5761, 0, 0, 0),
+        ("lattice", 1, 8, 12, 0, 0),
+        ("lattice", 3, 64, 144, 0, 0),
+        ("lattice", 12, 2197, 6084, 0, 0),
+        ("jacks", 1, 6, 3, 0, 0),
+        ("jacks", 2, 54, 27, 0, 0),
+        ("jacks", 3, 438, 219, 0, 0),
+        ("sombrero", 1, 0, 0, 1922, 0),
+        ("sombrero", 2, 0, 0, 7938, 0),
+        ("sombrero", 3, 0, 0, 32258, 0),
     ];
 
     #[test]
@@ -389,6 +444,12 @@ mod tests {
     }
 
     #[test]
+    fn tessellated_jacks_uses_resolution_two() {
+        let scene = gen("jacks").generate(&options(1, true)).unwrap();
+        assert_eq!(scene.primitive_counts().patch, 6 * 48 + 3 * 16);
+    }
+
+    #[test]
     fn scene_names_mention_sizes_other_than_the_default() {
         let g = gen("tetra");
         assert_eq!(g.generate(&g.default_options()).unwrap().name, "spd:tetra");
@@ -400,5 +461,13 @@ mod tests {
         // rings: one wall material and six per ring object.
         let scene = gen("rings").generate(&options(2, false)).unwrap();
         assert_eq!(scene.materials.len(), 1 + 6 * 5);
+        // lattice: one per primitive.
+        let scene = gen("lattice").generate(&options(2, false)).unwrap();
+        assert_eq!(scene.materials.len(), scene.objects.len());
+        assert!(scene
+            .objects
+            .iter()
+            .enumerate()
+            .all(|(i, o)| o.material as usize == i));
     }
 }
