@@ -68,10 +68,11 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
                 build_ms.push(prepared.build_seconds * 1e3);
                 trace_ms.push(trace * 1e3);
             }
-            last = Some((out.counters, prepared.build_seconds, trace));
+            let section = prepared.accel.stats_section(&out.counters);
+            last = Some((out.counters, prepared.build_seconds, trace, section));
         }
-        let (counters, build, trace) = last.expect("at least one run");
-        let report = StatsReport::new(
+        let (counters, build, trace, (name, section)) = last.expect("at least one run");
+        let mut report = StatsReport::new(
             scene.name.clone(),
             (settings.width, settings.height),
             args.trace.report(&settings),
@@ -85,6 +86,7 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
                 total: loaded.seconds + build + trace,
             },
         );
+        report.sections.insert(name.to_string(), section);
         rows.push(Row {
             report,
             build_ms,

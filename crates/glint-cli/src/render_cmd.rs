@@ -61,7 +61,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let write_start = Instant::now();
     write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
     let write = write_start.elapsed().as_secs_f64();
-    let report = StatsReport::new(
+    let mut report = StatsReport::new(
         scene.name.clone(),
         (settings.width, settings.height),
         args.trace.report(&settings),
@@ -75,6 +75,8 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             total: start.elapsed().as_secs_f64(),
         },
     );
+    let (name, section) = prepared.accel.stats_section(&out.counters);
+    report.sections.insert(name.to_string(), section);
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;

@@ -8,6 +8,7 @@
 //! are part of the interface.
 
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::ops::AddAssign;
 
 use crate::scene::PrimitiveCounts;
@@ -127,6 +128,10 @@ pub struct StatsReport {
     /// Tests that found an intersection (not necessarily the nearest).
     pub hits: PerTypeReport,
     pub time_s: Times,
+    /// Sections of the scheme in use (`"bvh"`, `"grid"`, `"shadow_cache"`,
+    /// ...), each an object of counts; written at the top level.
+    #[serde(flatten)]
+    pub sections: BTreeMap<String, serde_json::Value>,
 }
 
 impl StatsReport {
@@ -168,6 +173,7 @@ impl StatsReport {
                 cone: c.cone_hits,
             },
             time_s,
+            sections: BTreeMap::new(),
         }
     }
 
@@ -282,6 +288,18 @@ impl StatsReport {
             tm.total
         );
         let _ = writeln!(out, "speed        {:.2} Mrays/s", self.mrays_per_s());
+        for (name, section) in &self.sections {
+            let fields = section
+                .as_object()
+                .map(|o| {
+                    o.iter()
+                        .map(|(k, v)| format!("{k} {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .unwrap_or_else(|| section.to_string());
+            let _ = writeln!(out, "{name:<12} {fields}");
+        }
         out
     }
 }

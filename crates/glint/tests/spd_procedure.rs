@@ -4,7 +4,7 @@
 
 mod common;
 
-use glint::accel::{Accel, AccelKind, Accelerator};
+use glint::accel::{Accel, AccelKind, Accelerator, Scratch};
 use glint::pipeline::prepare;
 use glint::render::{random_pair, render, EyeRays, NoProgress, RenderSettings};
 use glint::{Counters, PolygonMode, Ray, Scene, Vec3};
@@ -115,7 +115,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
         let (geometry, boxes) = glint::Geometry::compile(&scene, PolygonMode::Triangulate);
         let list = Accel::build(AccelKind::List, boxes);
-        let mut c = Counters::default();
+        let mut c = Scratch::new();
         let (mut hits, mut agree_t) = (0, 0);
         let rays = random_rays(&scene, 600);
         for (i, ray) in rays.iter().enumerate() {

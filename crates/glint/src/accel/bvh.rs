@@ -15,10 +15,9 @@
 use glam::{BVec4A, Vec4};
 
 use super::sah::{self, BinaryTree};
-use super::Accelerator;
+use super::{Accelerator, Blocker, Scratch};
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
 use crate::math::{Aabb, Ray};
-use crate::stats::Counters;
 
 const WIDTH: usize = 4;
 /// A 4-wide tree over a binary tree of depth ≤ 60 never needs more.
@@ -130,7 +129,8 @@ impl Bvh {
     }
 
     pub fn heap_bytes(&self) -> usize {
-        self.nodes.capacity() * std::mem::size_of::<Node>() + self.prims.capacity() * std::mem::size_of::<PrimId>()
+        self.nodes.capacity() * std::mem::size_of::<Node>()
+            + self.prims.capacity() * std::mem::size_of::<PrimId>()
     }
 
     #[inline(always)]
@@ -151,7 +151,12 @@ fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
         // Open the interior child with the largest surface area.
         let widest = (0..len)
             .filter(|&i| bin[kids[i]].count == 0)
-            .max_by(|&a, &b| bin[kids[a]].bounds.surface_area().total_cmp(&bin[kids[b]].bounds.surface_area()));
+            .max_by(|&a, &b| {
+                bin[kids[a]]
+                    .bounds
+                    .surface_area()
+                    .total_cmp(&bin[kids[b]].bounds.surface_area())
+            });
         let Some(i) = widest else { break };
         let k = kids[i];
         kids[i] = k + 1;
@@ -176,7 +181,8 @@ fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
 }
 
 impl Accelerator for Bvh {
-    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, c: &mut Counters) -> Option<Hit> {
+    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
+        let c = &mut s.counters;
         if self.nodes.is_empty() {
             return None;
         }
@@ -231,10 +237,11 @@ impl Accelerator for Bvh {
         best
     }
 
-    fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> bool {
+    fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
         if self.nodes.is_empty() {
-            return false;
+            return None;
         }
+        let c = &mut s.counters;
         let slab = SlabRay::new(ray);
         let mut stack = [0u32; STACK];
         let mut top = 1usize;
@@ -249,12 +256,12 @@ impl Accelerator for Bvh {
                 mask &= mask - 1;
                 let count = node.count[slot];
                 if count > 0 {
-                    if self
-                        .leaf(node.child[slot], count)
+                    let leaf = self.leaf(node.child[slot], count);
+                    if let Some(&prim) = leaf
                         .iter()
-                        .any(|&id| geom.intersect(id, ray, t_max, c).is_some())
+                        .find(|&&id| geom.intersect(id, ray, t_max, c).is_some())
                     {
-                        return true;
+                        return Some(Blocker { prim, cell: None });
                     }
                 } else {
                     stack[top] = node.child[slot];
@@ -262,7 +269,7 @@ impl Accelerator for Bvh {
                 }
             }
         }
-        false
+        None
     }
 }
 
@@ -305,16 +312,25 @@ mod tests {
             let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
             let bvh = Bvh::build(boxes.clone());
             let list = ListAccel::build(boxes);
-            let mut c = Counters::default();
+            let mut c = Scratch::new();
             let mut hits = 0;
             for i in 0..2000 {
                 let a = i as f32 * 0.618;
-                let origin = Vec3::new(5.0, 5.0, 5.0) + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 12.0;
-                let target = Vec3::new((a * 1.7).sin() * 5.0 + 5.0, 5.0, (a * 2.3).cos() * 5.0 + 5.0);
+                let origin =
+                    Vec3::new(5.0, 5.0, 5.0) + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 12.0;
+                let target = Vec3::new(
+                    (a * 1.7).sin() * 5.0 + 5.0,
+                    5.0,
+                    (a * 2.3).cos() * 5.0 + 5.0,
+                );
                 let ray = Ray::new(origin, target - origin);
                 let want = list.nearest(&geom, &ray, f32::INFINITY, &mut c);
                 let got = bvh.nearest(&geom, &ray, f32::INFINITY, &mut c);
-                assert_eq!(want.map(|h| h.prim), got.map(|h| h.prim), "{n} spheres, ray {i}");
+                assert_eq!(
+                    want.map(|h| h.prim),
+                    got.map(|h| h.prim),
+                    "{n} spheres, ray {i}"
+                );
                 hits += want.is_some() as usize;
                 for t_max in [1.0, 8.0, 20.0] {
                     assert_eq!(
@@ -355,8 +371,10 @@ mod tests {
     fn empty_scene_has_no_hits() {
         let empty = Bvh::build(Vec::new());
         let ray = Ray::new(Vec3::ZERO, Vec3::X);
-        let mut c = Counters::default();
-        assert!(empty.nearest(&Geometry::default(), &ray, f32::INFINITY, &mut c).is_none());
+        let mut c = Scratch::new();
+        assert!(empty
+            .nearest(&Geometry::default(), &ray, f32::INFINITY, &mut c)
+            .is_none());
         assert!(!empty.blocked(&Geometry::default(), &ray, f32::INFINITY, &mut c));
     }
 }

@@ -1,10 +1,9 @@
 //! No acceleration: every primitive is tested against every ray. Slow, and
 //! for that reason the reference that the other schemes are tested against.
 
-use super::Accelerator;
+use super::{Accelerator, Blocker, Scratch};
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
 use crate::math::Ray;
-use crate::stats::Counters;
 
 #[derive(Clone, Debug)]
 pub struct ListAccel {
@@ -24,10 +23,10 @@ impl ListAccel {
 }
 
 impl Accelerator for ListAccel {
-    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, c: &mut Counters) -> Option<Hit> {
+    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let mut best = None;
         for &id in &self.prims {
-            if let Some(h) = geom.intersect(id, ray, t_max, c) {
+            if let Some(h) = geom.intersect(id, ray, t_max, &mut s.counters) {
                 t_max = h.t;
                 best = Some(h);
             }
@@ -35,9 +34,11 @@ impl Accelerator for ListAccel {
         best
     }
 
-    fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> bool {
-        self.prims
+    fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
+        let prim = *self
+            .prims
             .iter()
-            .any(|&id| geom.intersect(id, ray, t_max, c).is_some())
+            .find(|&&id| geom.intersect(id, ray, t_max, &mut s.counters).is_some())?;
+        Some(Blocker { prim, cell: None })
     }
 }

@@ -7,23 +7,37 @@
 mod bvh;
 mod list;
 mod sah;
+mod scratch;
 
 pub use bvh::Bvh;
 pub use list::ListAccel;
+pub use scratch::Scratch;
 
 use std::fmt;
 use std::str::FromStr;
 
-use crate::geometry::{Geometry, Hit, PrimBox};
+use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
 use crate::math::Ray;
-use crate::stats::Counters;
+
+/// What stopped a shadow ray: the primitive, and for cell-based schemes the
+/// cell where it was found (for the voxel shadow cache).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Blocker {
+    pub prim: PrimId,
+    pub cell: Option<u32>,
+}
 
 /// What every efficiency scheme provides.
 pub trait Accelerator: Send + Sync {
     /// The nearest hit with `0 < t < t_max`.
-    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> Option<Hit>;
-    /// Whether any primitive is hit with `0 < t < t_max`.
-    fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> bool;
+    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit>;
+    /// Some primitive hit with `0 < t < t_max`, if any (not necessarily the
+    /// nearest: shadow rays stop at the first found).
+    fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker>;
+    /// Whether anything is hit with `0 < t < t_max`.
+    fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> bool {
+        self.blocker(geom, ray, t_max, s).is_some()
+    }
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -86,6 +100,21 @@ impl Accel {
         }
     }
 
+    /// The scheme's own statistics section for `StatsReport::sections`:
+    /// its name and a JSON object of structure sizes and traversal counts.
+    pub fn stats_section(
+        &self,
+        _counters: &crate::stats::Counters,
+    ) -> (&'static str, serde_json::Value) {
+        match self {
+            Accel::Bvh(b) => (
+                "bvh",
+                serde_json::json!({ "nodes": b.node_count(), "width": 4, "bytes": b.heap_bytes() }),
+            ),
+            Accel::List(l) => ("list", serde_json::json!({ "bytes": l.heap_bytes() })),
+        }
+    }
+
     /// Bytes held by the structure.
     pub fn heap_bytes(&self) -> usize {
         match self {
@@ -97,18 +126,18 @@ impl Accel {
 
 impl Accelerator for Accel {
     #[inline]
-    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> Option<Hit> {
+    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         match self {
-            Accel::Bvh(b) => b.nearest(geom, ray, t_max, c),
-            Accel::List(l) => l.nearest(geom, ray, t_max, c),
+            Accel::Bvh(b) => b.nearest(geom, ray, t_max, s),
+            Accel::List(l) => l.nearest(geom, ray, t_max, s),
         }
     }
 
     #[inline]
-    fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, c: &mut Counters) -> bool {
+    fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
         match self {
-            Accel::Bvh(b) => b.blocked(geom, ray, t_max, c),
-            Accel::List(l) => l.blocked(geom, ray, t_max, c),
+            Accel::Bvh(b) => b.blocker(geom, ray, t_max, s),
+            Accel::List(l) => l.blocker(geom, ray, t_max, s),
         }
     }
 }

@@ -74,7 +74,13 @@ pub fn build(prims: Vec<PrimBox>) -> BinaryTree {
 
 /// Fills `nodes[index]` for `items`, which start at `first` in the final
 /// primitive order.
-fn build_node(nodes: &mut Vec<BinaryNode>, index: usize, items: &mut [Item], first: usize, depth: usize) {
+fn build_node(
+    nodes: &mut Vec<BinaryNode>,
+    index: usize,
+    items: &mut [Item],
+    first: usize,
+    depth: usize,
+) {
     let bounds = items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds));
     let leaf = BinaryNode {
         bounds,
@@ -102,7 +108,11 @@ fn build_node(nodes: &mut Vec<BinaryNode>, index: usize, items: &mut [Item], fir
         None => n / 2,
     };
     // A binned split can leave one side empty only through rounding.
-    let split = if split == 0 || split == n { n / 2 } else { split };
+    let split = if split == 0 || split == n {
+        n / 2
+    } else {
+        split
+    };
     let (left, right) = items.split_at_mut(split);
     let left_index = nodes.len();
     debug_assert_eq!(left_index, index + 1);
@@ -163,7 +173,8 @@ fn best_split(items: &[Item], bounds: &Aabb) -> Option<(usize, f32, f32)> {
                 continue;
             }
             let cost = TRAVERSAL_COST
-                + INTERSECTION_COST * (acc.surface_area() * nl as f32 + right_area[i + 1] * nr as f32)
+                + INTERSECTION_COST
+                    * (acc.surface_area() * nl as f32 + right_area[i + 1] * nr as f32)
                     / parent_area;
             if best.is_none_or(|(_, _, c)| cost < c) {
                 best = Some((axis, lo + (i + 1) as f32 / scale, cost));
@@ -208,7 +219,9 @@ mod tests {
         let mut seen = vec![0; 3000];
         for n in tree.nodes.iter().filter(|n| n.count > 0) {
             assert!(n.count as usize <= MAX_LEAF * 2);
-            for id in &tree.prims[n.first_or_second as usize..(n.first_or_second + n.count) as usize] {
+            for id in
+                &tree.prims[n.first_or_second as usize..(n.first_or_second + n.count) as usize]
+            {
                 seen[id.index()] += 1;
             }
         }
@@ -225,7 +238,11 @@ mod tests {
     #[test]
     fn interior_bounds_hold_their_children() {
         let tree = build(boxes(500, |i| {
-            let c = Vec3::new((i as f32 * 0.37).sin(), (i as f32 * 0.11).cos(), i as f32 * 0.01) * 10.0;
+            let c = Vec3::new(
+                (i as f32 * 0.37).sin(),
+                (i as f32 * 0.11).cos(),
+                i as f32 * 0.01,
+            ) * 10.0;
             Aabb::new(c, c + Vec3::ONE)
         }));
         for (i, n) in tree.nodes.iter().enumerate().filter(|(_, n)| n.count == 0) {

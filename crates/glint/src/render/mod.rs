@@ -20,7 +20,7 @@ pub use tracer::Tracer;
 
 use rayon::prelude::*;
 
-use crate::accel::Accel;
+use crate::accel::{Accel, Scratch};
 use crate::geometry::Geometry;
 use crate::math::Color;
 use crate::scene::Scene;
@@ -163,18 +163,18 @@ pub fn render(
     let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
         tiles
             .par_iter()
-            .map(|tile| {
-                let mut c = Counters::default();
+            .map_init(Scratch::new, |scratch, tile| {
                 let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
                 for y in tile.y0..tile.y1 {
                     for x in tile.x0..tile.x1 {
                         colors.push(if settings.spd {
-                            tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), &mut c)
+                            tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), scratch)
                         } else {
-                            pixel_color(&tracer, &eye, settings, x, y, &mut c)
+                            pixel_color(&tracer, &eye, settings, x, y, scratch)
                         });
                     }
                 }
+                let c = std::mem::take(&mut scratch.counters);
                 progress.tile_done(c.total_rays());
                 (colors, c)
             })
@@ -205,13 +205,13 @@ fn pixel_color(
     settings: &RenderSettings,
     x: u32,
     y: u32,
-    c: &mut Counters,
+    scratch: &mut Scratch,
 ) -> Color {
     let n = settings.samples.max(1);
     let mut sum = Color::ZERO;
     for s in 0..n {
         let (u, v) = sample_offset(settings.seed, x, y, s, n);
-        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), c);
+        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), scratch);
     }
     sum / n as f32
 }

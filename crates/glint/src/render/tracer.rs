@@ -5,11 +5,10 @@
 //! reflector or a transmitter spawns a reflection ray below the depth limit,
 //! whatever its weight, and no shadow ray goes to a light behind the normal.
 
-use crate::accel::{Accel, Accelerator};
+use crate::accel::{Accel, Accelerator, Scratch};
 use crate::geometry::Geometry;
 use crate::math::{offset_origin, reflect, refract, Color, Ray, Vec3};
 use crate::scene::Scene;
-use crate::stats::Counters;
 
 pub struct Tracer<'a> {
     scene: &'a Scene,
@@ -52,15 +51,19 @@ impl<'a> Tracer<'a> {
     }
 
     /// The colour seen along an eye ray (counted here).
-    pub fn trace_eye_ray(&self, ray: &Ray, c: &mut Counters) -> Color {
-        c.eye += 1;
-        self.trace(ray, 1, c)
+    pub fn trace_eye_ray(&self, ray: &Ray, s: &mut Scratch) -> Color {
+        s.counters.eye += 1;
+        self.trace(ray, 1, s)
     }
 
-    fn trace(&self, ray: &Ray, depth: u32, c: &mut Counters) -> Color {
-        let Some(hit) = self.accel.nearest(self.geometry, ray, f32::INFINITY, c) else {
+    fn trace(&self, ray: &Ray, depth: u32, scratch: &mut Scratch) -> Color {
+        let Some(hit) = self
+            .accel
+            .nearest(self.geometry, ray, f32::INFINITY, scratch)
+        else {
             return self.scene.background;
         };
+        let c = &mut scratch.counters;
         if depth == 1 {
             c.eye_hit += 1;
         }
@@ -89,13 +92,13 @@ impl<'a> Tracer<'a> {
             if n_dot_l <= 0.0 {
                 continue;
             }
-            c.shadow += 1;
+            scratch.counters.shadow += 1;
             let origin = leave(p, ng, l);
             let shadow = Ray { origin, dir: l };
             // The light itself is at `distance`; nothing beyond blocks.
             let t_max = (light.position - origin).length();
-            if self.accel.blocked(self.geometry, &shadow, t_max, c) {
-                c.shadow_blocked += 1;
+            if self.accel.blocked(self.geometry, &shadow, t_max, scratch) {
+                scratch.counters.shadow_blocked += 1;
                 continue;
             }
             let mut lit = m.color * (m.kd * n_dot_l);
@@ -119,27 +122,27 @@ impl<'a> Tracer<'a> {
             None
         };
         let total_internal = transmitter && refracted.is_none();
-        c.total_internal += total_internal as u64;
+        scratch.counters.total_internal += total_internal as u64;
         let reflect_weight = if total_internal {
             m.ks.max(m.transmittance)
         } else {
             m.ks
         };
         let dir = reflect(ray.dir, n).normalize();
-        c.reflect += 1;
+        scratch.counters.reflect += 1;
         let bounced = Ray {
             origin: leave(p, ng, dir),
             dir,
         };
-        color += self.trace(&bounced, depth + 1, c) * reflect_weight;
+        color += self.trace(&bounced, depth + 1, scratch) * reflect_weight;
         if let Some(dir) = refracted {
             let dir = dir.normalize();
-            c.refract += 1;
+            scratch.counters.refract += 1;
             let bent = Ray {
                 origin: leave(p, ng, dir),
                 dir,
             };
-            color += self.trace(&bent, depth + 1, c) * m.transmittance;
+            color += self.trace(&bent, depth + 1, scratch) * m.transmittance;
         }
         color
     }
