@@ -14,7 +14,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// NFF scene files
+    /// NFF files or spd:NAME[:SIZE]
     #[arg(required = true)]
     pub scenes: Vec<String>,
     /// Timed runs per scene, after one untimed warm-up

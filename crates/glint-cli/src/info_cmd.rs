@@ -6,7 +6,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
-    /// NFF scene file, or - for standard input (default: the built-in scene)
+    /// NFF file, - for standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
     /// Skip unknown NFF keywords with a warning instead of failing
     #[arg(long)]

@@ -3,6 +3,7 @@
 //! option), 1 any other failure (e.g. the output cannot be written).
 
 mod bench_cmd;
+mod gen_cmd;
 mod info_cmd;
 mod options;
 mod progress;
@@ -28,6 +29,8 @@ struct Cli {
 enum Command {
     /// Render a scene to an image
     Render(render_cmd::RenderArgs),
+    /// Write a Standard Procedural Database as NFF
+    Gen(gen_cmd::GenArgs),
     /// Time scenes and print a table
     Bench(bench_cmd::BenchArgs),
     /// Print what a scene holds: primitives, bounds, camera, lights, materials
@@ -38,6 +41,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Render(a) => render_cmd::run(a),
+        Command::Gen(a) => gen_cmd::run(a),
         Command::Bench(a) => bench_cmd::run(a),
         Command::Info(a) => info_cmd::run(a),
     };

@@ -1,5 +1,6 @@
-//! Where a scene comes from: a path, `-` for standard input, or the built-in
-//! scene when none is named.
+//! Where a scene comes from: an NFF file, `-` for standard input, or
+//! `spd:NAME` / `spd:NAME:SIZE` for a Standard Procedural Database generated
+//! in memory. With no scene named, `spd:balls` (the sphereflake).
 
 use std::io::Read;
 use std::path::Path;
@@ -8,34 +9,66 @@ use std::time::Instant;
 use glint::formats::nff::{self, NffOptions};
 use glint::{Error, Scene};
 
-/// The built-in scene, `scenes/glint.nff`, embedded in the binary.
-pub const BUILTIN_NAME: &str = "glint.nff (built-in)";
-const BUILTIN: &str = include_str!("../../../scenes/glint.nff");
+/// What `render` and `info` use when no scene is named.
+pub const DEFAULT_SCENE: &str = "spd:balls";
 
 pub struct Loaded {
     pub scene: Scene,
     pub warnings: Vec<String>,
-    /// Seconds spent reading and parsing.
+    /// Seconds spent reading and parsing, or generating.
     pub seconds: f64,
 }
 
 pub fn load(source: Option<&str>, lenient: bool) -> Result<Loaded, Error> {
     let start = Instant::now();
     let options = NffOptions { lenient };
-    let parsed = match source {
-        None => nff::parse(BUILTIN, BUILTIN_NAME, &options)?,
-        Some("-") => {
-            let mut text = String::new();
-            std::io::stdin()
-                .read_to_string(&mut text)
-                .map_err(|e| Error::io("<stdin>", e))?;
-            nff::parse(&text, "<stdin>", &options)?
+    let source = source.unwrap_or(DEFAULT_SCENE);
+    let parsed = if let Some(spec) = source.strip_prefix("spd:") {
+        nff::NffScene {
+            scene: generate(spec)?,
+            warnings: Vec::new(),
         }
-        Some(path) => nff::read_path(Path::new(path), &options)?,
+    } else if source == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| Error::io("<stdin>", e))?;
+        nff::parse(&text, "<stdin>", &options)?
+    } else {
+        nff::read_path(Path::new(source), &options)?
     };
     Ok(Loaded {
         scene: parsed.scene,
         warnings: parsed.warnings,
         seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Parses `NAME` or `NAME:SIZE` and finds the generator.
+pub fn generator(
+    spec: &str,
+) -> Result<(&'static glint::spd::Generator, glint::spd::GenOptions), Error> {
+    let (name, size) = match spec.split_once(':') {
+        Some((name, size)) => (name, Some(size)),
+        None => (spec, None),
+    };
+    let generator = glint::spd::find(name).ok_or_else(|| {
+        let names: Vec<_> = glint::spd::generators().iter().map(|g| g.name).collect();
+        Error::Invalid(format!(
+            "unknown SPD database '{name}' (expected one of: {})",
+            names.join(", ")
+        ))
+    })?;
+    let mut options = generator.default_options();
+    if let Some(size) = size {
+        options.size = size.parse().map_err(|_| {
+            Error::Invalid(format!("spd:{name}: size '{size}' is not a whole number"))
+        })?;
+    }
+    Ok((generator, options))
+}
+
+fn generate(spec: &str) -> Result<Scene, Error> {
+    let (generator, options) = generator(spec)?;
+    generator.generate(&options)
 }

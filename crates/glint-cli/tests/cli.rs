@@ -18,7 +18,7 @@ fn write(dir: &Path, name: &str, text: &str) -> String {
 }
 
 #[test]
-fn render_with_no_arguments_writes_the_built_in_scene() {
+fn render_with_no_arguments_writes_the_sphereflake() {
     let dir = tempfile::tempdir().unwrap();
     glint()
         .current_dir(dir.path())
@@ -26,6 +26,22 @@ fn render_with_no_arguments_writes_the_built_in_scene() {
         .assert()
         .success();
     let img = image::open(dir.path().join("glint.png")).unwrap();
+    assert_eq!((img.width(), img.height()), (512, 512));
+}
+
+/// The example scene of the README.
+const EXAMPLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/glint.nff");
+
+#[test]
+fn the_example_scene_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("example.png");
+    glint()
+        .args(["render", EXAMPLE, "-q", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let img = image::open(&out).unwrap();
     assert_eq!((img.width(), img.height()), (640, 480));
 }
 
@@ -142,7 +158,8 @@ fn stats_json_has_the_schema_keys() {
     }
     assert_eq!(v["width"], 64);
     assert_eq!(v["rays"]["eye"], 64 * 48);
-    assert_eq!(v["primitives"]["sphere"], 4);
+    assert_eq!(v["primitives"]["sphere"], 7381);
+    assert_eq!(v["scene"], "spd:balls");
     assert_eq!(v["settings"]["accel"], "bvh");
     let r = &v["rays"];
     let sum = ["eye", "reflect", "refract", "shadow"]
@@ -169,7 +186,7 @@ fn stats_report_is_readable() {
 
 #[test]
 fn info_describes_the_scene() {
-    glint().arg("info").assert().success().stdout(
+    glint().args(["info", EXAMPLE]).assert().success().stdout(
         predicate::str::contains("4 spheres")
             .and(predicate::str::contains("2 polygons"))
             .and(predicate::str::contains("2 cones"))
@@ -297,4 +314,118 @@ fn unwritable_output_exits_1() {
         .assert()
         .code(1)
         .stderr(predicate::str::contains("x.png"));
+}
+
+#[test]
+fn gen_lists_the_databases() {
+    glint().args(["gen", "--list"]).assert().success().stdout(
+        predicate::str::contains("balls")
+            .and(predicate::str::contains("7382"))
+            .and(predicate::str::contains("sombrero")),
+    );
+}
+
+#[test]
+fn generated_nff_renders_like_the_database_in_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, size) in [
+        ("balls", "2"),
+        ("gears", "1"),
+        ("mount", "2"),
+        ("rings", "1"),
+        ("teapot", "2"),
+        ("tetra", "2"),
+        ("tree", "3"),
+        ("jacks", "1"),
+    ] {
+        let text = glint()
+            .args(["gen", name, "-s", size])
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let piped = dir.path().join(format!("{name}-piped.ppm"));
+        glint()
+            .args(["render", "-", "--width", "64", "--height", "64", "-o"])
+            .arg(&piped)
+            .write_stdin(text)
+            .assert()
+            .success();
+        let direct = dir.path().join(format!("{name}-direct.ppm"));
+        glint()
+            .args([
+                "render",
+                &format!("spd:{name}:{size}"),
+                "--width",
+                "64",
+                "--height",
+                "64",
+                "-o",
+            ])
+            .arg(&direct)
+            .assert()
+            .success();
+        assert_eq!(
+            std::fs::read(&piped).unwrap(),
+            std::fs::read(&direct).unwrap(),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn gen_writes_a_file_atomically_and_tessellates() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("tree.nff");
+    glint()
+        .args(["gen", "tree", "-s", "2", "--tessellate", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&out).unwrap();
+    let keywords: std::collections::BTreeSet<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|w| w.chars().all(|c| c.is_ascii_lowercase()))
+        .collect();
+    assert!(keywords.contains("pp"));
+    assert!(
+        !keywords.contains("s") && !keywords.contains("c"),
+        "{keywords:?}"
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn gen_refuses_unknown_names_and_sizes() {
+    glint()
+        .args(["gen", "nope"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("nope"));
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.nff");
+    glint()
+        .args(["gen", "balls", "-s", "99", "-o"])
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("99"));
+    assert!(!out.exists());
+    glint().args(["render", "spd:balls:x"]).assert().code(2);
+}
+
+#[test]
+fn spd_sources_work_for_info_and_bench() {
+    glint()
+        .args(["info", "spd:tetra:2"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("16 polygons"));
+    glint()
+        .args(["bench", "--runs", "1", "spd:tetra:1"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("spd:tetra:1"));
 }

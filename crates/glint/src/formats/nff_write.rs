@@ -11,8 +11,9 @@ use std::fmt;
 use std::io::{self, Write};
 
 use crate::math::Vec3;
-use crate::scene::{Material, Scene};
+use crate::scene::{Camera, Light, Material, Scene};
 use crate::shapes::Shape;
+use crate::spd::SceneSink;
 
 /// Writes `scene` as NFF to `out`.
 ///
@@ -21,22 +22,10 @@ use crate::shapes::Shape;
 pub fn write(scene: &Scene, out: &mut impl Write) -> io::Result<()> {
     // Callers may hand in an unbuffered file; NFF is many tiny writes.
     let mut out = io::BufWriter::new(out);
-    let c = &scene.camera;
-    let bg = scene.background;
-    writeln!(out, "b {} {} {}", Num(bg.x), Num(bg.y), Num(bg.z))?;
-    writeln!(out, "v")?;
-    writeln!(out, "from {}", Xyz(c.from))?;
-    writeln!(out, "at {}", Xyz(c.at))?;
-    writeln!(out, "up {}", Xyz(c.up))?;
-    writeln!(out, "angle {}", Num(c.angle))?;
-    writeln!(out, "hither {}", Num(c.hither))?;
-    writeln!(out, "resolution {} {}", c.width, c.height)?;
+    write_background(&mut out, scene.background)?;
+    write_view(&mut out, &scene.camera)?;
     for light in &scene.lights {
-        if light.color == Vec3::ONE {
-            writeln!(out, "l {}", Xyz(light.position))?;
-        } else {
-            writeln!(out, "l {} {}", Xyz(light.position), Xyz(light.color))?;
-        }
+        write_light(&mut out, light)?;
     }
 
     // The reader adds a material per `f`, in file order. Materials are
@@ -77,6 +66,80 @@ pub fn to_string(scene: &Scene) -> String {
     // Writing to memory cannot fail, and every byte written is UTF-8.
     let _ = write(scene, &mut bytes);
     String::from_utf8(bytes).unwrap_or_default()
+}
+
+fn write_background(out: &mut impl Write, bg: Vec3) -> io::Result<()> {
+    writeln!(out, "b {}", Xyz(bg))
+}
+
+fn write_view(out: &mut impl Write, c: &Camera) -> io::Result<()> {
+    writeln!(out, "v")?;
+    writeln!(out, "from {}", Xyz(c.from))?;
+    writeln!(out, "at {}", Xyz(c.at))?;
+    writeln!(out, "up {}", Xyz(c.up))?;
+    writeln!(out, "angle {}", Num(c.angle))?;
+    writeln!(out, "hither {}", Num(c.hither))?;
+    writeln!(out, "resolution {} {}", c.width, c.height)
+}
+
+fn write_light(out: &mut impl Write, light: &Light) -> io::Result<()> {
+    if light.color == Vec3::ONE {
+        writeln!(out, "l {}", Xyz(light.position))
+    } else {
+        writeln!(out, "l {} {}", Xyz(light.position), Xyz(light.color))
+    }
+}
+
+/// Writes entities as a generator sends them, without holding a `Scene`:
+/// how `glint gen` prints databases larger than memory. A `SceneSink`
+/// cannot fail, so the first write error is kept and returned by `finish`,
+/// and nothing more is written after it.
+pub struct NffStream<W: Write> {
+    out: io::BufWriter<W>,
+    error: Option<io::Error>,
+}
+
+impl<W: Write> NffStream<W> {
+    pub fn new(out: W) -> NffStream<W> {
+        NffStream {
+            out: io::BufWriter::with_capacity(1 << 16, out),
+            error: None,
+        }
+    }
+
+    fn put(&mut self, f: impl FnOnce(&mut io::BufWriter<W>) -> io::Result<()>) {
+        if self.error.is_none() {
+            if let Err(e) = f(&mut self.out) {
+                self.error = Some(e);
+            }
+        }
+    }
+
+    /// Flushes and returns the writer, or the first error met.
+    pub fn finish(mut self) -> io::Result<W> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        self.out.into_inner().map_err(|e| e.into_error())
+    }
+}
+
+impl<W: Write> SceneSink for NffStream<W> {
+    fn background(&mut self, color: Vec3) {
+        self.put(|o| write_background(o, color));
+    }
+    fn view(&mut self, camera: &Camera) {
+        self.put(|o| write_view(o, camera));
+    }
+    fn light(&mut self, light: &Light) {
+        self.put(|o| write_light(o, light));
+    }
+    fn material(&mut self, material: &Material) {
+        self.put(|o| write_material(o, material));
+    }
+    fn object(&mut self, shape: Shape) {
+        self.put(|o| write_shape(o, &shape));
+    }
 }
 
 fn write_material(out: &mut impl Write, m: &Material) -> io::Result<()> {
@@ -323,6 +386,39 @@ mod tests {
         let mut ordered = scene.clone();
         ordered.objects.pop();
         assert_round_trip(&ordered);
+    }
+
+    #[test]
+    fn streaming_a_generator_writes_what_the_scene_writer_writes() {
+        for name in ["balls", "rings", "teapot", "jacks"] {
+            let generator = crate::spd::find(name).unwrap();
+            let options = generator.default_options();
+            let mut stream = NffStream::new(Vec::new());
+            generator.emit(&options, &mut stream).unwrap();
+            let streamed = String::from_utf8(stream.finish().unwrap()).unwrap();
+            let scene = generator.generate(&options).unwrap();
+            assert_eq!(streamed, to_string(&scene), "{name}");
+        }
+    }
+
+    #[test]
+    fn a_stream_keeps_its_first_write_error() {
+        #[derive(Debug)]
+        struct Full;
+        impl Write for Full {
+            fn write(&mut self, _: &[u8]) -> io::Result<usize> {
+                Err(io::Error::other("disk full"))
+            }
+            fn flush(&mut self) -> io::Result<()> {
+                Ok(())
+            }
+        }
+        let mut stream = NffStream::new(Full);
+        let generator = crate::spd::find("balls").unwrap();
+        generator
+            .emit(&generator.default_options(), &mut stream)
+            .unwrap();
+        assert_eq!(stream.finish().unwrap_err().to_string(), "disk full");
     }
 
     #[test]

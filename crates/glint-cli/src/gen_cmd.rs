@@ -1,0 +1,80 @@
+//! `glint gen`: writes a Standard Procedural Database as NFF, streamed
+//! entity by entity, so that even balls at size 7 (5.4 million spheres)
+//! never sits in memory as text or as a scene.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::Args;
+use glint::formats::atomic::write_atomically_with;
+use glint::formats::nff_write::NffStream;
+use glint::Error;
+
+use crate::{source, Failure};
+
+#[derive(Args, Debug)]
+pub struct GenArgs {
+    /// Database name (see --list)
+    #[arg(required_unless_present = "list")]
+    pub name: Option<String>,
+    /// Size factor, with each database's own meaning and default
+    #[arg(short, long)]
+    pub size: Option<u32>,
+    /// Output file (default: standard output)
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Write curved primitives as polygonal patches, as the originals' -t mode does
+    #[arg(short, long)]
+    pub tessellate: bool,
+    /// List the databases with their default size and primitive count
+    #[arg(long)]
+    pub list: bool,
+}
+
+pub fn run(args: &GenArgs) -> Result<(), Failure> {
+    if args.list {
+        println!(
+            "{:<10} {:>5} {:>11}  description",
+            "name", "size", "primitives"
+        );
+        for g in glint::spd::generators() {
+            println!(
+                "{:<10} {:>5} {:>11}  {}",
+                g.name,
+                g.default_size,
+                g.primitive_count(g.default_size),
+                g.description
+            );
+        }
+        return Ok(());
+    }
+    let name = args.name.as_deref().unwrap_or_default();
+    let (generator, mut options) = source::generator(name)?;
+    if let Some(size) = args.size {
+        options.size = size;
+    }
+    options.tessellate = args.tessellate;
+    // Refuse a bad size before creating any file.
+    generator.primitive_counts(&options)?;
+    match &args.output {
+        Some(path) => write_atomically_with(path, |file| {
+            let mut stream = NffStream::new(file);
+            generator
+                .emit(&options, &mut stream)
+                .map_err(std::io::Error::other)?;
+            stream.finish().map(|_| ())
+        })
+        .map_err(Failure::output),
+        None => {
+            let stdout = std::io::stdout().lock();
+            let mut stream = NffStream::new(stdout);
+            generator.emit(&options, &mut stream)?;
+            match stream.finish().and_then(|mut out| out.flush()) {
+                Ok(()) => Ok(()),
+                // A reader that stopped early (`| head`) is not our failure.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) => Err(Failure::output(Error::io("<stdout>", e))),
+            }
+        }
+    }
+}
