@@ -43,9 +43,10 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             eprintln!("warning: {w}");
         }
     }
-    let scene = loaded.scene;
+    let mut scene = loaded.scene;
     let settings = args.trace.settings(&scene);
-    let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+    let primitives = scene.primitive_counts();
+    let prepared = glint::pipeline::prepare_releasing_objects(&mut scene, args.trace.accel, args.trace.polygons);
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
     let out = glint::render(
@@ -65,7 +66,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         scene.name.clone(),
         (settings.width, settings.height),
         args.trace.report(&settings),
-        scene.primitive_counts(),
+        primitives,
         &out.counters,
         Times {
             parse: loaded.seconds,

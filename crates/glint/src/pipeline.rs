@@ -19,6 +19,20 @@ pub struct Prepared {
 pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes) = Geometry::compile(scene, polygons);
+    build(geometry, boxes, accel, start)
+}
+
+/// As `prepare`, but empties `scene.objects` once they are compiled: the
+/// renderer needs only the compiled geometry, and a big scene's object list
+/// would otherwise double the memory while the structure is built.
+pub fn prepare_releasing_objects(scene: &mut Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
+    let start = Instant::now();
+    let (geometry, boxes) = Geometry::compile(scene, polygons);
+    scene.objects = Vec::new();
+    build(geometry, boxes, accel, start)
+}
+
+fn build(geometry: Geometry, boxes: Vec<crate::geometry::PrimBox>, accel: AccelKind, start: Instant) -> Prepared {
     let accel = Accel::build(accel, boxes);
     Prepared {
         geometry,

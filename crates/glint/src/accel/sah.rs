@@ -7,9 +7,12 @@
 
 use crate::geometry::{PrimBox, PrimId};
 use crate::math::{Aabb, Vec3};
+use glam::UVec3;
 
-/// Estimated cost of visiting a node, relative to one primitive test.
-const TRAVERSAL_COST: f32 = 1.0;
+/// Estimated cost of visiting a node, relative to one primitive test. A
+/// visit of the 4-wide tree tests four boxes at once, about the price of
+/// two primitive tests (measured on the SPD scenes; docs/performance.md).
+const TRAVERSAL_COST: f32 = 2.0;
 const INTERSECTION_COST: f32 = 1.2;
 const BINS: usize = 16;
 /// Leaves hold at most this many primitives unless they cannot be split.
@@ -33,13 +36,8 @@ pub struct BinaryTree {
     pub prims: Vec<PrimId>,
 }
 
-/// A primitive during construction.
-#[derive(Clone, Copy)]
-struct Item {
-    bounds: Aabb,
-    centroid: Vec3,
-    id: PrimId,
-}
+/// Below this many primitives a subtree is built on the current thread.
+const PARALLEL_MIN: usize = 1 << 14;
 
 #[derive(Clone, Copy)]
 struct Bin {
@@ -47,111 +45,134 @@ struct Bin {
     count: usize,
 }
 
-pub fn build(prims: Vec<PrimBox>) -> BinaryTree {
-    let mut items: Vec<Item> = prims
-        .into_iter()
-        .map(|p| Item {
-            bounds: p.bounds,
-            centroid: p.bounds.centroid(),
-            id: p.id,
-        })
-        .collect();
-    let mut nodes = Vec::with_capacity(items.len() / 2 + 1);
-    if !items.is_empty() {
-        nodes.push(BinaryNode {
-            bounds: Aabb::EMPTY,
-            first_or_second: 0,
-            count: 0,
-        });
-        build_node(&mut nodes, 0, &mut items, 0, 0);
-    }
-    nodes.shrink_to_fit();
-    BinaryTree {
-        nodes,
-        prims: items.into_iter().map(|i| i.id).collect(),
-    }
+pub fn build(mut prims: Vec<PrimBox>) -> BinaryTree {
+    let nodes = if prims.is_empty() {
+        Vec::new()
+    } else {
+        build_subtree(&mut prims, 0, 0)
+    };
+    // Reuses the boxes' memory for the ids; then give back the rest.
+    let mut ids: Vec<PrimId> = prims.into_iter().map(|p| p.id).collect();
+    ids.shrink_to_fit();
+    BinaryTree { nodes, prims: ids }
 }
 
-/// Fills `nodes[index]` for `items`, which start at `first` in the final
-/// primitive order.
-fn build_node(
-    nodes: &mut Vec<BinaryNode>,
-    index: usize,
-    items: &mut [Item],
-    first: usize,
-    depth: usize,
-) {
-    let bounds = items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds));
-    let leaf = BinaryNode {
-        bounds,
-        first_or_second: first as u32,
-        count: items.len() as u32,
-    };
+/// Where to split `items` (sorted in place so that the first part comes
+/// first), or `None` to make them a leaf.
+fn choose_split(items: &mut [PrimBox], bounds: &Aabb, depth: usize) -> Option<usize> {
     let n = items.len();
     if n <= 1 || depth >= MAX_DEPTH {
-        nodes[index] = leaf;
-        return;
+        return None;
     }
-    let split = match best_split(items, &bounds) {
+    let split = match best_split(items, bounds) {
         Some((axis, position, cost)) => {
             if cost >= n as f32 * INTERSECTION_COST && n <= MAX_LEAF {
-                nodes[index] = leaf;
-                return;
+                return None;
             }
-            partition(items, |i| i.centroid[axis] < position)
+            partition(items, |i| i.bounds.centroid()[axis] < position)
         }
         // All centroids coincide: no split helps, but leaves stay small.
-        None if n <= MAX_LEAF * 2 => {
-            nodes[index] = leaf;
-            return;
-        }
+        None if n <= MAX_LEAF * 2 => return None,
         None => n / 2,
     };
     // A binned split can leave one side empty only through rounding.
-    let split = if split == 0 || split == n {
-        n / 2
-    } else {
-        split
+    Some(if split == 0 || split == n { n / 2 } else { split })
+}
+
+fn bounds_of(items: &[PrimBox]) -> Aabb {
+    items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds))
+}
+
+/// The subtree over `items` (which start at `first` in the final primitive
+/// order) in depth-first order, indices relative to its root. Large
+/// subtrees build their two halves in parallel and splice them.
+fn build_subtree(items: &mut [PrimBox], first: usize, depth: usize) -> Vec<BinaryNode> {
+    let n = items.len();
+    if n < PARALLEL_MIN {
+        let mut nodes = Vec::with_capacity(n / 2 + 1);
+        build_sequential(&mut nodes, items, first, depth);
+        return nodes;
+    }
+    let bounds = bounds_of(items);
+    let Some(split) = choose_split(items, &bounds, depth) else {
+        return vec![BinaryNode {
+            bounds,
+            first_or_second: first as u32,
+            count: n as u32,
+        }];
     };
     let (left, right) = items.split_at_mut(split);
-    let left_index = nodes.len();
-    debug_assert_eq!(left_index, index + 1);
-    nodes.push(leaf);
-    build_node(nodes, left_index, left, first, depth + 1);
-    let right_index = nodes.len();
-    nodes.push(leaf);
-    build_node(nodes, right_index, right, first + split, depth + 1);
-    nodes[index] = BinaryNode {
+    let (left, right) = rayon::join(
+        || build_subtree(left, first, depth + 1),
+        || build_subtree(right, first + split, depth + 1),
+    );
+    let mut nodes = Vec::with_capacity(1 + left.len() + right.len());
+    let second = 1 + left.len();
+    nodes.push(BinaryNode {
         bounds,
-        first_or_second: right_index as u32,
+        first_or_second: second as u32,
         count: 0,
-    };
+    });
+    for (offset, part) in [(1, left), (second, right)] {
+        nodes.extend(part.into_iter().map(|mut node| {
+            if node.count == 0 {
+                node.first_or_second += offset as u32;
+            }
+            node
+        }));
+    }
+    nodes
+}
+
+/// Appends the subtree over `items` to `nodes` in depth-first order, with
+/// indices relative to the start of `nodes`.
+fn build_sequential(nodes: &mut Vec<BinaryNode>, items: &mut [PrimBox], first: usize, depth: usize) {
+    let bounds = bounds_of(items);
+    let index = nodes.len();
+    nodes.push(BinaryNode {
+        bounds,
+        first_or_second: first as u32,
+        count: items.len() as u32,
+    });
+    if let Some(split) = choose_split(items, &bounds, depth) {
+        let (left, right) = items.split_at_mut(split);
+        build_sequential(nodes, left, first, depth + 1);
+        nodes[index].first_or_second = nodes.len() as u32;
+        nodes[index].count = 0;
+        build_sequential(nodes, right, first + split, depth + 1);
+    }
 }
 
 /// The cheapest binned split of `items`: (axis, centroid position, cost).
-fn best_split(items: &[Item], bounds: &Aabb) -> Option<(usize, f32, f32)> {
+fn best_split(items: &[PrimBox], bounds: &Aabb) -> Option<(usize, f32, f32)> {
     let centroids = items
         .iter()
-        .fold(Aabb::EMPTY, |b, i| b.grow_point(i.centroid));
+        .fold(Aabb::EMPTY, |b, i| b.grow_point(i.bounds.centroid()));
     let extent = centroids.extent();
     let parent_area = bounds.surface_area().max(f32::MIN_POSITIVE);
     let mut best: Option<(usize, f32, f32)> = None;
-    for axis in 0..3 {
-        if !(extent[axis] > 0.0) {
-            continue;
-        }
-        let lo = centroids.min[axis];
-        let scale = BINS as f32 / extent[axis];
-        let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
-        let mut bins = [Bin {
-            bounds: Aabb::EMPTY,
-            count: 0,
-        }; BINS];
-        for item in items {
-            let b = &mut bins[bin_of(item.centroid[axis])];
+    let lo = centroids.min;
+    // Bins per unit of centroid extent, per axis; 0 for a flat axis.
+    let scale = Vec3::select(extent.cmpgt(Vec3::ZERO), Vec3::splat(BINS as f32) / extent, Vec3::ZERO);
+    // One pass over the items fills the bins of all three axes.
+    let mut bins = [[Bin {
+        bounds: Aabb::EMPTY,
+        count: 0,
+    }; BINS]; 3];
+    for item in items {
+        let bin = ((item.bounds.centroid() - lo) * scale).as_uvec3().min(UVec3::splat(BINS as u32 - 1));
+        for (axis, axis_bins) in bins.iter_mut().enumerate() {
+            let b = &mut axis_bins[bin[axis] as usize];
             b.bounds = b.bounds.union(&item.bounds);
             b.count += 1;
         }
+    }
+    for (axis, bins) in bins.iter().enumerate() {
+        if scale[axis] == 0.0 {
+            continue;
+        }
+        let lo = lo[axis];
+        let scale = scale[axis];
         // Sweep from the right to know each suffix, then from the left.
         let mut right_area = [0f32; BINS];
         let mut right_count = [0usize; BINS];
@@ -185,7 +206,7 @@ fn best_split(items: &[Item], bounds: &Aabb) -> Option<(usize, f32, f32)> {
 }
 
 /// Moves the items satisfying `left` to the front; returns how many.
-fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> usize {
+fn partition(items: &mut [PrimBox], left: impl Fn(&PrimBox) -> bool) -> usize {
     let mut i = 0;
     for j in 0..items.len() {
         if left(&items[j]) {
