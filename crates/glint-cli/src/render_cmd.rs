@@ -46,7 +46,11 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let mut scene = loaded.scene;
     let settings = args.trace.settings(&scene);
     let primitives = scene.primitive_counts();
-    let prepared = glint::pipeline::prepare_releasing_objects(&mut scene, args.trace.accel, args.trace.polygons);
+    let prepared = glint::pipeline::prepare_releasing_objects(
+        &mut scene,
+        args.trace.accel,
+        args.trace.polygons,
+    );
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
     let out = glint::render(

@@ -25,14 +25,23 @@ pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepar
 /// As `prepare`, but empties `scene.objects` once they are compiled: the
 /// renderer needs only the compiled geometry, and a big scene's object list
 /// would otherwise double the memory while the structure is built.
-pub fn prepare_releasing_objects(scene: &mut Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
+pub fn prepare_releasing_objects(
+    scene: &mut Scene,
+    accel: AccelKind,
+    polygons: PolygonMode,
+) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes) = Geometry::compile(scene, polygons);
     scene.objects = Vec::new();
     build(geometry, boxes, accel, start)
 }
 
-fn build(geometry: Geometry, boxes: Vec<crate::geometry::PrimBox>, accel: AccelKind, start: Instant) -> Prepared {
+fn build(
+    geometry: Geometry,
+    boxes: Vec<crate::geometry::PrimBox>,
+    accel: AccelKind,
+    start: Instant,
+) -> Prepared {
     let accel = Accel::build(accel, boxes);
     Prepared {
         geometry,

@@ -76,7 +76,11 @@ fn choose_split(items: &mut [PrimBox], bounds: &Aabb, depth: usize) -> Option<us
         None => n / 2,
     };
     // A binned split can leave one side empty only through rounding.
-    Some(if split == 0 || split == n { n / 2 } else { split })
+    Some(if split == 0 || split == n {
+        n / 2
+    } else {
+        split
+    })
 }
 
 fn bounds_of(items: &[PrimBox]) -> Aabb {
@@ -126,7 +130,12 @@ fn build_subtree(items: &mut [PrimBox], first: usize, depth: usize) -> Vec<Binar
 
 /// Appends the subtree over `items` to `nodes` in depth-first order, with
 /// indices relative to the start of `nodes`.
-fn build_sequential(nodes: &mut Vec<BinaryNode>, items: &mut [PrimBox], first: usize, depth: usize) {
+fn build_sequential(
+    nodes: &mut Vec<BinaryNode>,
+    items: &mut [PrimBox],
+    first: usize,
+    depth: usize,
+) {
     let bounds = bounds_of(items);
     let index = nodes.len();
     nodes.push(BinaryNode {
@@ -153,14 +162,20 @@ fn best_split(items: &[PrimBox], bounds: &Aabb) -> Option<(usize, f32, f32)> {
     let mut best: Option<(usize, f32, f32)> = None;
     let lo = centroids.min;
     // Bins per unit of centroid extent, per axis; 0 for a flat axis.
-    let scale = Vec3::select(extent.cmpgt(Vec3::ZERO), Vec3::splat(BINS as f32) / extent, Vec3::ZERO);
+    let scale = Vec3::select(
+        extent.cmpgt(Vec3::ZERO),
+        Vec3::splat(BINS as f32) / extent,
+        Vec3::ZERO,
+    );
     // One pass over the items fills the bins of all three axes.
     let mut bins = [[Bin {
         bounds: Aabb::EMPTY,
         count: 0,
     }; BINS]; 3];
     for item in items {
-        let bin = ((item.bounds.centroid() - lo) * scale).as_uvec3().min(UVec3::splat(BINS as u32 - 1));
+        let bin = ((item.bounds.centroid() - lo) * scale)
+            .as_uvec3()
+            .min(UVec3::splat(BINS as u32 - 1));
         for (axis, axis_bins) in bins.iter_mut().enumerate() {
             let b = &mut axis_bins[bin[axis] as usize];
             b.bounds = b.bounds.union(&item.bounds);
