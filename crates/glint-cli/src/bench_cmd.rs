@@ -45,6 +45,7 @@ struct Row {
 
 pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
     let mut rows = Vec::new();
+    args.trace.apply_threads();
     for name in &args.scenes {
         let loaded = source::load(Some(name), args.trace.lenient)?;
         let scene = loaded.scene;

@@ -55,6 +55,15 @@ fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
 }
 
 impl TraceOptions {
+    /// Makes `--threads` hold for the parallel work outside the render
+    /// itself (building the hierarchy), which runs on rayon's global pool.
+    pub fn apply_threads(&self) {
+        if let Some(n) = self.threads {
+            // Fails only if the pool is already set up, as it then is.
+            let _ = rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global();
+        }
+    }
+
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
         let mut s = RenderSettings::for_scene(scene);
         s.width = self.width.unwrap_or(s.width);

@@ -35,6 +35,7 @@ pub struct RenderArgs {
 
 pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let start = Instant::now();
+    args.trace.apply_threads();
     // Refuse a bad output name before doing any work.
     ImageFormat::from_path(&args.output)?;
     let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
