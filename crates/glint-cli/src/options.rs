@@ -60,7 +60,9 @@ impl TraceOptions {
     pub fn apply_threads(&self) {
         if let Some(n) = self.threads {
             // Fails only if the pool is already set up, as it then is.
-            let _ = rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global();
+            let _ = rayon::ThreadPoolBuilder::new()
+                .num_threads(n as usize)
+                .build_global();
         }
     }
 

@@ -20,8 +20,6 @@ use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
 use crate::math::{Aabb, Ray};
 
 const WIDTH: usize = 4;
-/// A 4-wide tree over a binary tree of depth ≤ 60 never needs more.
-const STACK: usize = 3 * sah::MAX_DEPTH + WIDTH;
 
 #[derive(Clone, Copy, Debug)]
 #[repr(C, align(16))]
@@ -182,18 +180,16 @@ fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
 
 impl Accelerator for Bvh {
     fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
-        let c = &mut s.counters;
         if self.nodes.is_empty() {
             return None;
         }
         let slab = SlabRay::new(ray);
         let mut best = None;
-        // Entries: (child, leaf count or 0 for a node, entry distance).
-        let mut stack = [(0u32, 0u8, 0f32); STACK];
-        let mut top = 1usize;
-        while top > 0 {
-            top -= 1;
-            let (child, count, t_entry) = stack[top];
+        let mut stack = std::mem::take(&mut s.stack);
+        let c = &mut s.counters;
+        stack.clear();
+        stack.push((0u32, 0u8, 0f32));
+        while let Some((child, count, t_entry)) = stack.pop() {
             if t_entry >= t_max {
                 continue;
             }
@@ -230,10 +226,10 @@ impl Accelerator for Bvh {
                 n += 1;
             }
             for &(t, slot) in &order[..n] {
-                stack[top] = (node.child[slot], node.count[slot], t);
-                top += 1;
+                stack.push((node.child[slot], node.count[slot], t));
             }
         }
+        s.stack = stack;
         best
     }
 
@@ -241,13 +237,14 @@ impl Accelerator for Bvh {
         if self.nodes.is_empty() {
             return None;
         }
-        let c = &mut s.counters;
         let slab = SlabRay::new(ray);
-        let mut stack = [0u32; STACK];
-        let mut top = 1usize;
-        while top > 0 {
-            top -= 1;
-            let node = &self.nodes[stack[top] as usize];
+        let mut stack = std::mem::take(&mut s.stack);
+        let c = &mut s.counters;
+        stack.clear();
+        stack.push((0, 0, 0.0));
+        let mut found = None;
+        'walk: while let Some((index, _, _)) = stack.pop() {
+            let node = &self.nodes[index as usize];
             c.bbox_tests += node.slots as u64;
             let (_, met) = slab.test(node, t_max);
             let mut mask = met.bitmask();
@@ -261,15 +258,16 @@ impl Accelerator for Bvh {
                         .iter()
                         .find(|&&id| geom.intersect(id, ray, t_max, c).is_some())
                     {
-                        return Some(Blocker { prim, cell: None });
+                        found = Some(Blocker { prim, cell: None });
+                        break 'walk;
                     }
                 } else {
-                    stack[top] = node.child[slot];
-                    top += 1;
+                    stack.push((node.child[slot], 0, 0.0));
                 }
             }
         }
-        None
+        s.stack = stack;
+        found
     }
 }
 

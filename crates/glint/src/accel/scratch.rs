@@ -14,6 +14,10 @@ pub struct Scratch {
     pub mailbox: Vec<u32>,
     /// Id of the current ray; 0 is never used, so a fresh mailbox is clear.
     pub ray_id: u32,
+    /// Traversal stack of the hierarchies, kept between rays so that no
+    /// ray pays for setting one up: (node or first primitive, primitive
+    /// count or 0 for a node, entry distance).
+    pub stack: Vec<(u32, u8, f32)>,
 }
 
 impl Scratch {
