@@ -429,3 +429,21 @@ fn spd_sources_work_for_info_and_bench() {
         .success()
         .stdout(predicate::str::contains("spd:tetra:1"));
 }
+
+#[test]
+fn an_absurd_resolution_is_refused_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "big.nff",
+        "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 100000 100000\n",
+    );
+    let out = dir.path().join("big.png");
+    glint()
+        .args(["render", &scene, "-o"])
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("too large"));
+    assert!(!out.exists());
+}

@@ -32,6 +32,9 @@ impl PolygonMode {
     }
 }
 
+/// Polygons with more vertices than this are never triangulated.
+pub const MAX_EAR_CLIPPED: usize = 1024;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PrimKind {
     Sphere = 0,
@@ -143,7 +146,10 @@ impl Geometry {
                 }
                 Shape::Polygon(p) => {
                     let v = &p.vertices;
-                    if mode == PolygonMode::Crossing && v.len() > 3 {
+                    // Ear clipping is quadratic in the vertex count: huge
+                    // outlines get the crossing test whatever the mode.
+                    let crossing = mode == PolygonMode::Crossing || v.len() > MAX_EAR_CLIPPED;
+                    if crossing && v.len() > 3 {
                         boxes.push(PrimBox {
                             id: PrimId::new(PrimKind::Polygon, g.polygons.len() as u32),
                             bounds: p.bounds(),
@@ -348,6 +354,23 @@ mod tests {
         assert_eq!((g.triangles.len(), boxes.len()), (2, 2));
         let (g, boxes) = Geometry::compile(&scene, PolygonMode::Crossing);
         assert_eq!((g.polygons.len(), boxes.len()), (1, 1));
+    }
+
+    #[test]
+    fn huge_polygons_use_the_crossing_test() {
+        let n = MAX_EAR_CLIPPED + 1;
+        let circle: Vec<Vec3> = (0..n)
+            .map(|i| {
+                let a = i as f32 * std::f32::consts::TAU / n as f32;
+                Vec3::new(a.cos(), a.sin(), 0.0)
+            })
+            .collect();
+        let scene = scene_with(vec![Shape::Polygon(Polygon::new(circle))]);
+        let (g, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
+        assert_eq!(
+            (g.polygons.len(), g.triangles.len(), boxes.len()),
+            (1, 0, 1)
+        );
     }
 
     #[test]

@@ -71,6 +71,9 @@ impl RenderSettings {
     }
 }
 
+/// The largest image rendered in one piece (12 bytes a pixel in memory).
+pub const MAX_PIXELS: u64 = 1 << 28;
+
 /// A rectangle of pixels `[x0, x1) × [y0, y1)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Window {
@@ -134,6 +137,13 @@ pub fn render(
         return Err(crate::Error::Invalid(format!(
             "window {}..{} x {}..{} is not inside the {} x {} image",
             window.x0, window.x1, window.y0, window.y1, settings.width, settings.height
+        )));
+    }
+    let pixels = settings.width as u64 * settings.height as u64;
+    if pixels > MAX_PIXELS {
+        return Err(crate::Error::Invalid(format!(
+            "an image of {} x {} pixels is too large (at most {MAX_PIXELS} pixels)",
+            settings.width, settings.height
         )));
     }
     let pool = rayon::ThreadPoolBuilder::new()
