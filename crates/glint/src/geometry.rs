@@ -8,7 +8,8 @@
 use crate::math::{Aabb, Ray, Vec3};
 use crate::scene::Scene;
 use crate::shapes::{
-    interpolate_normal, triangle_bounds, Cone, FlatPolygon, Polygon, Shape, Sphere, Triangle,
+    interpolate_normal, triangle_bounds, Cone, Extent, FlatPolygon, Polygon, Shape, Sphere,
+    Triangle,
 };
 use crate::stats::Counters;
 
@@ -120,8 +121,24 @@ impl Geometry {
     /// Compiles the scene's objects, returning the geometry and the boxes of
     /// its primitives for the accelerator build.
     pub fn compile(scene: &Scene, mode: PolygonMode) -> (Geometry, Vec<PrimBox>) {
+        let (g, boxes, _) = Geometry::compile_along(scene, mode, &[]);
+        (g, boxes)
+    }
+
+    /// As `compile`, and also each primitive's extent along each unit
+    /// vector of `normals`, in the order of the boxes: primitive `i` along
+    /// `normals[j]` is `extents[i * normals.len() + j]`. Bounding volumes
+    /// tighter than boxes (slabs) need them from here: compiled triangles
+    /// no longer know their vertices.
+    pub fn compile_along(
+        scene: &Scene,
+        mode: PolygonMode,
+        normals: &[Vec3],
+    ) -> (Geometry, Vec<PrimBox>, Vec<Extent>) {
         let mut g = Geometry::default();
         let mut boxes = Vec::with_capacity(scene.objects.len());
+        let mut extents = Vec::with_capacity(scene.objects.len() * normals.len());
+        let mut along = |f: &dyn Fn(Vec3) -> Extent| extents.extend(normals.iter().map(|&n| f(n)));
         for object in &scene.objects {
             let m = object.material;
             match &object.shape {
@@ -130,6 +147,7 @@ impl Geometry {
                         id: PrimId::new(PrimKind::Sphere, g.spheres.len() as u32),
                         bounds: s.bounds(),
                     });
+                    along(&|n| s.extent_along(n));
                     g.spheres.push(*s);
                     g.sphere_material.push(m);
                 }
@@ -138,6 +156,7 @@ impl Geometry {
                         id: PrimId::new(PrimKind::Cone, g.cones.len() as u32),
                         bounds: c.bounds(),
                     });
+                    along(&|n| c.extent_along(n));
                     g.cones.push(*c);
                     g.cone_material.push(m);
                 }
@@ -148,6 +167,7 @@ impl Geometry {
                             id: PrimId::new(PrimKind::Polygon, g.polygons.len() as u32),
                             bounds: p.bounds(),
                         });
+                        along(&|n| p.extent_along(n));
                         g.polygons.push(FlatPolygon::new(v, &mut g.polygon_points));
                         g.polygon_material.push(m);
                         continue;
@@ -160,6 +180,7 @@ impl Geometry {
                                 id: PrimId::new(PrimKind::Triangle, g.triangles.len() as u32),
                                 bounds: triangle_bounds(a, b, c),
                             });
+                            along(&|n| Extent::of_points(&[a, b, c], n));
                             g.triangles.push(t);
                             g.triangle_material.push(m);
                         }
@@ -175,6 +196,7 @@ impl Geometry {
                                 id: PrimId::new(PrimKind::PatchTriangle, g.patches.len() as u32),
                                 bounds: triangle_bounds(a, b, c),
                             });
+                            along(&|n| Extent::of_points(&[a, b, c], n));
                             g.patches.push(t);
                             g.patch_normals
                                 .push([i, j, k].map(|n| p.normals[n as usize]));
@@ -184,7 +206,7 @@ impl Geometry {
                 }
             }
         }
-        (g, boxes)
+        (g, boxes, extents)
     }
 
     /// Number of compiled primitives of all kinds.

@@ -4,6 +4,7 @@
 //! unit length. Substituting the ray gives a quadratic in `t`; roots outside
 //! `0 ≤ s ≤ length` are off the finite piece.
 
+use super::extent::Extent;
 use crate::math::{Aabb, Ray, Vec3};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +59,18 @@ impl Cone {
             self.apex + spread * self.apex_radius,
         );
         a.union(&b)
+    }
+
+    /// The extent along unit `n`: the open cone lies in the convex hull of
+    /// its two end discs (its radius is linear along the axis), and reaches
+    /// the extremes of that hull on their rims, so this is exact.
+    pub fn extent_along(&self, n: Vec3) -> Extent {
+        Extent::of_disc(self.base, self.axis, self.base_radius, n).union(Extent::of_disc(
+            self.apex,
+            self.axis,
+            self.apex_radius,
+            n,
+        ))
     }
 
     #[inline]
@@ -216,6 +229,41 @@ mod tests {
         let p = r.at(t);
         let radial = Vec3::new(0.0, p.y - 18.0, p.z - 6.8).length();
         assert!((radial - 0.074).abs() < 2e-6, "{radial}");
+    }
+
+    #[test]
+    fn extent_along_diagonals_is_reached_by_the_rims_and_holds_them() {
+        let c = Cone::new(Vec3::ZERO, 0.5, Vec3::new(1.0, 1.0, 0.0), 0.25, false);
+        let u = Vec3::new(1.0, -1.0, 0.0).normalize();
+        for n in [
+            Vec3::ONE,
+            Vec3::new(1.0, 1.0, -1.0),
+            Vec3::new(1.0, -1.0, 1.0),
+            Vec3::new(-1.0, 1.0, 1.0),
+            Vec3::Z,
+        ] {
+            let n = n.normalize();
+            let e = c.extent_along(n);
+            let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+            for i in 0..4096 {
+                let a = i as f32 * std::f32::consts::TAU / 4096.0;
+                for (centre, r) in [(c.base, 0.5), (c.apex, 0.25)] {
+                    let d = (centre + (u * a.cos() + Vec3::Z * a.sin()) * r).dot(n);
+                    lo = lo.min(d);
+                    hi = hi.max(d);
+                }
+            }
+            // Holds every rim point, and the rims come within sampling error
+            // of its ends: the extent is exact, not just a bound.
+            assert!(
+                e.min <= lo + 1e-6 && e.max >= hi - 1e-6,
+                "{n:?}: {e:?} vs {lo} {hi}"
+            );
+            assert!(
+                lo - e.min < 1e-5 && e.max - hi < 1e-5,
+                "{n:?}: {e:?} vs {lo} {hi}"
+            );
+        }
     }
 
     #[test]

@@ -5,18 +5,20 @@
 //! triangles or crossing-test polygons).
 
 mod cone;
+mod extent;
 mod patch;
 mod polygon;
 mod sphere;
 mod triangle;
 
 pub use cone::Cone;
+pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 
-use crate::math::Aabb;
+use crate::math::{Aabb, Vec3};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
@@ -33,6 +35,16 @@ impl Shape {
             Shape::Polygon(p) => p.bounds(),
             Shape::Patch(p) => p.bounds(),
             Shape::Cone(c) => c.bounds(),
+        }
+    }
+
+    /// The least and greatest `n·x` over the shape, for a unit `n`.
+    pub fn extent_along(&self, n: Vec3) -> Extent {
+        match self {
+            Shape::Sphere(s) => s.extent_along(n),
+            Shape::Polygon(p) => p.extent_along(n),
+            Shape::Patch(p) => p.extent_along(n),
+            Shape::Cone(c) => c.extent_along(n),
         }
     }
 

@@ -3,6 +3,7 @@
 //! patches are triangles; larger ones are triangulated like polygons and the
 //! normals interpolated within each piece.
 
+use super::extent::Extent;
 use crate::math::{Aabb, Vec3};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -20,6 +21,11 @@ impl Patch {
 
     pub fn bounds(&self) -> Aabb {
         Aabb::from_points(&self.vertices)
+    }
+
+    /// The extent along unit `n`, reached at vertices.
+    pub fn extent_along(&self, n: Vec3) -> Extent {
+        Extent::of_points(&self.vertices, n)
     }
 }
 

@@ -7,6 +7,7 @@
 //! a plane test followed by a 2D crossing test against the whole outline
 //! (Haines, "Point in Polygon Strategies", Graphics Gems IV).
 
+use super::extent::Extent;
 use crate::math::{Aabb, Ray, Vec3};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -52,6 +53,11 @@ impl Polygon {
 
     pub fn bounds(&self) -> Aabb {
         Aabb::from_points(&self.vertices)
+    }
+
+    /// The extent along unit `n`, reached at vertices.
+    pub fn extent_along(&self, n: Vec3) -> Extent {
+        Extent::of_points(&self.vertices, n)
     }
 
     /// Ear clipping of the outline into triangles that keep the polygon's

@@ -4,6 +4,7 @@
 //! closest-approach vector rather than `b² − c`, and the near root as `c / q`,
 //! so that small spheres far from the ray origin stay exact in `f32`.
 
+use super::extent::{dot64, Extent};
 use crate::math::{Aabb, Ray, Vec3};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,6 +30,14 @@ impl Sphere {
             self.center - Vec3::splat(self.radius),
             self.center + Vec3::splat(self.radius),
         )
+    }
+
+    /// The extent along unit `n`: `centre·n ± r` (`± r·|n|`, so that an
+    /// `f32` normal a rounding away from unit length is still exact).
+    pub fn extent_along(&self, n: Vec3) -> Extent {
+        let c = dot64(self.center, n);
+        let r = self.radius.abs() as f64 * dot64(n, n).sqrt();
+        Extent::outward(c - r, c + r)
     }
 
     /// The nearest distance in `(0, t_max)` at which the ray meets the sphere.
@@ -123,6 +132,15 @@ mod tests {
         let r = Ray::new(Vec3::ZERO, Vec3::Z);
         let t = s.intersect(&r, f32::INFINITY).unwrap();
         assert!((t - 9_999.999).abs() < 2e-3, "{t}");
+    }
+
+    #[test]
+    fn extent_along_a_diagonal() {
+        let s = Sphere::new(Vec3::new(1.0, 1.0, 1.0), 0.5, false);
+        let e = s.extent_along(Vec3::ONE.normalize());
+        let c = 3f32.sqrt();
+        assert!(e.min <= c - 0.5 && e.min > c - 0.5 - 1e-6);
+        assert!(e.max >= c + 0.5 && e.max < c + 0.5 + 1e-6);
     }
 
     #[test]
