@@ -28,6 +28,9 @@ pub struct Counters {
     pub triangle_tests: u64,
     pub cone_tests: u64,
     pub bbox_tests: u64,
+    /// Ray/bounding-volume tests of the slab hierarchy (seven slab pairs
+    /// each; boxes are counted in `bbox_tests`).
+    pub volume_tests: u64,
     pub sphere_hits: u64,
     pub polygon_hits: u64,
     pub triangle_hits: u64,
@@ -48,6 +51,7 @@ impl AddAssign for Counters {
         self.triangle_tests += o.triangle_tests;
         self.cone_tests += o.cone_tests;
         self.bbox_tests += o.bbox_tests;
+        self.volume_tests += o.volume_tests;
         self.sphere_hits += o.sphere_hits;
         self.polygon_hits += o.polygon_hits;
         self.triangle_hits += o.triangle_hits;
@@ -103,6 +107,10 @@ pub struct TestsReport {
     pub triangle: u64,
     pub cone: u64,
     pub bbox: u64,
+    /// Slab-volume tests: reported in the `"slabs"` section, kept here for
+    /// the text report.
+    #[serde(skip)]
+    pub volume: u64,
 }
 
 /// Seconds spent in each phase. `parse` includes generating a procedural
@@ -165,6 +173,7 @@ impl StatsReport {
                 triangle: c.triangle_tests,
                 cone: c.cone_tests,
                 bbox: c.bbox_tests,
+                volume: c.volume_tests,
             },
             hits: PerTypeReport {
                 sphere: c.sphere_hits,
@@ -263,6 +272,9 @@ impl StatsReport {
             }
         }
         let _ = writeln!(out, "  bbox       {:>14}", t.bbox);
+        if t.volume > 0 {
+            let _ = writeln!(out, "  volume     {:>14}   (slab volumes)", t.volume);
+        }
         let per_ray = |x: u64| {
             if r.total == 0 {
                 0.0
@@ -272,9 +284,14 @@ impl StatsReport {
         };
         let _ = writeln!(
             out,
-            "per ray      {:.2} object tests, {:.2} box tests",
+            "per ray      {:.2} object tests, {:.2} box tests{}",
             per_ray(t.sphere + t.polygon + t.triangle + t.cone),
-            per_ray(t.bbox)
+            per_ray(t.bbox),
+            if t.volume > 0 {
+                format!(", {:.2} volume tests", per_ray(t.volume))
+            } else {
+                String::new()
+            }
         );
         let tm = &self.time_s;
         let _ = writeln!(

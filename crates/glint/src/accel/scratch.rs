@@ -14,6 +14,10 @@ pub struct Scratch {
     pub mailbox: Vec<u32>,
     /// Id of the current ray; 0 is never used, so a fresh mailbox is clear.
     pub ray_id: u32,
+    /// Work list of traversals whose depth has no fixed bound (the slab
+    /// hierarchy's priority queue and stack), kept so that no ray allocates.
+    /// Empty between queries.
+    pub queue: Vec<u64>,
 }
 
 impl Scratch {
