@@ -5,7 +5,7 @@ use glint::{AccelKind, PolygonMode, RenderSettings, Scene};
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
-    /// Acceleration scheme: bvh (binned-SAH hierarchy) or list (test every object)
+    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object) or slabs (Kay-Kajiya slab hierarchy)
     #[arg(long, default_value = "bvh", value_parser = parse_accel)]
     pub accel: AccelKind,
     /// Follow the SPD testing procedure: (w+1)x(h+1) corner rays averaged into w x h pixels

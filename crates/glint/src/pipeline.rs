@@ -18,8 +18,9 @@ pub struct Prepared {
 
 pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
     let start = Instant::now();
-    let (geometry, boxes) = Geometry::compile(scene, polygons);
-    let accel = Accel::build(accel, boxes);
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, polygons, accel.extent_normals());
+    let accel = Accel::build_with_extents(accel, boxes, &extents);
     Prepared {
         geometry,
         accel,

@@ -8,16 +8,19 @@ mod bvh;
 mod list;
 mod sah;
 mod scratch;
+pub mod slabs;
 
 pub use bvh::Bvh;
 pub use list::ListAccel;
 pub use scratch::Scratch;
+pub use slabs::SlabHierarchy;
 
 use std::fmt;
 use std::str::FromStr;
 
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
-use crate::math::Ray;
+use crate::math::{Ray, Vec3};
+use crate::shapes::Extent;
 
 /// What stopped a shadow ray: the primitive, and for cell-based schemes the
 /// cell where it was found (for the voxel shadow cache).
@@ -47,15 +50,28 @@ pub enum AccelKind {
     Bvh,
     /// Every primitive tested: the ground truth.
     List,
+    /// Kay–Kajiya hierarchy of seven-slab volumes, Goldsmith–Salmon built.
+    Slabs,
 }
 
 impl AccelKind {
-    pub const ALL: [AccelKind; 2] = [AccelKind::Bvh, AccelKind::List];
+    pub const ALL: [AccelKind; 3] = [AccelKind::Bvh, AccelKind::List, AccelKind::Slabs];
 
     pub fn name(self) -> &'static str {
         match self {
             AccelKind::Bvh => "bvh",
             AccelKind::List => "list",
+            AccelKind::Slabs => "slabs",
+        }
+    }
+
+    /// The unit normals along which the scheme wants each primitive's own
+    /// extent (`Geometry::compile_along`, then `Accel::build_with_extents`);
+    /// empty for schemes that work from boxes.
+    pub fn extent_normals(self) -> &'static [Vec3] {
+        match self {
+            AccelKind::Slabs => &slabs::NORMALS,
+            _ => &[],
         }
     }
 }
@@ -73,7 +89,11 @@ impl FromStr for AccelKind {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                crate::Error::Invalid(format!("unknown accelerator '{s}' (expected bvh or list)"))
+                let names: Vec<_> = AccelKind::ALL.iter().map(|k| k.name()).collect();
+                crate::Error::Invalid(format!(
+                    "unknown accelerator '{s}' (expected one of: {})",
+                    names.join(", ")
+                ))
             })
     }
 }
@@ -83,13 +103,23 @@ impl FromStr for AccelKind {
 pub enum Accel {
     Bvh(Bvh),
     List(ListAccel),
+    Slabs(SlabHierarchy),
 }
 
 impl Accel {
     pub fn build(kind: AccelKind, prims: Vec<PrimBox>) -> Accel {
+        Accel::build_with_extents(kind, prims, &[])
+    }
+
+    /// As `build`, given each primitive's extents along
+    /// `kind.extent_normals()` (from `Geometry::compile_along`); schemes
+    /// that want none ignore them, and the slab hierarchy falls back to the
+    /// boxes' own extents, looser, when they are missing.
+    pub fn build_with_extents(kind: AccelKind, prims: Vec<PrimBox>, extents: &[Extent]) -> Accel {
         match kind {
             AccelKind::Bvh => Accel::Bvh(Bvh::build(prims)),
             AccelKind::List => Accel::List(ListAccel::build(prims)),
+            AccelKind::Slabs => Accel::Slabs(SlabHierarchy::build(prims, extents)),
         }
     }
 
@@ -97,6 +127,7 @@ impl Accel {
         match self {
             Accel::Bvh(_) => AccelKind::Bvh,
             Accel::List(_) => AccelKind::List,
+            Accel::Slabs(_) => AccelKind::Slabs,
         }
     }
 
@@ -104,7 +135,7 @@ impl Accel {
     /// its name and a JSON object of structure sizes and traversal counts.
     pub fn stats_section(
         &self,
-        _counters: &crate::stats::Counters,
+        counters: &crate::stats::Counters,
     ) -> (&'static str, serde_json::Value) {
         match self {
             Accel::Bvh(b) => (
@@ -112,6 +143,14 @@ impl Accel {
                 serde_json::json!({ "nodes": b.node_count(), "width": 4, "bytes": b.heap_bytes() }),
             ),
             Accel::List(l) => ("list", serde_json::json!({ "bytes": l.heap_bytes() })),
+            Accel::Slabs(s) => (
+                "slabs",
+                serde_json::json!({
+                    "nodes": s.node_count(),
+                    "volume_tests": counters.volume_tests,
+                    "bytes": s.heap_bytes(),
+                }),
+            ),
         }
     }
 
@@ -120,6 +159,7 @@ impl Accel {
         match self {
             Accel::Bvh(b) => b.heap_bytes(),
             Accel::List(l) => l.heap_bytes(),
+            Accel::Slabs(s) => s.heap_bytes(),
         }
     }
 }
@@ -130,6 +170,7 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.nearest(geom, ray, t_max, s),
             Accel::List(l) => l.nearest(geom, ray, t_max, s),
+            Accel::Slabs(a) => a.nearest(geom, ray, t_max, s),
         }
     }
 
@@ -138,6 +179,7 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.blocker(geom, ray, t_max, s),
             Accel::List(l) => l.blocker(geom, ray, t_max, s),
+            Accel::Slabs(a) => a.blocker(geom, ray, t_max, s),
         }
     }
 }
