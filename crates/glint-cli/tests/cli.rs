@@ -298,3 +298,40 @@ fn unwritable_output_exits_1() {
         .code(1)
         .stderr(predicate::str::contains("x.png"));
 }
+
+#[test]
+fn slab_hierarchy_reports_its_section_and_the_same_rays_as_the_bvh() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |accel: &str| {
+        let json_path = dir.path().join(format!("{accel}.json"));
+        let out = glint()
+            .current_dir(dir.path())
+            .args(["render", "--width", "64", "--height", "48", "--quiet"])
+            .args(["--accel", accel, "--stats", "--stats-json"])
+            .arg(&json_path)
+            .assert()
+            .success();
+        let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&json_path).unwrap()).unwrap();
+        (v, text)
+    };
+    let (slabs, text) = run("slabs");
+    let (bvh, _) = run("bvh");
+    assert_eq!(slabs["settings"]["accel"], "slabs");
+    assert!(slabs["slabs"]["nodes"].as_u64().unwrap() > 0);
+    assert!(slabs["slabs"]["volume_tests"].as_u64().unwrap() > 0);
+    assert_eq!(slabs["tests"]["bbox"], 0);
+    assert!(slabs["tests"].get("volume").is_none());
+    assert_eq!(slabs["rays"], bvh["rays"]);
+    assert!(text.contains("volume tests"), "{text}");
+}
+
+#[test]
+fn unknown_accelerator_lists_the_schemes() {
+    glint()
+        .args(["render", "--accel", "octree"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("slabs").and(predicate::str::contains("list")));
+}
