@@ -18,8 +18,9 @@ pub struct Prepared {
 
 pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
     let start = Instant::now();
-    let (geometry, boxes) = Geometry::compile(scene, polygons);
-    build(geometry, boxes, accel, start)
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, polygons, accel.extent_normals());
+    build(geometry, boxes, &extents, accel, start)
 }
 
 /// As `prepare`, but empties `scene.objects` once they are compiled: the
@@ -31,18 +32,20 @@ pub fn prepare_releasing_objects(
     polygons: PolygonMode,
 ) -> Prepared {
     let start = Instant::now();
-    let (geometry, boxes) = Geometry::compile(scene, polygons);
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, polygons, accel.extent_normals());
     scene.objects = Vec::new();
-    build(geometry, boxes, accel, start)
+    build(geometry, boxes, &extents, accel, start)
 }
 
 fn build(
     geometry: Geometry,
     boxes: Vec<crate::geometry::PrimBox>,
+    extents: &[crate::shapes::Extent],
     accel: AccelKind,
     start: Instant,
 ) -> Prepared {
-    let accel = Accel::build(accel, boxes);
+    let accel = Accel::build_with_extents(accel, boxes, extents);
     Prepared {
         geometry,
         accel,

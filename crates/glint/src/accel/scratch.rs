@@ -18,6 +18,10 @@ pub struct Scratch {
     /// ray pays for setting one up: (node or first primitive, primitive
     /// count or 0 for a node, entry distance).
     pub stack: Vec<(u32, u8, f32)>,
+    /// Work list of traversals whose depth has no fixed bound (the slab
+    /// hierarchy's priority queue and stack), kept so that no ray allocates.
+    /// Empty between queries.
+    pub queue: Vec<u64>,
 }
 
 impl Scratch {
