@@ -53,7 +53,7 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
         let mut trace_ms = Vec::new();
         let mut last = None;
         for run in 0..=args.runs {
-            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.compile());
             let start = Instant::now();
             let out = glint::render(
                 &scene,

@@ -1,7 +1,7 @@
 //! Options shared by `render` and `bench`: how to trace, not where to write.
 
 use clap::Args;
-use glint::{AccelKind, PolygonMode, RenderSettings, Scene};
+use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
@@ -35,12 +35,19 @@ pub struct TraceOptions {
     /// How polygons of more than three vertices are intersected: triangulate (ear clipping) or crossing (2D crossing test)
     #[arg(long, default_value = "triangulate", value_parser = parse_polygons)]
     pub polygons: PolygonMode,
+    /// Ray/triangle test: badouel (2D projection), moller (Möller–Trumbore) or snyder-barr (3D barycentric)
+    #[arg(long, default_value = "badouel", value_parser = parse_triangle_test)]
+    pub triangle_test: TriangleTest,
     /// Skip unknown NFF keywords with a warning instead of failing
     #[arg(long)]
     pub lenient: bool,
 }
 
 fn parse_accel(s: &str) -> Result<AccelKind, String> {
+    s.parse().map_err(|e: glint::Error| e.to_string())
+}
+
+fn parse_triangle_test(s: &str) -> Result<TriangleTest, String> {
     s.parse().map_err(|e: glint::Error| e.to_string())
 }
 
@@ -55,6 +62,14 @@ fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
 }
 
 impl TraceOptions {
+    /// How the scene's shapes are compiled.
+    pub fn compile(&self) -> CompileOptions {
+        CompileOptions {
+            polygons: self.polygons,
+            triangle_test: self.triangle_test,
+        }
+    }
+
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
         let mut s = RenderSettings::for_scene(scene);
         s.width = self.width.unwrap_or(s.width);
@@ -78,6 +93,7 @@ impl TraceOptions {
             samples: settings.samples,
             two_sided: settings.two_sided,
             polygons: self.polygons.name().to_string(),
+            triangle_test: self.triangle_test.name().to_string(),
         }
     }
 }

@@ -45,7 +45,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     }
     let scene = loaded.scene;
     let settings = args.trace.settings(&scene);
-    let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+    let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.compile());
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
     let out = glint::render(

@@ -298,3 +298,34 @@ fn unwritable_output_exits_1() {
         .code(1)
         .stderr(predicate::str::contains("x.png"));
 }
+
+#[test]
+fn triangle_test_is_chosen_and_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "tri.nff",
+        &format!("{VIEW}l 0 0 5\np 3 -1 -1 0 1 -1 0 0 1 0\n"),
+    );
+    let mut eye_hits = Vec::new();
+    for test in ["badouel", "moller", "snyder-barr"] {
+        let json = dir.path().join(format!("{test}.json"));
+        glint()
+            .args(["render", "-q", &scene, "--triangle-test", test, "-o"])
+            .arg(dir.path().join(format!("{test}.png")))
+            .arg("--stats-json")
+            .arg(&json)
+            .assert()
+            .success();
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+        assert_eq!(v["settings"]["triangle_test"], test);
+        assert!(v["tests"]["triangle"].as_u64().unwrap() > 0);
+        eye_hits.push(v["rays"]["eye_hit"].as_u64().unwrap());
+    }
+    assert!(eye_hits[0] > 0 && eye_hits.iter().all(|&h| h == eye_hits[0]));
+    glint()
+        .args(["render", &scene, "--triangle-test", "plucker"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("badouel, moller or snyder-barr"));
+}

@@ -1,14 +1,23 @@
 //! The scene's shapes compiled for intersection. Each kind of primitive is
 //! kept in its own dense array (a sphere costs 24 bytes with its material,
-//! a triangle 44), and accelerators refer to primitives by `PrimId`: the kind
-//! in the top 3 bits, the index in the rest. Polygons become Badouel
+//! a triangle 44 to 52), and accelerators refer to primitives by `PrimId`:
+//! the kind in the top 4 bits, the index in the rest. Polygons become
 //! triangles by ear clipping, or crossing-test polygons (`PolygonMode`);
 //! patches become triangles with vertex normals.
+//!
+//! Triangles are prepared for one of three tests (`TriangleTest`), chosen
+//! here, once, for the whole scene: each test has its own array and its own
+//! `PrimKind`, so the choice costs nothing per ray beyond the `match` on the
+//! kind that every test already goes through.
+
+use std::fmt;
+use std::str::FromStr;
 
 use crate::math::{Aabb, Ray, Vec3};
 use crate::scene::Scene;
 use crate::shapes::{
-    interpolate_normal, triangle_bounds, Cone, FlatPolygon, Polygon, Shape, Sphere, Triangle,
+    interpolate_normal, triangle_bounds, Cone, FlatPolygon, MollerTriangle, Polygon, Shape,
+    SnyderBarrTriangle, Sphere, Triangle,
 };
 use crate::stats::Counters;
 
@@ -32,13 +41,97 @@ impl PolygonMode {
     }
 }
 
+/// Which ray/triangle test every triangle (polygon pieces and patches) is
+/// prepared for. All three return the same distance and barycentric
+/// coordinates up to rounding.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TriangleTest {
+    /// Badouel (Graphics Gems, 1990): plane, then 2D barycentrics in the
+    /// projection that drops the dominant normal axis.
+    #[default]
+    Badouel,
+    /// Möller–Trumbore (1997): Cramer's rule on the edges, no plane stored.
+    Moller,
+    /// Snyder–Barr (1987): plane, then 3D barycentrics from cross products.
+    SnyderBarr,
+}
+
+impl TriangleTest {
+    pub const ALL: [TriangleTest; 3] = [
+        TriangleTest::Badouel,
+        TriangleTest::Moller,
+        TriangleTest::SnyderBarr,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TriangleTest::Badouel => "badouel",
+            TriangleTest::Moller => "moller",
+            TriangleTest::SnyderBarr => "snyder-barr",
+        }
+    }
+}
+
+impl fmt::Display for TriangleTest {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for TriangleTest {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<TriangleTest> {
+        TriangleTest::ALL
+            .into_iter()
+            .find(|t| t.name() == s)
+            .ok_or_else(|| {
+                crate::Error::Invalid(format!(
+                    "unknown triangle test '{s}' (expected badouel, moller or snyder-barr)"
+                ))
+            })
+    }
+}
+
+/// How shapes are compiled. A bare `PolygonMode` converts into one with the
+/// default triangle test, so `Geometry::compile(&scene, PolygonMode::...)`
+/// keeps working.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CompileOptions {
+    pub polygons: PolygonMode,
+    pub triangle_test: TriangleTest,
+}
+
+impl From<PolygonMode> for CompileOptions {
+    fn from(polygons: PolygonMode) -> CompileOptions {
+        CompileOptions {
+            polygons,
+            ..CompileOptions::default()
+        }
+    }
+}
+
+impl From<TriangleTest> for CompileOptions {
+    fn from(triangle_test: TriangleTest) -> CompileOptions {
+        CompileOptions {
+            triangle_test,
+            ..CompileOptions::default()
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PrimKind {
     Sphere = 0,
+    /// A flat triangle prepared for Badouel's test.
     Triangle = 1,
+    /// A smooth-shaded triangle prepared for Badouel's test.
     PatchTriangle = 2,
     Cone = 3,
     Polygon = 4,
+    MollerTriangle = 5,
+    MollerPatch = 6,
+    SnyderBarrTriangle = 7,
+    SnyderBarrPatch = 8,
 }
 
 /// A primitive's kind and its index in that kind's array.
@@ -46,7 +139,7 @@ pub enum PrimKind {
 pub struct PrimId(u32);
 
 impl PrimId {
-    const SHIFT: u32 = 29;
+    const SHIFT: u32 = 28;
     pub const MAX_INDEX: u32 = (1 << Self::SHIFT) - 1;
 
     #[inline]
@@ -62,7 +155,11 @@ impl PrimId {
             1 => PrimKind::Triangle,
             2 => PrimKind::PatchTriangle,
             3 => PrimKind::Cone,
-            _ => PrimKind::Polygon,
+            4 => PrimKind::Polygon,
+            5 => PrimKind::MollerTriangle,
+            6 => PrimKind::MollerPatch,
+            7 => PrimKind::SnyderBarrTriangle,
+            _ => PrimKind::SnyderBarrPatch,
         }
     }
 
@@ -102,11 +199,19 @@ pub struct SurfacePoint {
 
 #[derive(Clone, Debug, Default)]
 pub struct Geometry {
+    options: CompileOptions,
     spheres: Vec<Sphere>,
     sphere_material: Vec<u32>,
+    /// Flat triangles, in the array of the selected test (the other two stay
+    /// empty); `triangle_material` is indexed alike whichever it is.
     triangles: Vec<Triangle>,
+    moller_triangles: Vec<MollerTriangle>,
+    snyder_barr_triangles: Vec<SnyderBarrTriangle>,
     triangle_material: Vec<u32>,
+    /// Patch triangles, likewise.
     patches: Vec<Triangle>,
+    moller_patches: Vec<MollerTriangle>,
+    snyder_barr_patches: Vec<SnyderBarrTriangle>,
     patch_normals: Vec<[Vec3; 3]>,
     patch_material: Vec<u32>,
     cones: Vec<Cone>,
@@ -119,8 +224,12 @@ pub struct Geometry {
 impl Geometry {
     /// Compiles the scene's objects, returning the geometry and the boxes of
     /// its primitives for the accelerator build.
-    pub fn compile(scene: &Scene, mode: PolygonMode) -> (Geometry, Vec<PrimBox>) {
-        let mut g = Geometry::default();
+    pub fn compile(scene: &Scene, options: impl Into<CompileOptions>) -> (Geometry, Vec<PrimBox>) {
+        let options = options.into();
+        let mut g = Geometry {
+            options,
+            ..Geometry::default()
+        };
         let mut boxes = Vec::with_capacity(scene.objects.len());
         for object in &scene.objects {
             let m = object.material;
@@ -143,7 +252,7 @@ impl Geometry {
                 }
                 Shape::Polygon(p) => {
                     let v = &p.vertices;
-                    if mode == PolygonMode::Crossing && v.len() > 3 {
+                    if options.polygons == PolygonMode::Crossing && v.len() > 3 {
                         boxes.push(PrimBox {
                             id: PrimId::new(PrimKind::Polygon, g.polygons.len() as u32),
                             bounds: p.bounds(),
@@ -154,32 +263,17 @@ impl Geometry {
                     }
                     let normal = Polygon::corner_normal(v);
                     for [i, j, k] in Polygon::triangulate(v) {
-                        let (a, b, c) = (v[i as usize], v[j as usize], v[k as usize]);
-                        if let Some(t) = Triangle::with_normal(a, b, c, normal) {
-                            boxes.push(PrimBox {
-                                id: PrimId::new(PrimKind::Triangle, g.triangles.len() as u32),
-                                bounds: triangle_bounds(a, b, c),
-                            });
-                            g.triangles.push(t);
-                            g.triangle_material.push(m);
-                        }
+                        let corners = [i, j, k].map(|n| v[n as usize]);
+                        boxes.extend(g.add_triangle(corners, normal, None, m));
                     }
                 }
                 Shape::Patch(p) => {
                     let v = &p.vertices;
                     let normal = Polygon::corner_normal(v);
                     for [i, j, k] in Polygon::triangulate(v) {
-                        let (a, b, c) = (v[i as usize], v[j as usize], v[k as usize]);
-                        if let Some(t) = Triangle::with_normal(a, b, c, normal) {
-                            boxes.push(PrimBox {
-                                id: PrimId::new(PrimKind::PatchTriangle, g.patches.len() as u32),
-                                bounds: triangle_bounds(a, b, c),
-                            });
-                            g.patches.push(t);
-                            g.patch_normals
-                                .push([i, j, k].map(|n| p.normals[n as usize]));
-                            g.patch_material.push(m);
-                        }
+                        let corners = [i, j, k].map(|n| v[n as usize]);
+                        let normals = [i, j, k].map(|n| p.normals[n as usize]);
+                        boxes.extend(g.add_triangle(corners, normal, Some(normals), m));
                     }
                 }
             }
@@ -187,11 +281,80 @@ impl Geometry {
         (g, boxes)
     }
 
+    /// Prepares one piece of a polygon (`shading` absent) or patch, facing
+    /// along `normal`, for the selected test. A piece is kept exactly when
+    /// Badouel's preparation accepts it, and every test is given Badouel's
+    /// unit normal for shading, so that the three tests see the same
+    /// primitives, the accelerator the same boxes and the shader the same
+    /// normals: only the hit computation differs.
+    fn add_triangle(
+        &mut self,
+        [a, b, c]: [Vec3; 3],
+        normal: Vec3,
+        shading: Option<[Vec3; 3]>,
+        material: u32,
+    ) -> Option<PrimBox> {
+        let badouel = Triangle::with_normal(a, b, c, normal)?;
+        let front = badouel.normal();
+        let flat = shading.is_none();
+        let index = if flat {
+            self.triangle_material.len()
+        } else {
+            self.patch_material.len()
+        } as u32;
+        let kind = match (self.options.triangle_test, flat) {
+            (TriangleTest::Badouel, true) => {
+                self.triangles.push(badouel);
+                PrimKind::Triangle
+            }
+            (TriangleTest::Badouel, false) => {
+                self.patches.push(badouel);
+                PrimKind::PatchTriangle
+            }
+            (TriangleTest::Moller, _) => {
+                let t = MollerTriangle::with_normal(a, b, c, front)?;
+                if flat {
+                    self.moller_triangles.push(t);
+                    PrimKind::MollerTriangle
+                } else {
+                    self.moller_patches.push(t);
+                    PrimKind::MollerPatch
+                }
+            }
+            (TriangleTest::SnyderBarr, _) => {
+                let t = SnyderBarrTriangle::with_normal(a, b, c, front)?;
+                if flat {
+                    self.snyder_barr_triangles.push(t);
+                    PrimKind::SnyderBarrTriangle
+                } else {
+                    self.snyder_barr_patches.push(t);
+                    PrimKind::SnyderBarrPatch
+                }
+            }
+        };
+        match shading {
+            None => self.triangle_material.push(material),
+            Some(normals) => {
+                self.patch_normals.push(normals);
+                self.patch_material.push(material);
+            }
+        }
+        Some(PrimBox {
+            id: PrimId::new(kind, index),
+            bounds: triangle_bounds(a, b, c),
+        })
+    }
+
+    /// The options the geometry was compiled with.
+    pub fn options(&self) -> CompileOptions {
+        self.options
+    }
+
     /// Number of compiled primitives of all kinds.
     pub fn len(&self) -> usize {
         self.spheres.len()
-            + self.triangles.len()
-            + self.patches.len()
+            + self.triangle_material.len()
+            + self.patch_material.len()
             + self.cones.len()
             + self.polygons.len()
     }
@@ -204,8 +367,11 @@ impl Geometry {
     pub fn heap_bytes(&self) -> usize {
         use std::mem::size_of;
         self.spheres.capacity() * size_of::<Sphere>()
-            + self.triangles.capacity() * size_of::<Triangle>()
-            + self.patches.capacity() * size_of::<Triangle>()
+            + (self.triangles.capacity() + self.patches.capacity()) * size_of::<Triangle>()
+            + (self.moller_triangles.capacity() + self.moller_patches.capacity())
+                * size_of::<MollerTriangle>()
+            + (self.snyder_barr_triangles.capacity() + self.snyder_barr_patches.capacity())
+                * size_of::<SnyderBarrTriangle>()
             + self.patch_normals.capacity() * size_of::<[Vec3; 3]>()
             + self.cones.capacity() * size_of::<Cone>()
             + self.polygons.capacity() * size_of::<FlatPolygon>()
@@ -231,15 +397,39 @@ impl Geometry {
             }
             PrimKind::Triangle => {
                 c.triangle_tests += 1;
-                let h = self.triangles[i].intersect(ray, t_max)?;
+                let (t, beta, gamma) = self.triangles[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                h
+                (t, beta, gamma)
             }
             PrimKind::PatchTriangle => {
                 c.triangle_tests += 1;
-                let h = self.patches[i].intersect(ray, t_max)?;
+                let (t, beta, gamma) = self.patches[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                h
+                (t, beta, gamma)
+            }
+            PrimKind::MollerTriangle => {
+                c.triangle_tests += 1;
+                let (t, beta, gamma) = self.moller_triangles[i].intersect(ray, t_max)?;
+                c.triangle_hits += 1;
+                (t, beta, gamma)
+            }
+            PrimKind::MollerPatch => {
+                c.triangle_tests += 1;
+                let (t, beta, gamma) = self.moller_patches[i].intersect(ray, t_max)?;
+                c.triangle_hits += 1;
+                (t, beta, gamma)
+            }
+            PrimKind::SnyderBarrTriangle => {
+                c.triangle_tests += 1;
+                let (t, beta, gamma) = self.snyder_barr_triangles[i].intersect(ray, t_max)?;
+                c.triangle_hits += 1;
+                (t, beta, gamma)
+            }
+            PrimKind::SnyderBarrPatch => {
+                c.triangle_tests += 1;
+                let (t, beta, gamma) = self.snyder_barr_patches[i].intersect(ray, t_max)?;
+                c.triangle_hits += 1;
+                (t, beta, gamma)
             }
             PrimKind::Cone => {
                 c.cone_tests += 1;
@@ -275,8 +465,20 @@ impl Geometry {
                 let n = self.triangles[i].normal();
                 (p, n, n, self.triangle_material[i])
             }
-            PrimKind::PatchTriangle => {
-                let n = self.patches[i].normal();
+            PrimKind::MollerTriangle => {
+                let n = self.moller_triangles[i].normal();
+                (p, n, n, self.triangle_material[i])
+            }
+            PrimKind::SnyderBarrTriangle => {
+                let n = self.snyder_barr_triangles[i].normal();
+                (p, n, n, self.triangle_material[i])
+            }
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                let n = match hit.prim.kind() {
+                    PrimKind::MollerPatch => self.moller_patches[i].normal(),
+                    PrimKind::SnyderBarrPatch => self.snyder_barr_patches[i].normal(),
+                    _ => self.patches[i].normal(),
+                };
                 let s = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
                 let s = if s == Vec3::ZERO { n } else { s };
                 (p, n, s, self.patch_material[i])
@@ -327,6 +529,10 @@ mod tests {
             PrimKind::PatchTriangle,
             PrimKind::Cone,
             PrimKind::Polygon,
+            PrimKind::MollerTriangle,
+            PrimKind::MollerPatch,
+            PrimKind::SnyderBarrTriangle,
+            PrimKind::SnyderBarrPatch,
         ] {
             for index in [0, 1, 12345, PrimId::MAX_INDEX] {
                 let id = PrimId::new(kind, index);
@@ -381,5 +587,113 @@ mod tests {
             .intersect(boxes[1].id, &ray, f32::INFINITY, &mut Counters::default())
             .unwrap();
         assert_eq!(g.surface(&hit, &ray).material, 1);
+    }
+
+    fn with_test(triangle_test: TriangleTest) -> CompileOptions {
+        CompileOptions {
+            triangle_test,
+            ..CompileOptions::default()
+        }
+    }
+
+    #[test]
+    fn each_triangle_test_has_its_own_kinds_and_the_same_boxes() {
+        let scene = scene_with(vec![
+            Shape::Polygon(Polygon::new(vec![
+                Vec3::ZERO,
+                Vec3::X,
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::Y,
+            ])),
+            Shape::Patch(Patch::new(
+                vec![Vec3::Z, Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)],
+                vec![Vec3::Z; 3],
+            )),
+        ]);
+        let kinds = |test| {
+            let (g, boxes) = Geometry::compile(&scene, with_test(test));
+            assert_eq!((g.len(), g.options().triangle_test), (3, test));
+            let bounds: Vec<_> = boxes.iter().map(|b| b.bounds).collect();
+            (
+                boxes.iter().map(|b| b.id.kind()).collect::<Vec<_>>(),
+                bounds,
+            )
+        };
+        let (badouel, bounds) = kinds(TriangleTest::Badouel);
+        assert_eq!(
+            badouel,
+            [
+                PrimKind::Triangle,
+                PrimKind::Triangle,
+                PrimKind::PatchTriangle
+            ]
+        );
+        let (moller, moller_bounds) = kinds(TriangleTest::Moller);
+        assert_eq!(
+            moller,
+            [
+                PrimKind::MollerTriangle,
+                PrimKind::MollerTriangle,
+                PrimKind::MollerPatch
+            ]
+        );
+        let (snyder_barr, snyder_barr_bounds) = kinds(TriangleTest::SnyderBarr);
+        assert_eq!(
+            snyder_barr,
+            [
+                PrimKind::SnyderBarrTriangle,
+                PrimKind::SnyderBarrTriangle,
+                PrimKind::SnyderBarrPatch
+            ]
+        );
+        assert_eq!((&moller_bounds, &snyder_barr_bounds), (&bounds, &bounds));
+        // A bare polygon mode still compiles, with Badouel's test.
+        let (g, _) = Geometry::compile(&scene, PolygonMode::Crossing);
+        assert_eq!(g.options().triangle_test, TriangleTest::Badouel);
+    }
+
+    #[test]
+    fn every_test_hits_and_shades_a_patch_the_same() {
+        let n0 = Vec3::new(-1.0, 0.0, 1.0).normalize();
+        let patch = Shape::Patch(Patch::new(
+            vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+            vec![n0, Vec3::Z, Vec3::Z],
+        ));
+        let flat = Shape::Polygon(Polygon::new(vec![
+            Vec3::new(0.0, 0.0, -1.0),
+            Vec3::new(0.0, 1.0, -1.0),
+            Vec3::new(1.0, 0.0, -1.0),
+        ]));
+        let scene = scene_with(vec![patch, flat]);
+        let ray = Ray::new(Vec3::new(0.25, 0.25, 1.0), -Vec3::Z);
+        for test in TriangleTest::ALL {
+            let (g, boxes) = Geometry::compile(&scene, with_test(test));
+            let mut c = Counters::default();
+            let hit = g
+                .intersect(boxes[0].id, &ray, f32::INFINITY, &mut c)
+                .unwrap();
+            assert!((hit.t - 1.0).abs() < 1e-6, "{test}");
+            assert!((hit.beta - 0.25).abs() < 1e-6 && (hit.gamma - 0.25).abs() < 1e-6);
+            let s = g.surface(&hit, &ray);
+            assert_eq!((s.geometric_normal, s.material), (Vec3::Z, 0), "{test}");
+            let want = (n0 * 0.5 + Vec3::Z * 0.5).normalize();
+            assert!((s.shading_normal - want).length() < 1e-5, "{test}");
+            // The flat triangle below faces down, as wound.
+            let hit = g
+                .intersect(boxes[1].id, &ray, f32::INFINITY, &mut c)
+                .unwrap();
+            let s = g.surface(&hit, &ray);
+            assert_eq!((s.geometric_normal, s.material), (-Vec3::Z, 1), "{test}");
+            assert_eq!((c.triangle_tests, c.triangle_hits), (2, 2), "{test}");
+        }
+    }
+
+    #[test]
+    fn triangle_tests_parse_by_name() {
+        for test in TriangleTest::ALL {
+            assert_eq!(test.name().parse::<TriangleTest>().unwrap(), test);
+        }
+        assert!("moeller".parse::<TriangleTest>().is_err());
+        assert_eq!(TriangleTest::default(), TriangleTest::Badouel);
     }
 }

@@ -18,7 +18,7 @@ pub mod stats;
 
 pub use accel::{Accel, AccelKind};
 pub use error::{Error, Result};
-pub use geometry::{Geometry, PolygonMode};
+pub use geometry::{CompileOptions, Geometry, PolygonMode, TriangleTest};
 pub use math::{Aabb, Color, Ray, Vec3};
 pub use render::{render, Image, RenderSettings, Window};
 pub use scene::{Camera, Light, Material, Object, Scene};

@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use crate::accel::{Accel, AccelKind};
-use crate::geometry::{Geometry, PolygonMode};
+use crate::geometry::{CompileOptions, Geometry};
 use crate::scene::Scene;
 
 /// A scene ready to be traced.
@@ -16,9 +16,11 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
-pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
+/// `options` is a `CompileOptions`, or a bare `PolygonMode` for the default
+/// triangle test.
+pub fn prepare(scene: &Scene, accel: AccelKind, options: impl Into<CompileOptions>) -> Prepared {
     let start = Instant::now();
-    let (geometry, boxes) = Geometry::compile(scene, polygons);
+    let (geometry, boxes) = Geometry::compile(scene, options);
     let accel = Accel::build(accel, boxes);
     Prepared {
         geometry,

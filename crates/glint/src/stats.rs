@@ -72,6 +72,8 @@ pub struct SettingsReport {
     pub samples: u32,
     pub two_sided: bool,
     pub polygons: String,
+    /// The ray/triangle test: `badouel`, `moller` or `snyder-barr`.
+    pub triangle_test: String,
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -209,8 +211,9 @@ impl StatsReport {
         );
         let _ = writeln!(
             out,
-            "settings     accel {}, {}, depth {}, {} thread(s), {} sample(s){}",
+            "settings     accel {}, {} triangles, {}, depth {}, {} thread(s), {} sample(s){}",
             s.accel,
+            s.triangle_test,
             if s.spd {
                 "SPD procedure"
             } else {

@@ -1,20 +1,24 @@
 //! The primitives, a closed set: one file each, with bounds, intersection,
 //! normal and tests. `Shape` is the scene model's form (what the file said);
 //! `crate::geometry` compiles shapes into the forms the intersection loop
-//! uses (spheres and cones as they are, polygons and patches as Badouel
-//! triangles or crossing-test polygons).
+//! uses (spheres and cones as they are, polygons and patches as triangles
+//! for one of three tests or as crossing-test polygons).
 
 mod cone;
 mod patch;
 mod polygon;
 mod sphere;
 mod triangle;
+mod triangle_moller;
+mod triangle_snyder_barr;
 
 pub use cone::Cone;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
+pub use triangle_moller::MollerTriangle;
+pub use triangle_snyder_barr::SnyderBarrTriangle;
 
 use crate::math::Aabb;
 
