@@ -46,7 +46,7 @@ struct Row {
 pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
     let mut rows = Vec::new();
     for name in &args.scenes {
-        let loaded = source::load(Some(name), args.trace.lenient)?;
+        let loaded = source::load(Some(name), &args.trace.reading.nff())?;
         let scene = loaded.scene;
         let settings = args.trace.settings(&scene);
         let mut build_ms = Vec::new();

@@ -2,15 +2,15 @@
 
 use clap::Args;
 
+use crate::options::ReadOptions;
 use crate::source;
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
     /// NFF scene file, or - for standard input (default: the built-in scene)
     pub scene: Option<String>,
-    /// Skip unknown NFF keywords with a warning instead of failing
-    #[arg(long)]
-    pub lenient: bool,
+    #[command(flatten)]
+    pub reading: ReadOptions,
 }
 
 fn v3(v: glint::Vec3) -> String {
@@ -18,17 +18,21 @@ fn v3(v: glint::Vec3) -> String {
 }
 
 pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
-    let loaded = source::load(args.scene.as_deref(), args.lenient)?;
+    let loaded = source::load(args.scene.as_deref(), &args.reading.nff())?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
     let s = &loaded.scene;
     let p = s.primitive_counts();
     println!("scene       {}", s.name);
-    println!(
+    print!(
         "primitives  {} total: {} spheres, {} polygons, {} patches, {} cones",
         p.total, p.sphere, p.polygon, p.patch, p.cone
     );
+    if p.polyhedron > 0 {
+        print!(", {} polyhedra", p.polyhedron);
+    }
+    println!();
     let b = s.bounds();
     if b.is_empty() {
         println!("bounds      (empty)");

@@ -1,6 +1,7 @@
 //! Options shared by `render` and `bench`: how to trace, not where to write.
 
 use clap::Args;
+use glint::formats::nff::NffOptions;
 use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 
 #[derive(Args, Clone, Debug)]
@@ -38,9 +39,28 @@ pub struct TraceOptions {
     /// Ray/triangle test: badouel (2D projection), moller (Möller–Trumbore) or snyder-barr (3D barycentric)
     #[arg(long, default_value = "badouel", value_parser = parse_triangle_test)]
     pub triangle_test: TriangleTest,
+    #[command(flatten)]
+    pub reading: ReadOptions,
+}
+
+/// How scene files are read (render, bench and info).
+#[derive(Args, Clone, Debug)]
+pub struct ReadOptions {
     /// Skip unknown NFF keywords with a warning instead of failing
     #[arg(long)]
     pub lenient: bool,
+    /// Plain NFF only: refuse glint's extensions (the polyhedron keyword ph)
+    #[arg(long)]
+    pub strict: bool,
+}
+
+impl ReadOptions {
+    pub fn nff(&self) -> NffOptions {
+        NffOptions {
+            lenient: self.lenient,
+            strict: self.strict,
+        }
+    }
 }
 
 fn parse_accel(s: &str) -> Result<AccelKind, String> {

@@ -37,7 +37,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let start = Instant::now();
     // Refuse a bad output name before doing any work.
     ImageFormat::from_path(&args.output)?;
-    let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
+    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.nff())?;
     if !args.quiet {
         for w in &loaded.warnings {
             eprintln!("warning: {w}");

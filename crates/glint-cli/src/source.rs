@@ -19,19 +19,18 @@ pub struct Loaded {
     pub seconds: f64,
 }
 
-pub fn load(source: Option<&str>, lenient: bool) -> Result<Loaded, Error> {
+pub fn load(source: Option<&str>, options: &NffOptions) -> Result<Loaded, Error> {
     let start = Instant::now();
-    let options = NffOptions { lenient };
     let parsed = match source {
-        None => nff::parse(BUILTIN, BUILTIN_NAME, &options)?,
+        None => nff::parse(BUILTIN, BUILTIN_NAME, options)?,
         Some("-") => {
             let mut text = String::new();
             std::io::stdin()
                 .read_to_string(&mut text)
                 .map_err(|e| Error::io("<stdin>", e))?;
-            nff::parse(&text, "<stdin>", &options)?
+            nff::parse(&text, "<stdin>", options)?
         }
-        Some(path) => nff::read_path(Path::new(path), &options)?,
+        Some(path) => nff::read_path(Path::new(path), options)?,
     };
     Ok(Loaded {
         scene: parsed.scene,

@@ -299,6 +299,11 @@ fn unwritable_output_exits_1() {
         .stderr(predicate::str::contains("x.png"));
 }
 
+/// A glint-extension scene: one polyhedron (the unit cube as six planes).
+fn polyhedron_scene() -> String {
+    format!("{VIEW}l 2 3 4\nph 6\n1 0 0 1\n-1 0 0 1\n0 1 0 1\n0 -1 0 1\n0 0 1 1\n0 0 -1 1\n")
+}
+
 #[test]
 fn triangle_test_is_chosen_and_reported() {
     let dir = tempfile::tempdir().unwrap();
@@ -328,4 +333,65 @@ fn triangle_test_is_chosen_and_reported() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("badouel, moller or snyder-barr"));
+}
+
+#[test]
+fn polyhedra_render_and_are_counted() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(dir.path(), "cube.nff", &polyhedron_scene());
+    let json = dir.path().join("cube.json");
+    glint()
+        .args(["render", "-q", &scene, "-o"])
+        .arg(dir.path().join("cube.png"))
+        .arg("--stats-json")
+        .arg(&json)
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["primitives"]["polyhedron"], 1);
+    assert_eq!(v["primitives"]["total"], 1);
+    assert!(v["tests"]["polyhedron"].as_u64().unwrap() > 0);
+    assert!(v["rays"]["eye_hit"].as_u64().unwrap() > 0);
+    glint()
+        .args(["info", &scene])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("1 polyhedra"));
+}
+
+#[test]
+fn strict_refuses_the_polyhedron_extension_with_its_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(dir.path(), "cube.nff", &polyhedron_scene());
+    let out = dir.path().join("cube.png");
+    for command in ["render", "info", "bench"] {
+        glint()
+            .args([command, "--strict", &scene])
+            .args(if command == "render" {
+                vec!["-o", out.to_str().unwrap()]
+            } else {
+                vec![]
+            })
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!("{scene}:9:1: ")))
+            .stderr(predicate::str::contains("glint's extension 'ph'"));
+    }
+    assert!(!out.exists());
+}
+
+#[test]
+fn a_bad_polyhedron_is_a_positioned_error() {
+    let dir = tempfile::tempdir().unwrap();
+    // The cube without its +x plane is open toward +x.
+    let open = polyhedron_scene()
+        .replace("1 0 0 1\n-1", "-1")
+        .replace("ph 6", "ph 5");
+    let scene = write(dir.path(), "open.nff", &open);
+    glint()
+        .args(["info", &scene])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(format!("{scene}:9:1: ")))
+        .stderr(predicate::str::contains("open in some direction"));
 }

@@ -1,13 +1,13 @@
 //! Micro-benchmarks of the intersection kernels: one primitive against a
 //! fixed batch of rays, about half of which hit; the three ray/triangle
-//! tests on the same many triangles.
+//! tests on the same many triangles; a plane-set polyhedron.
 //!
 //! Run: `cargo bench -p glint --bench kernels` (one group: add a filter,
 //! e.g. `-- "triangle test"`).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use glint::shapes::{
-    Cone, FlatPolygon, MollerTriangle, Polygon, SnyderBarrTriangle, Sphere, Triangle,
+    Cone, FlatPolygon, MollerTriangle, Polygon, Polyhedron, SnyderBarrTriangle, Sphere, Triangle,
 };
 use glint::{Ray, Vec3};
 
@@ -207,5 +207,19 @@ fn triangle_tests(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, kernels, triangle_tests);
+/// A plane-set cube against the kernel rays (about half hit), beside the
+/// same box's twelve triangles.
+fn polyhedron(c: &mut Criterion) {
+    let rays = rays();
+    let cube = Polyhedron::cuboid(Vec3::new(-0.7, -0.7, -0.7), Vec3::new(0.7, 0.7, 0.7)).unwrap();
+    c.bench_function("polyhedron (6 planes)", |b| {
+        b.iter(|| {
+            rays.iter()
+                .filter(|r| cube.intersect(black_box(r), f32::INFINITY).is_some())
+                .count()
+        })
+    });
+}
+
+criterion_group!(benches, kernels, triangle_tests, polyhedron);
 criterion_main!(benches);

@@ -3,7 +3,8 @@
 //! a triangle 44 to 52), and accelerators refer to primitives by `PrimId`:
 //! the kind in the top 4 bits, the index in the rest. Polygons become
 //! triangles by ear clipping, or crossing-test polygons (`PolygonMode`);
-//! patches become triangles with vertex normals.
+//! patches become triangles with vertex normals; polyhedra become ranges of
+//! a shared plane pool.
 //!
 //! Triangles are prepared for one of three tests (`TriangleTest`), chosen
 //! here, once, for the whole scene: each test has its own array and its own
@@ -16,8 +17,8 @@ use std::str::FromStr;
 use crate::math::{Aabb, Ray, Vec3};
 use crate::scene::Scene;
 use crate::shapes::{
-    interpolate_normal, triangle_bounds, Cone, FlatPolygon, MollerTriangle, Polygon, Shape,
-    SnyderBarrTriangle, Sphere, Triangle,
+    interpolate_normal, triangle_bounds, Cone, FlatPolygon, MollerTriangle, Plane, PlaneSet,
+    Polygon, Shape, SnyderBarrTriangle, Sphere, Triangle,
 };
 use crate::stats::Counters;
 
@@ -132,6 +133,7 @@ pub enum PrimKind {
     MollerPatch = 6,
     SnyderBarrTriangle = 7,
     SnyderBarrPatch = 8,
+    Polyhedron = 9,
 }
 
 /// A primitive's kind and its index in that kind's array.
@@ -159,7 +161,8 @@ impl PrimId {
             5 => PrimKind::MollerTriangle,
             6 => PrimKind::MollerPatch,
             7 => PrimKind::SnyderBarrTriangle,
-            _ => PrimKind::SnyderBarrPatch,
+            8 => PrimKind::SnyderBarrPatch,
+            _ => PrimKind::Polyhedron,
         }
     }
 
@@ -184,6 +187,8 @@ pub struct Hit {
     /// Barycentric coordinates of the second and third vertex (triangles).
     pub beta: f32,
     pub gamma: f32,
+    /// Which face was hit: a polyhedron's plane index; 0 for the others.
+    pub face: u32,
 }
 
 /// What shading needs to know about a hit.
@@ -219,6 +224,9 @@ pub struct Geometry {
     polygons: Vec<FlatPolygon>,
     polygon_points: Vec<[f32; 2]>,
     polygon_material: Vec<u32>,
+    polyhedra: Vec<PlaneSet>,
+    polyhedron_planes: Vec<Plane>,
+    polyhedron_material: Vec<u32>,
 }
 
 impl Geometry {
@@ -275,6 +283,14 @@ impl Geometry {
                         let normals = [i, j, k].map(|n| p.normals[n as usize]);
                         boxes.extend(g.add_triangle(corners, normal, Some(normals), m));
                     }
+                }
+                Shape::Polyhedron(p) => {
+                    boxes.push(PrimBox {
+                        id: PrimId::new(PrimKind::Polyhedron, g.polyhedra.len() as u32),
+                        bounds: p.bounds(),
+                    });
+                    g.polyhedra.push(PlaneSet::new(p, &mut g.polyhedron_planes));
+                    g.polyhedron_material.push(m);
                 }
             }
         }
@@ -357,6 +373,7 @@ impl Geometry {
             + self.patch_material.len()
             + self.cones.len()
             + self.polygons.len()
+            + self.polyhedra.len()
     }
 
     pub fn is_empty(&self) -> bool {
@@ -376,11 +393,14 @@ impl Geometry {
             + self.cones.capacity() * size_of::<Cone>()
             + self.polygons.capacity() * size_of::<FlatPolygon>()
             + self.polygon_points.capacity() * size_of::<[f32; 2]>()
+            + self.polyhedra.capacity() * size_of::<PlaneSet>()
+            + self.polyhedron_planes.capacity() * size_of::<Plane>()
             + (self.sphere_material.capacity()
                 + self.triangle_material.capacity()
                 + self.patch_material.capacity()
                 + self.cone_material.capacity()
-                + self.polygon_material.capacity())
+                + self.polygon_material.capacity()
+                + self.polyhedron_material.capacity())
                 * size_of::<u32>()
     }
 
@@ -393,55 +413,61 @@ impl Geometry {
                 c.sphere_tests += 1;
                 let t = self.spheres[i].intersect(ray, t_max)?;
                 c.sphere_hits += 1;
-                (t, 0.0, 0.0)
+                (t, 0.0, 0.0, 0)
             }
             PrimKind::Triangle => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.triangles[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::PatchTriangle => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.patches[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::MollerTriangle => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.moller_triangles[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::MollerPatch => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.moller_patches[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::SnyderBarrTriangle => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.snyder_barr_triangles[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::SnyderBarrPatch => {
                 c.triangle_tests += 1;
                 let (t, beta, gamma) = self.snyder_barr_patches[i].intersect(ray, t_max)?;
                 c.triangle_hits += 1;
-                (t, beta, gamma)
+                (t, beta, gamma, 0)
             }
             PrimKind::Cone => {
                 c.cone_tests += 1;
                 let t = self.cones[i].intersect(ray, t_max)?;
                 c.cone_hits += 1;
-                (t, 0.0, 0.0)
+                (t, 0.0, 0.0, 0)
             }
             PrimKind::Polygon => {
                 c.polygon_tests += 1;
                 let t = self.polygons[i].intersect(ray, t_max, &self.polygon_points)?;
                 c.polygon_hits += 1;
-                (t, 0.0, 0.0)
+                (t, 0.0, 0.0, 0)
+            }
+            PrimKind::Polyhedron => {
+                c.polyhedron_tests += 1;
+                let (t, face) = self.polyhedra[i].intersect(ray, t_max, &self.polyhedron_planes)?;
+                c.polyhedron_hits += 1;
+                (t, 0.0, 0.0, face)
             }
         };
         Some(Hit {
@@ -449,6 +475,7 @@ impl Geometry {
             prim: id,
             beta: found.1,
             gamma: found.2,
+            face: found.3,
         })
     }
 
@@ -491,6 +518,10 @@ impl Geometry {
                 let n = self.polygons[i].normal;
                 (p, n, n, self.polygon_material[i])
             }
+            PrimKind::Polyhedron => {
+                let n = self.polyhedra[i].normal(hit.face, &self.polyhedron_planes);
+                (p, n, n, self.polyhedron_material[i])
+            }
         };
         SurfacePoint {
             point,
@@ -505,7 +536,7 @@ impl Geometry {
 mod tests {
     use super::*;
     use crate::scene::Object;
-    use crate::shapes::Patch;
+    use crate::shapes::{Patch, Polyhedron};
 
     fn scene_with(shapes: Vec<Shape>) -> Scene {
         Scene {
@@ -533,6 +564,7 @@ mod tests {
             PrimKind::MollerPatch,
             PrimKind::SnyderBarrTriangle,
             PrimKind::SnyderBarrPatch,
+            PrimKind::Polyhedron,
         ] {
             for index in [0, 1, 12345, PrimId::MAX_INDEX] {
                 let id = PrimId::new(kind, index);
@@ -695,5 +727,41 @@ mod tests {
         }
         assert!("moeller".parse::<TriangleTest>().is_err());
         assert_eq!(TriangleTest::default(), TriangleTest::Badouel);
+    }
+
+    #[test]
+    fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
+        let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
+        let scene = scene_with(vec![
+            Shape::Polyhedron(cube.clone()),
+            Shape::Sphere(Sphere::new(Vec3::new(5.0, 0.0, 0.0), 1.0, false)),
+            Shape::Polyhedron(cube.clone()),
+        ]);
+        let (g, boxes) = Geometry::compile(&scene, CompileOptions::default());
+        assert_eq!(g.len(), 3);
+        assert_eq!(g.polyhedron_planes.len(), 12);
+        assert_eq!(boxes[2].id, PrimId::new(PrimKind::Polyhedron, 1));
+        assert_eq!(boxes[0].bounds, cube.bounds());
+        let mut c = Counters::default();
+        let from_above = Ray::new(Vec3::new(0.5, 0.5, 4.0), -Vec3::Z);
+        let hit = g
+            .intersect(boxes[2].id, &from_above, f32::INFINITY, &mut c)
+            .unwrap();
+        assert_eq!(hit.t, 3.0);
+        let s = g.surface(&hit, &from_above);
+        assert_eq!((s.geometric_normal, s.shading_normal), (Vec3::Z, Vec3::Z));
+        assert_eq!(s.material, 2);
+        // From inside: the far face, its normal pointing out.
+        let inside = Ray::new(Vec3::ZERO, -Vec3::Y);
+        let hit = g
+            .intersect(boxes[0].id, &inside, f32::INFINITY, &mut c)
+            .unwrap();
+        assert_eq!(g.surface(&hit, &inside).geometric_normal, -Vec3::Y);
+        let past = Ray::new(Vec3::new(3.0, 3.0, 3.0), Vec3::X);
+        assert!(g
+            .intersect(boxes[0].id, &past, f32::INFINITY, &mut c)
+            .is_none());
+        assert_eq!((c.polyhedron_tests, c.polyhedron_hits), (3, 2));
+        assert_eq!(scene.primitive_counts().polyhedron, 2);
     }
 }

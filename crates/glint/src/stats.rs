@@ -27,11 +27,13 @@ pub struct Counters {
     pub polygon_tests: u64,
     pub triangle_tests: u64,
     pub cone_tests: u64,
+    pub polyhedron_tests: u64,
     pub bbox_tests: u64,
     pub sphere_hits: u64,
     pub polygon_hits: u64,
     pub triangle_hits: u64,
     pub cone_hits: u64,
+    pub polyhedron_hits: u64,
 }
 
 impl AddAssign for Counters {
@@ -47,11 +49,13 @@ impl AddAssign for Counters {
         self.polygon_tests += o.polygon_tests;
         self.triangle_tests += o.triangle_tests;
         self.cone_tests += o.cone_tests;
+        self.polyhedron_tests += o.polyhedron_tests;
         self.bbox_tests += o.bbox_tests;
         self.sphere_hits += o.sphere_hits;
         self.polygon_hits += o.polygon_hits;
         self.triangle_hits += o.triangle_hits;
         self.cone_hits += o.cone_hits;
+        self.polyhedron_hits += o.polyhedron_hits;
     }
 }
 
@@ -96,6 +100,7 @@ pub struct PerTypeReport {
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
+    pub polyhedron: u64,
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -104,6 +109,7 @@ pub struct TestsReport {
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
+    pub polyhedron: u64,
     pub bbox: u64,
 }
 
@@ -166,6 +172,7 @@ impl StatsReport {
                 polygon: c.polygon_tests,
                 triangle: c.triangle_tests,
                 cone: c.cone_tests,
+                polyhedron: c.polyhedron_tests,
                 bbox: c.bbox_tests,
             },
             hits: PerTypeReport {
@@ -173,6 +180,7 @@ impl StatsReport {
                 polygon: c.polygon_hits,
                 triangle: c.triangle_hits,
                 cone: c.cone_hits,
+                polyhedron: c.polyhedron_hits,
             },
             time_s,
             sections: BTreeMap::new(),
@@ -224,11 +232,15 @@ impl StatsReport {
             s.samples,
             if s.two_sided { ", two-sided" } else { "" }
         );
-        let _ = writeln!(
+        let _ = write!(
             out,
             "primitives   {} total: {} spheres, {} polygons, {} patches, {} cones",
             p.total, p.sphere, p.polygon, p.patch, p.cone
         );
+        if p.polyhedron > 0 {
+            let _ = write!(out, ", {} polyhedra", p.polyhedron);
+        }
+        out.push('\n');
         let _ = writeln!(out, "rays         {:>14} total", r.total);
         let _ = writeln!(
             out,
@@ -256,6 +268,7 @@ impl StatsReport {
             ("polygon", t.polygon, h.polygon),
             ("triangle", t.triangle, h.triangle),
             ("cone", t.cone, h.cone),
+            ("polyhedron", t.polyhedron, h.polyhedron),
         ] {
             if tests > 0 {
                 let _ = writeln!(
@@ -276,7 +289,7 @@ impl StatsReport {
         let _ = writeln!(
             out,
             "per ray      {:.2} object tests, {:.2} box tests",
-            per_ray(t.sphere + t.polygon + t.triangle + t.cone),
+            per_ray(t.sphere + t.polygon + t.triangle + t.cone + t.polyhedron),
             per_ray(t.bbox)
         );
         let tm = &self.time_s;

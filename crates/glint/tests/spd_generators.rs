@@ -144,6 +144,14 @@ impl SceneSink for Recorder {
                     n.extend(xyz(normal));
                 }
             }
+            // glint's extension; no SPD generator writes one.
+            Shape::Polyhedron(p) => {
+                n.push(p.planes().len() as f64);
+                for plane in p.planes() {
+                    n.extend(xyz(plane.normal));
+                    n.push(plane.offset.into());
+                }
+            }
         }
         self.push(shape.keyword(), n);
     }

@@ -12,6 +12,10 @@
 //!   zero-area slivers at the spout tip; polygons (`p`) must not have one.
 //! - a second `v` or `b` is an error rather than silently overriding the
 //!   first, since the file is then ambiguous.
+//!
+//! One keyword goes beyond NFF: `ph`, a convex polyhedron given as planes,
+//! glint's extension (docs/nff-extensions.md). `NffOptions::strict` refuses
+//! it, for files that must stay readable by other NFF programs.
 
 use std::fmt;
 use std::path::Path;
@@ -22,13 +26,16 @@ use super::nff_tokens::{Lexer, Token};
 use crate::error::Error;
 use crate::math::{Color, Vec3};
 use crate::scene::{Camera, Light, Material, Object, Scene};
-use crate::shapes::{Cone, Patch, Polygon, Shape, Sphere};
+use crate::shapes::{Cone, Patch, Plane, Polygon, Polyhedron, PolyhedronError, Shape, Sphere};
 
 #[derive(Clone, Debug, Default)]
 pub struct NffOptions {
     /// Skip unknown keywords, and the numbers that follow them, with a
     /// warning instead of failing.
     pub lenient: bool,
+    /// Plain NFF only: glint's extension `ph` is refused like an unknown
+    /// keyword (and so skipped in lenient mode).
+    pub strict: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -57,6 +64,7 @@ const VIEW_ORDER: [&str; 6] = ["from", "at", "up", "angle", "hither", "resolutio
 const XYZ: [&str; 3] = ["x", "y", "z"];
 const RGB: [&str; 3] = ["r", "g", "b"];
 const VERTEX_PARTS: [&str; 6] = ["x", "y", "z", "nx", "ny", "nz"];
+const PLANE_PARTS: [&str; 4] = ["nx", "ny", "nz", "d"];
 
 /// Which number the reader is after, so that a message can name it. Plain
 /// data, formatted only when a message is made.
@@ -70,6 +78,13 @@ enum What {
     /// (0-based) of a `count`-vertex polygon or patch.
     Vertex {
         shape: &'static str,
+        index: usize,
+        count: usize,
+        part: usize,
+    },
+    /// Number `part` (an index into `PLANE_PARTS`) of plane `index` (0-based)
+    /// of a `count`-plane polyhedron.
+    Plane {
         index: usize,
         count: usize,
         part: usize,
@@ -92,6 +107,15 @@ impl What {
                 let noun = if left == 1 { "vertex" } else { "vertices" };
                 format!("{left} more {shape} {noun}")
             }
+            What::Plane {
+                index,
+                count,
+                part: 0,
+            } => {
+                let left = count - index;
+                let noun = if left == 1 { "plane" } else { "planes" };
+                format!("{left} more polyhedron {noun}")
+            }
             _ => format!("a number ({self})"),
         }
     }
@@ -110,6 +134,10 @@ impl fmt::Display for What {
             } => {
                 let part = VERTEX_PARTS.get(part).copied().unwrap_or("?");
                 write!(f, "{shape} vertex {} of {count}, {part}", index + 1)
+            }
+            What::Plane { index, count, part } => {
+                let part = PLANE_PARTS.get(part).copied().unwrap_or("?");
+                write!(f, "polyhedron plane {} of {count}, {part}", index + 1)
             }
         }
     }
@@ -157,6 +185,7 @@ struct Reader<'a> {
     lexer: Lexer<'a>,
     file: &'a str,
     lenient: bool,
+    strict: bool,
     scene: Scene,
     warnings: Vec<String>,
     /// Index of the material the last `f` pushed; `None` before any `f`,
@@ -176,6 +205,7 @@ impl<'a> Reader<'a> {
             lexer: Lexer::new(text),
             file,
             lenient: options.lenient,
+            strict: options.strict,
             scene: Scene {
                 name: file.to_string(),
                 ..Scene::default()
@@ -207,13 +237,15 @@ impl<'a> Reader<'a> {
             "b" => self.background(&keyword),
             "l" => self.light(&keyword),
             "f" => self.surface(),
-            "s" | "c" | "p" | "pp" => {
+            "ph" if self.strict => self.unknown(&keyword),
+            "s" | "c" | "p" | "pp" | "ph" => {
                 self.check_object_order(&keyword)?;
                 let shape = match keyword.text {
                     "s" => self.sphere()?,
                     "c" => self.cone()?,
                     "p" => self.polygon(&keyword)?,
-                    _ => self.patch()?,
+                    "pp" => self.patch()?,
+                    _ => self.polyhedron(&keyword)?,
                 };
                 self.push_object(shape);
                 Ok(())
@@ -642,8 +674,65 @@ impl<'a> Reader<'a> {
         Ok(Shape::Patch(Patch { vertices, normals }))
     }
 
+    /// `ph n` and `n` planes `nx ny nz d` (glint's extension): the solid
+    /// where every `n·x ≤ d`.
+    fn polyhedron(&mut self, keyword: &Token<'a>) -> Result<Shape> {
+        let expected = format!(
+            "a polyhedron plane count (a whole number from 4 to {})",
+            Polyhedron::MAX_PLANES
+        );
+        let (count, _) = self.whole_number(&expected, 4, Polyhedron::MAX_PLANES as u64)?;
+        let count = count as usize;
+        let mut planes = Vec::with_capacity(count);
+        let mut first_tokens = Vec::with_capacity(count);
+        for index in 0..count {
+            let what = |part| What::Plane { index, count, part };
+            let (x, token) = self.number_token(what(0))?;
+            let y = self.number(what(1))?;
+            let z = self.number(what(2))?;
+            let d = self.number(what(3))?;
+            planes.push(Plane::new(Vec3::new(x, y, z), d));
+            first_tokens.push(token);
+        }
+        match Polyhedron::new(&planes) {
+            Ok(p) => Ok(Shape::Polyhedron(p)),
+            Err(e) => {
+                let (token, message) = match e {
+                    PolyhedronError::ZeroNormal(i) | PolyhedronError::NotFinite(i) => {
+                        let what = if matches!(e, PolyhedronError::ZeroNormal(_)) {
+                            "a non-zero polyhedron plane normal"
+                        } else {
+                            "a polyhedron plane whose offset stays finite at unit normal length"
+                        };
+                        let p = planes.get(i).copied().unwrap_or(Plane::new(Vec3::ZERO, 0.0));
+                        let message = format!(
+                            "expected {what} (plane {} of {count}), found normal {} and d {}",
+                            i + 1,
+                            show(p.normal),
+                            p.offset
+                        );
+                        (first_tokens.get(i).copied().unwrap_or(*keyword), message)
+                    }
+                    PolyhedronError::Unbounded => (
+                        *keyword,
+                        format!("expected the {count} planes of a bounded polyhedron, found them leaving it open in some direction"),
+                    ),
+                    PolyhedronError::Empty => (
+                        *keyword,
+                        format!("expected the {count} planes of a polyhedron with an inside, found them enclosing no volume"),
+                    ),
+                    PolyhedronError::PlaneCount(n) => {
+                        (*keyword, format!("expected {expected}, found {n}"))
+                    }
+                };
+                Err(self.error_at(&token, message))
+            }
+        }
+    }
+
     /// Not one of NFF's keywords: an error, or in lenient mode skipped
-    /// together with the numbers after it.
+    /// together with the numbers after it. In strict mode `ph` comes here
+    /// too, named as the extension it is.
     fn unknown(&mut self, token: &Token<'a>) -> Result<()> {
         if token.looks_numeric() {
             // A number where an entity should start: a count or entity that
@@ -654,20 +743,19 @@ impl<'a> Reader<'a> {
             );
             return Err(self.error_at(token, message));
         }
+        let found = if self.strict && token.text == "ph" {
+            "glint's extension 'ph' (polyhedron), which strict mode (--strict) refuses".to_string()
+        } else {
+            format!("unknown keyword {}", quote(token.text))
+        };
         if !self.lenient {
-            let message = format!(
-                "expected a keyword ({KEYWORDS}), found unknown keyword {}",
-                quote(token.text)
-            );
+            let message = format!("expected a keyword ({KEYWORDS}), found {found}");
             return Err(self.error_at(token, message));
         }
         let p = self.lexer.position_of(token);
         self.warnings.push(format!(
-            "{}:{}:{}: skipped unknown keyword {}",
-            self.file,
-            p.line,
-            p.column,
-            quote(token.text)
+            "{}:{}:{}: skipped {found}",
+            self.file, p.line, p.column
         ));
         while self.lexer.peek_token().is_some_and(|t| t.looks_numeric()) {
             self.lexer.next_token();
@@ -895,7 +983,10 @@ mod tests {
     #[test]
     fn lenient_mode_skips_unknown_keywords_with_a_warning() {
         let text = format!("{VIEW}s 0 0 0 1\nxyz 1 2 3\n  texture 4\ns 1 1 1 1\n");
-        let lenient = NffOptions { lenient: true };
+        let lenient = NffOptions {
+            lenient: true,
+            ..NffOptions::default()
+        };
         let read = parse(&text, "t.nff", &lenient).unwrap();
         assert_eq!(read.scene.objects.len(), 2);
         assert_eq!(
@@ -1391,7 +1482,14 @@ mod tests {
                 column,
                 message,
                 ..
-            }) = parse(&text, "t.nff", &NffOptions { lenient })
+            }) = parse(
+                &text,
+                "t.nff",
+                &NffOptions {
+                    lenient,
+                    ..NffOptions::default()
+                },
+            )
             else {
                 panic!("parsed")
             };
@@ -1441,13 +1539,172 @@ mod tests {
         );
     }
 
+    // --- glint's extension: ph -------------------------------------------
+
+    /// A unit cube's planes, the normals of two of them not unit length.
+    const CUBE: &str = "ph 6\n1 0 0 1\n-2 0 0 2\n0 1 0 1\n0 -1 0 1\n0 0 3 3\n0 0 -1 1\n";
+
+    fn strict() -> NffOptions {
+        NffOptions {
+            strict: true,
+            ..NffOptions::default()
+        }
+    }
+
+    #[test]
+    fn polyhedron_planes_are_read_with_normals_brought_to_unit_length() {
+        let s = scene(&format!("f 1 0 0 1 0 0 0 0\n{CUBE}"));
+        let Shape::Polyhedron(p) = only_shape(&s) else {
+            panic!("not a polyhedron")
+        };
+        assert_eq!(p.planes().len(), 6);
+        assert_eq!(p.planes()[0], Plane::new(Vec3::X, 1.0));
+        // -2 0 0 2 and 0 0 3 3: normal and offset divided by the length.
+        assert_eq!(p.planes()[1], Plane::new(-Vec3::X, 1.0));
+        assert_eq!(p.planes()[4], Plane::new(Vec3::Z, 1.0));
+        let b = p.bounds();
+        assert!((b.min + Vec3::ONE).abs().max_element() < 1e-4);
+        assert!((b.max - Vec3::ONE).abs().max_element() < 1e-4);
+        let counts = s.primitive_counts();
+        assert_eq!((counts.polyhedron, counts.total), (1, 1));
+        // A token stream like every entity: one line or many.
+        let one_line = scene(&format!("f 1 0 0 1 0 0 0 0\n{}", CUBE.replace('\n', " ")));
+        assert_eq!(one_line, s);
+    }
+
+    #[test]
+    fn polyhedron_plane_count_outside_4_to_256() {
+        for count in ["3", "257", "0", "-4", "4.0", "x"] {
+            assert_fails(
+                &format!("ph {count}\n"),
+                8,
+                4,
+                &[&format!(
+                    "expected a polyhedron plane count (a whole number from 4 to 256), found '{count}'"
+                )],
+            );
+        }
+    }
+
+    #[test]
+    fn polyhedron_with_missing_numbers() {
+        assert_fails(
+            "ph 4\n-1 0 0 0\n",
+            10,
+            1,
+            &["expected 3 more polyhedron planes, found end of file"],
+        );
+        assert_fails(
+            "ph 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1 0\ns 0 0 0 1\n",
+            12,
+            1,
+            &["expected 1 more polyhedron plane, found 's'"],
+        );
+        assert_fails(
+            "ph 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1",
+            11,
+            7,
+            &["expected a number (polyhedron plane 3 of 4, d), found end of file"],
+        );
+        assert_fails(
+            "ph 4\n-1 0 0 0\n0 -1 x 0\n",
+            10,
+            6,
+            &["expected a number (polyhedron plane 2 of 4, nz), found 'x'"],
+        );
+        assert_fails(
+            "ph 4\n-1 0 0 nan\n",
+            9,
+            8,
+            &["expected a finite number (polyhedron plane 1 of 4, d), found 'nan'"],
+        );
+    }
+
+    #[test]
+    fn polyhedron_plane_with_a_zero_or_overflowing_normal() {
+        assert_fails(
+            "ph 4\n-1 0 0 0\n0 0 0 1\n0 0 -1 0\n1 1 1 1\n",
+            10,
+            1,
+            &["expected a non-zero polyhedron plane normal (plane 2 of 4), found normal (0 0 0) and d 1"],
+        );
+        assert_fails(
+            "ph 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1e-30 1e30\n1 1 1 1\n",
+            11,
+            1,
+            &["expected a polyhedron plane whose offset stays finite at unit normal length (plane 3 of 4)"],
+        );
+    }
+
+    #[test]
+    fn unbounded_or_empty_polyhedron() {
+        // The cube without its +x face.
+        assert_fails(
+            "ph 5\n-1 0 0 1\n0 1 0 1\n0 -1 0 1\n0 0 1 1\n0 0 -1 1\n",
+            8,
+            1,
+            &["expected the 5 planes of a bounded polyhedron, found them leaving it open in some direction"],
+        );
+        // Four planes around the z axis and none across it.
+        assert_fails(
+            "ph 4\n1 0 0 1\n-1 0 0 1\n0 1 0 1\n0 -1 0 1\n",
+            8,
+            1,
+            &["leaving it open"],
+        );
+        // x ≤ −1 and x ≥ 1.
+        assert_fails(
+            "ph 6\n1 0 0 -1\n-1 0 0 -1\n0 1 0 1\n0 -1 0 1\n0 0 1 1\n0 0 -1 1\n",
+            8,
+            1,
+            &["expected the 6 planes of a polyhedron with an inside, found them enclosing no volume"],
+        );
+    }
+
+    #[test]
+    fn polyhedron_before_the_view() {
+        let (line, column, message) = fail(&format!("{CUBE}{VIEW}"));
+        assert_eq!((line, column), (1, 1));
+        assert!(message.contains("expected the view 'v' before any object, found 'ph'"));
+    }
+
+    #[test]
+    fn strict_mode_refuses_the_extension() {
+        let text = format!("{VIEW}s 0 0 0 1\n  {CUBE}");
+        match parse(&text, "t.nff", &strict()) {
+            Err(e) => assert_eq!(
+                e.to_string(),
+                "t.nff:9:3: expected a keyword (v, b, l, f, s, c, p, pp), found glint's extension 'ph' (polyhedron), which strict mode (--strict) refuses"
+            ),
+            Ok(_) => panic!("strict mode read a polyhedron"),
+        }
+        // Strict and lenient: skipped, numbers and all, with a warning.
+        let options = NffOptions {
+            lenient: true,
+            strict: true,
+        };
+        let read = parse(&text, "t.nff", &options).unwrap();
+        assert_eq!(read.scene.objects.len(), 1);
+        assert_eq!(
+            read.warnings,
+            ["t.nff:9:3: skipped glint's extension 'ph' (polyhedron), which strict mode (--strict) refuses"]
+        );
+        // Plain NFF reads the same either way.
+        let plain = format!("{VIEW}s 0 0 0 1\n");
+        assert_eq!(
+            parse(&plain, "t.nff", &strict()).unwrap().scene,
+            scene("s 0 0 0 1\n")
+        );
+    }
+
     /// Cuts and corrupts a scene with every entity in many ways; the reader
     /// must answer each with a scene or an error, never a panic.
     #[test]
     fn never_panics_on_truncated_or_corrupted_input() {
         let good = format!(
             "b 0.1 0.2 0.3\n{VIEW}l 1 2 3\nl 1 2 3 0.5 0.5 0.5\nf 1 0.5 0.25 1 0 10 0.5 1.5\n\
-             s 0 0 0 -1\nc 0 0 0 1 0 0 1 0.5\np 3 0 0 0 1 0 0 0 1 0\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n# é ü\n"
+             s 0 0 0 -1\nc 0 0 0 1 0 0 1 0.5\np 3 0 0 0 1 0 0 0 1 0\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n\
+             ph 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 1\n# é ü\n"
         );
         assert!(parse(&good, "t.nff", &NffOptions::default()).is_ok());
         let junk = [
@@ -1469,10 +1726,11 @@ mod tests {
             .collect();
         for &cut in &boundaries {
             for j in junk {
-                for lenient in [false, true] {
+                for (lenient, strict) in [(false, false), (true, false), (true, true)] {
+                    let options = NffOptions { lenient, strict };
                     let text = format!("{}{j}{}", &good[..cut], &good[cut..]);
-                    let _ = parse(&text, "t.nff", &NffOptions { lenient });
-                    let _ = parse(&good[..cut], "t.nff", &NffOptions { lenient });
+                    let _ = parse(&text, "t.nff", &options);
+                    let _ = parse(&good[..cut], "t.nff", &options);
                 }
             }
         }

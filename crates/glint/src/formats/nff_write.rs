@@ -5,7 +5,9 @@
 //! Layout follows the SPD programs' output: `b`, the `v` block with one
 //! sub-keyword per line, the lights, then the objects, with an `f` line
 //! wherever the material changes. Every number is printed in the shortest
-//! form that reads back to the same `f32`, so nothing is lost.
+//! form that reads back to the same `f32`, so nothing is lost. Polyhedra,
+//! which NFF lacks, are written as glint's extension `ph`
+//! (docs/nff-extensions.md), which only glint reads.
 
 use std::fmt;
 use std::io::{self, Write};
@@ -124,6 +126,14 @@ fn write_shape(out: &mut impl Write, shape: &Shape) -> io::Result<()> {
             }
             Ok(())
         }
+        // glint's extension (docs/nff-extensions.md), one plane a line.
+        Shape::Polyhedron(p) => {
+            writeln!(out, "ph {}", p.planes().len())?;
+            for plane in p.planes() {
+                writeln!(out, "{} {}", Xyz(plane.normal), Num(plane.offset))?;
+            }
+            Ok(())
+        }
     }
 }
 
@@ -204,6 +214,21 @@ mod tests {
         let expected = "b 0.1 0.2 0.3\nv\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 4 2\nl 1 2 3\n\
              f 1 0.2 0.2 1 0 100000 0 0\ns 0 0 0 -1\nc 0 0 0 1 0 0 1 0.5\np 3\n0 0 0\n1 0 0\n0 1 0\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n";
         assert_eq!(to_string(&scene), expected);
+    }
+
+    #[test]
+    fn polyhedra_are_written_as_ph_with_unit_normals_and_read_back_equal() {
+        let scene = read(
+            "v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1 resolution 4 2\n\
+             ph 5\n0 0 -2 0\n0 -1 0 0\n-1 0 0 0\n3 4 0 5\n1 1 1 3\n",
+        );
+        let text = to_string(&scene);
+        assert!(
+            text.contains("ph 5\n0 0 -1 0\n0 -1 0 0\n-1 0 0 0\n0.6 0.8 0 1\n"),
+            "{text}"
+        );
+        assert_round_trip(&scene);
+        assert_eq!(to_string(&read(&text)), text);
     }
 
     #[test]

@@ -53,6 +53,7 @@ pub struct PrimitiveCounts {
     pub polygon: u64,
     pub patch: u64,
     pub cone: u64,
+    pub polyhedron: u64,
     pub total: u64,
 }
 
@@ -65,6 +66,7 @@ impl Scene {
                 Shape::Polygon(_) => c.polygon += 1,
                 Shape::Patch(_) => c.patch += 1,
                 Shape::Cone(_) => c.cone += 1,
+                Shape::Polyhedron(_) => c.polyhedron += 1,
             }
         }
         c.total = self.objects.len() as u64;

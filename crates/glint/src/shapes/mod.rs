@@ -2,11 +2,13 @@
 //! normal and tests. `Shape` is the scene model's form (what the file said);
 //! `crate::geometry` compiles shapes into the forms the intersection loop
 //! uses (spheres and cones as they are, polygons and patches as triangles
-//! for one of three tests or as crossing-test polygons).
+//! for one of three tests or as crossing-test polygons, polyhedra as plane
+//! sets).
 
 mod cone;
 mod patch;
 mod polygon;
+mod polyhedron;
 mod sphere;
 mod triangle;
 mod triangle_moller;
@@ -15,6 +17,7 @@ mod triangle_snyder_barr;
 pub use cone::Cone;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
+pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
@@ -28,6 +31,8 @@ pub enum Shape {
     Polygon(Polygon),
     Patch(Patch),
     Cone(Cone),
+    /// A convex polyhedron as planes: glint's NFF extension `ph`.
+    Polyhedron(Polyhedron),
 }
 
 impl Shape {
@@ -37,6 +42,7 @@ impl Shape {
             Shape::Polygon(p) => p.bounds(),
             Shape::Patch(p) => p.bounds(),
             Shape::Cone(c) => c.bounds(),
+            Shape::Polyhedron(p) => p.bounds(),
         }
     }
 
@@ -47,6 +53,7 @@ impl Shape {
             Shape::Polygon(_) => "p",
             Shape::Patch(_) => "pp",
             Shape::Cone(_) => "c",
+            Shape::Polyhedron(_) => "ph",
         }
     }
 }

@@ -273,7 +273,7 @@ impl Generator {
                 polygon: c.polygons,
                 patch: c.patches,
                 cone: c.cones,
-                total: 0,
+                ..PrimitiveCounts::default()
             }
         };
         Ok(PrimitiveCounts {
