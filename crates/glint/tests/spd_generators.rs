@@ -226,7 +226,7 @@ fn check(name: &str) {
         let mut recorder = Recorder::default();
         let options = GenOptions {
             size,
-            tessellate: false,
+            ..GenOptions::default()
         };
         generator.emit(&options, &mut recorder).unwrap();
         match first_difference(&want, &recorder.entities) {
@@ -332,7 +332,7 @@ fn generated_scene_holds_what_was_emitted() {
     let g = spd::find("rings").unwrap();
     let options = GenOptions {
         size: 2,
-        tessellate: false,
+        ..GenOptions::default()
     };
     let scene = g.generate(&options).unwrap();
     let mut recorder = Recorder::default();

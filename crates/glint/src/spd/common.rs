@@ -144,14 +144,20 @@ impl<'a> Emitter<'a> {
     }
 
     pub(crate) fn view(&mut self, view: &View) {
+        self.view_sized(view, view.resolution, view.resolution);
+    }
+
+    /// A view with a non-square image (glint's own generators; the SPD's
+    /// are all square), ignoring `view.resolution`.
+    pub(crate) fn view_sized(&mut self, view: &View, width: u32, height: u32) {
         self.sink.view(&Camera {
             from: out(view.from),
             at: out(view.at),
             up: out(view.up),
             angle: view.angle as f32,
             hither: view.hither as f32,
-            width: view.resolution,
-            height: view.resolution,
+            width,
+            height,
         });
     }
 

@@ -7,6 +7,11 @@
 //! A generator streams its entities into a `SceneSink` (`Generator::emit`),
 //! so that huge sizes need not fit in memory; `Generator::generate` collects
 //! them into a `Scene`.
+//!
+//! Beside the eleven, glint has generators of its own for scenes that the
+//! literature describes but the SPD does not hold (`extras`: `jitter`, the
+//! shadow-cache article's polygon field). `find` knows them all;
+//! `generators` lists only the SPD's, which the reference files check.
 
 mod common;
 mod sink;
@@ -15,6 +20,7 @@ mod tessellate;
 mod balls;
 mod gears;
 mod jacks;
+mod jitter;
 mod lattice;
 mod mount;
 mod rings;
@@ -25,6 +31,7 @@ mod teapot_data;
 mod tetra;
 mod tree;
 
+pub use jitter::DEFAULT_SEED;
 pub use sink::{SceneBuilder, SceneSink};
 
 use crate::error::{Error, Result};
@@ -53,7 +60,10 @@ pub struct Generator {
     /// The tessellation resolution of `--tessellate`: the SPD default 3,
     /// except that jacks always uses 2.
     tessellation: u32,
-    run: fn(&mut Emitter, u32),
+    /// Random (seeded) generators, for which `GenOptions::scale` and
+    /// `GenOptions::seed` mean something; the SPD's ignore them.
+    pub seeded: bool,
+    run: fn(&mut Emitter, &GenOptions),
     census: fn(u32) -> Census,
 }
 
@@ -68,7 +78,7 @@ impl std::fmt::Debug for Generator {
 }
 
 /// How to run a generator.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GenOptions {
     /// The SPD size factor; what it controls differs per generator (its
     /// recursion depth, grid size, number of steps...).
@@ -76,7 +86,30 @@ pub struct GenOptions {
     /// Spheres and cones as smooth-shaded triangles instead of true
     /// primitives (the SPD's `-t`).
     pub tessellate: bool,
+    /// Seeded generators only: the size of each object (jitter: a
+    /// polygon's side, 0.2 for the article's "sparse" field, 1 "dense").
+    pub scale: f64,
+    /// Seeded generators only: the seed of their random numbers.
+    pub seed: u64,
 }
+
+impl Default for GenOptions {
+    /// Size 1, no tessellation, scale 1 and the default seed. A generator's
+    /// own defaults are `Generator::default_options`.
+    fn default() -> GenOptions {
+        GenOptions {
+            size: 1,
+            tessellate: false,
+            scale: 1.0,
+            seed: DEFAULT_SEED,
+        }
+    }
+}
+
+/// The range of `GenOptions::scale` a seeded generator accepts: beyond it
+/// the room or the polygons would be too large or too small for `f32`
+/// geometry (and for the clean-up rule to keep every triangle).
+pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 1e-3..=1e3;
 
 static GENERATORS: [Generator; 11] = [
     Generator {
@@ -85,7 +118,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 4,
         max_size: 12,
         tessellation: 3,
-        run: balls::emit,
+        seeded: false,
+        run: |e, o| balls::emit(e, o.size),
         census: balls::census,
     },
     Generator {
@@ -94,7 +128,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 4,
         max_size: 1960,
         tessellation: 3,
-        run: gears::emit,
+        seeded: false,
+        run: |e, o| gears::emit(e, o.size),
         census: gears::census,
     },
     Generator {
@@ -103,7 +138,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 6,
         max_size: 15,
         tessellation: 3,
-        run: mount::emit,
+        seeded: false,
+        run: |e, o| mount::emit(e, o.size),
         census: mount::census,
     },
     Generator {
@@ -112,7 +148,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 7,
         max_size: 3801,
         tessellation: 3,
-        run: rings::emit,
+        seeded: false,
+        run: |e, o| rings::emit(e, o.size),
         census: rings::census,
     },
     Generator {
@@ -121,7 +158,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 6,
         max_size: 130059,
         tessellation: 3,
-        run: teapot::emit,
+        seeded: false,
+        run: |e, o| teapot::emit(e, o.size),
         census: teapot::census,
     },
     Generator {
@@ -130,7 +168,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 6,
         max_size: 20,
         tessellation: 3,
-        run: tetra::emit,
+        seeded: false,
+        run: |e, o| tetra::emit(e, o.size),
         census: tetra::census,
     },
     Generator {
@@ -139,7 +178,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 11,
         max_size: 38,
         tessellation: 3,
-        run: tree::emit,
+        seeded: false,
+        run: |e, o| tree::emit(e, o.size),
         census: tree::census,
     },
     Generator {
@@ -148,7 +188,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 5,
         max_size: 32,
         tessellation: 3,
-        run: shells::emit,
+        seeded: false,
+        run: |e, o| shells::emit(e, o.size),
         census: shells::census,
     },
     Generator {
@@ -157,7 +198,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 12,
         max_size: 6501,
         tessellation: 3,
-        run: lattice::emit,
+        seeded: false,
+        run: |e, o| lattice::emit(e, o.size),
         census: lattice::census,
     },
     Generator {
@@ -166,7 +208,8 @@ static GENERATORS: [Generator; 11] = [
         default_size: 1,
         max_size: 13,
         tessellation: 2,
-        run: jacks::emit,
+        seeded: false,
+        run: |e, o| jacks::emit(e, o.size),
         census: jacks::census,
     },
     Generator {
@@ -175,21 +218,42 @@ static GENERATORS: [Generator; 11] = [
         default_size: 1,
         max_size: 15,
         tessellation: 3,
-        run: sombrero::emit,
+        seeded: false,
+        run: |e, o| sombrero::emit(e, o.size),
         census: sombrero::census,
     },
 ];
 
-/// Every generator, in the SPD's order: the seven benchmark databases
+/// glint's own generators, which are not part of the SPD.
+static EXTRAS: [Generator; 1] = [Generator {
+    name: "jitter",
+    description: "the shadow-cache article's field of n³ jittered polygons in a room with 15 lights (n per side)",
+    default_size: 40,
+    // 8·n³ + 6 polygons stays within 2⁴⁰ up to here.
+    max_size: 5160,
+    tessellation: 3,
+    seeded: true,
+    run: jitter::emit,
+    census: jitter::census,
+}];
+
+/// Every SPD generator, in the SPD's order: the seven benchmark databases
 /// first.
 pub fn generators() -> &'static [Generator] {
     &GENERATORS
 }
 
-/// The generator called `name` (ASCII case ignored).
+/// glint's own generators, which are not in the SPD (and have no reference
+/// files).
+pub fn extras() -> &'static [Generator] {
+    &EXTRAS
+}
+
+/// The generator called `name` (ASCII case ignored), the SPD's or glint's.
 pub fn find(name: &str) -> Option<&'static Generator> {
     GENERATORS
         .iter()
+        .chain(&EXTRAS)
         .find(|g| g.name.eq_ignore_ascii_case(name))
 }
 
@@ -202,7 +266,7 @@ impl Generator {
     pub fn default_options(&self) -> GenOptions {
         GenOptions {
             size: self.default_size,
-            tessellate: false,
+            ..GenOptions::default()
         }
     }
 
@@ -217,11 +281,36 @@ impl Generator {
         }
     }
 
+    fn check_options(&self, options: &GenOptions) -> Result<()> {
+        self.check(options.size)?;
+        if self.seeded && !SCALE_RANGE.contains(&options.scale) {
+            return Err(Error::Invalid(format!(
+                "spd {}: scale {} is out of range {}..={}",
+                self.name,
+                options.scale,
+                SCALE_RANGE.start(),
+                SCALE_RANGE.end()
+            )));
+        }
+        Ok(())
+    }
+
     /// The database as a `Scene`, named `spd:NAME`, or `spd:NAME:SIZE` for
-    /// a size other than the default.
+    /// a size other than the default; a seeded generator's scene with a
+    /// scale or seed other than the defaults is `spd:NAME:SIZE:SCALE`, and
+    /// `:SEED` after that for another seed.
     pub fn generate(&self, options: &GenOptions) -> Result<Scene> {
+        self.check_options(options)?;
         let counts = self.primitive_counts(options)?;
-        let name = if options.size == self.default_size {
+        let defaults = GenOptions::default();
+        let name = if self.seeded && options.seed != defaults.seed {
+            format!(
+                "spd:{}:{}:{}:{}",
+                self.name, options.size, options.scale, options.seed
+            )
+        } else if self.seeded && options.scale != defaults.scale {
+            format!("spd:{}:{}:{}", self.name, options.size, options.scale)
+        } else if options.size == self.default_size {
             format!("spd:{}", self.name)
         } else {
             format!("spd:{}:{}", self.name, options.size)
@@ -235,10 +324,10 @@ impl Generator {
     /// Streams the entities to `sink` in file order without building a
     /// `Scene` (for huge sizes: balls at size 7 has 5.4 million spheres).
     pub fn emit(&self, options: &GenOptions, sink: &mut dyn SceneSink) -> Result<()> {
-        self.check(options.size)?;
+        self.check_options(options)?;
         let tessellation = options.tessellate.then_some(self.tessellation);
         let mut emitter = Emitter::new(sink, tessellation);
-        (self.run)(&mut emitter, options.size);
+        (self.run)(&mut emitter, options);
         Ok(())
     }
 
@@ -248,7 +337,7 @@ impl Generator {
     pub fn primitive_count(&self, size: u32) -> u64 {
         self.primitive_counts(&GenOptions {
             size,
-            tessellate: false,
+            ..GenOptions::default()
         })
         .map_or(0, |c| c.total)
     }
@@ -293,7 +382,11 @@ mod tests {
     }
 
     fn options(size: u32, tessellate: bool) -> GenOptions {
-        GenOptions { size, tessellate }
+        GenOptions {
+            size,
+            tessellate,
+            ..GenOptions::default()
+        }
     }
 
     #[test]
@@ -308,6 +401,27 @@ mod tests {
         );
         assert_eq!(find("Teapot").map(|g| g.name), Some("teapot"));
         assert!(find("sphereflake").is_none());
+        assert!(generators().iter().all(|g| !g.seeded));
+    }
+
+    #[test]
+    fn glint_generators_are_found_but_not_listed_with_the_spd() {
+        let names: Vec<_> = extras().iter().map(|g| g.name).collect();
+        assert_eq!(names, ["jitter"]);
+        let jitter = find("JITTER").unwrap();
+        assert!(jitter.seeded);
+        assert!(generators().iter().all(|g| g.name != "jitter"));
+        // The SPD generators take no scale, so any scale leaves them alone.
+        let tetra = gen("tetra");
+        let odd = GenOptions {
+            scale: -3.0,
+            seed: 5,
+            ..tetra.default_options()
+        };
+        assert_eq!(
+            tetra.generate(&odd).unwrap(),
+            tetra.generate(&tetra.default_options()).unwrap()
+        );
     }
 
     /// spd-generators.md §4, "Concrete values": (name, size, spheres,
