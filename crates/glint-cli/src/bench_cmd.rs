@@ -47,14 +47,14 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
     let mut rows = Vec::new();
     args.trace.apply_threads();
     for name in &args.scenes {
-        let loaded = source::load(Some(name), args.trace.lenient)?;
+        let loaded = source::load(Some(name), &args.trace.reading.nff())?;
         let scene = loaded.scene;
         let settings = args.trace.settings(&scene);
         let mut build_ms = Vec::new();
         let mut trace_ms = Vec::new();
         let mut last = None;
         for run in 0..=args.runs {
-            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.compile());
             let start = Instant::now();
             let out = glint::render(
                 &scene,

@@ -38,7 +38,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     args.trace.apply_threads();
     // Refuse a bad output name before doing any work.
     ImageFormat::from_path(&args.output)?;
-    let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
+    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.nff())?;
     if !args.quiet {
         for w in &loaded.warnings {
             eprintln!("warning: {w}");
@@ -50,7 +50,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let prepared = glint::pipeline::prepare_releasing_objects(
         &mut scene,
         args.trace.accel,
-        args.trace.polygons,
+        args.trace.compile(),
     );
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();

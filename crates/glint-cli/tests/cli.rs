@@ -448,6 +448,87 @@ fn an_absurd_resolution_is_refused_cleanly() {
     assert!(!out.exists());
 }
 
+/// A glint-extension scene: one polyhedron (the unit cube as six planes).
+fn polyhedron_scene() -> String {
+    format!("{VIEW}l 2 3 4\nph 6\n1 0 0 1\n-1 0 0 1\n0 1 0 1\n0 -1 0 1\n0 0 1 1\n0 0 -1 1\n")
+}
+
+#[test]
+fn triangle_test_is_chosen_and_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "tri.nff",
+        &format!("{VIEW}l 0 0 5\np 3 -1 -1 0 1 -1 0 0 1 0\n"),
+    );
+    let mut eye_hits = Vec::new();
+    for test in ["badouel", "moller", "snyder-barr"] {
+        let json = dir.path().join(format!("{test}.json"));
+        glint()
+            .args(["render", "-q", &scene, "--triangle-test", test, "-o"])
+            .arg(dir.path().join(format!("{test}.png")))
+            .arg("--stats-json")
+            .arg(&json)
+            .assert()
+            .success();
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+        assert_eq!(v["settings"]["triangle_test"], test);
+        assert!(v["tests"]["triangle"].as_u64().unwrap() > 0);
+        eye_hits.push(v["rays"]["eye_hit"].as_u64().unwrap());
+    }
+    assert!(eye_hits[0] > 0 && eye_hits.iter().all(|&h| h == eye_hits[0]));
+    glint()
+        .args(["render", &scene, "--triangle-test", "plucker"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("badouel, moller or snyder-barr"));
+}
+
+#[test]
+fn polyhedra_render_and_are_counted() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(dir.path(), "cube.nff", &polyhedron_scene());
+    let json = dir.path().join("cube.json");
+    glint()
+        .args(["render", "-q", &scene, "-o"])
+        .arg(dir.path().join("cube.png"))
+        .arg("--stats-json")
+        .arg(&json)
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["primitives"]["polyhedron"], 1);
+    assert_eq!(v["primitives"]["total"], 1);
+    assert!(v["tests"]["polyhedron"].as_u64().unwrap() > 0);
+    assert!(v["rays"]["eye_hit"].as_u64().unwrap() > 0);
+    glint()
+        .args(["info", &scene])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("1 polyhedra"));
+}
+
+#[test]
+fn strict_refuses_the_polyhedron_extension_with_its_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(dir.path(), "cube.nff", &polyhedron_scene());
+    let out = dir.path().join("cube.png");
+    for command in ["render", "info", "bench"] {
+        glint()
+            .args([command, "--strict", &scene])
+            .args(if command == "render" {
+                vec!["-o", out.to_str().unwrap()]
+            } else {
+                vec![]
+            })
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!("{scene}:9:1: ")))
+            .stderr(predicate::str::contains("glint's extension 'ph'"));
+    }
+    assert!(!out.exists());
+}
+
 #[test]
 fn slab_hierarchy_reports_its_section_and_the_same_rays_as_the_bvh() {
     let dir = tempfile::tempdir().unwrap();
@@ -483,4 +564,20 @@ fn unknown_accelerator_lists_the_schemes() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("slabs").and(predicate::str::contains("list")));
+}
+
+#[test]
+fn a_bad_polyhedron_is_a_positioned_error() {
+    let dir = tempfile::tempdir().unwrap();
+    // The cube without its +x plane is open toward +x.
+    let open = polyhedron_scene()
+        .replace("1 0 0 1\n-1", "-1")
+        .replace("ph 6", "ph 5");
+    let scene = write(dir.path(), "open.nff", &open);
+    glint()
+        .args(["info", &scene])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(format!("{scene}:9:1: ")))
+        .stderr(predicate::str::contains("open in some direction"));
 }

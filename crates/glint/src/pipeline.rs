@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use crate::accel::{Accel, AccelKind};
-use crate::geometry::{Geometry, PolygonMode};
+use crate::geometry::{CompileOptions, Geometry};
 use crate::scene::Scene;
 
 /// A scene ready to be traced.
@@ -16,10 +16,12 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
-pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
+/// `options` is a `CompileOptions`, or a bare `PolygonMode` for the default
+/// triangle test.
+pub fn prepare(scene: &Scene, accel: AccelKind, options: impl Into<CompileOptions>) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, polygons, accel.extent_normals());
+        Geometry::compile_along(scene, options, accel.extent_normals());
     build(geometry, boxes, &extents, accel, start)
 }
 
@@ -29,11 +31,11 @@ pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepar
 pub fn prepare_releasing_objects(
     scene: &mut Scene,
     accel: AccelKind,
-    polygons: PolygonMode,
+    options: impl Into<CompileOptions>,
 ) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, polygons, accel.extent_normals());
+        Geometry::compile_along(scene, options, accel.extent_normals());
     scene.objects = Vec::new();
     build(geometry, boxes, &extents, accel, start)
 }

@@ -1,22 +1,29 @@
 //! The primitives, a closed set: one file each, with bounds, intersection,
 //! normal and tests. `Shape` is the scene model's form (what the file said);
 //! `crate::geometry` compiles shapes into the forms the intersection loop
-//! uses (spheres and cones as they are, polygons and patches as Badouel
-//! triangles or crossing-test polygons).
+//! uses (spheres and cones as they are, polygons and patches as triangles
+//! for one of three tests or as crossing-test polygons, polyhedra as plane
+//! sets).
 
 mod cone;
 mod extent;
 mod patch;
 mod polygon;
+mod polyhedron;
 mod sphere;
 mod triangle;
+mod triangle_moller;
+mod triangle_snyder_barr;
 
 pub use cone::Cone;
 pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
+pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
+pub use triangle_moller::MollerTriangle;
+pub use triangle_snyder_barr::SnyderBarrTriangle;
 
 use crate::math::{Aabb, Vec3};
 
@@ -26,6 +33,8 @@ pub enum Shape {
     Polygon(Polygon),
     Patch(Patch),
     Cone(Cone),
+    /// A convex polyhedron as planes: glint's NFF extension `ph`.
+    Polyhedron(Polyhedron),
 }
 
 impl Shape {
@@ -35,6 +44,7 @@ impl Shape {
             Shape::Polygon(p) => p.bounds(),
             Shape::Patch(p) => p.bounds(),
             Shape::Cone(c) => c.bounds(),
+            Shape::Polyhedron(p) => p.bounds(),
         }
     }
 
@@ -45,6 +55,18 @@ impl Shape {
             Shape::Polygon(p) => p.extent_along(n),
             Shape::Patch(p) => p.extent_along(n),
             Shape::Cone(c) => c.extent_along(n),
+            // Through its box: exact enough for a bounding volume.
+            Shape::Polyhedron(p) => {
+                let b = p.bounds();
+                let corners: [Vec3; 8] = std::array::from_fn(|i| {
+                    Vec3::new(
+                        if i & 1 == 0 { b.min.x } else { b.max.x },
+                        if i & 2 == 0 { b.min.y } else { b.max.y },
+                        if i & 4 == 0 { b.min.z } else { b.max.z },
+                    )
+                });
+                Extent::of_points(&corners, n)
+            }
         }
     }
 
@@ -55,6 +77,7 @@ impl Shape {
             Shape::Polygon(_) => "p",
             Shape::Patch(_) => "pp",
             Shape::Cone(_) => "c",
+            Shape::Polyhedron(_) => "ph",
         }
     }
 }
