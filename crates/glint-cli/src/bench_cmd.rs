@@ -114,19 +114,27 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
                 })
             })
             .collect();
-        let text =
+        let mut json =
             serde_json::to_string_pretty(&list).map_err(|e| Error::Invalid(e.to_string()))?;
-        println!("{text}");
-        return Ok(());
+        json.push('\n');
+        return crate::emit(&json);
     }
-    println!(
+    let mut text = String::new();
+    outln!(
+        text,
         "{:<28} {:>10} {:>10} {:>10} {:>14} {:>9}",
-        "scene", "primitives", "build ms", "trace ms", "rays", "Mrays/s"
+        "scene",
+        "primitives",
+        "build ms",
+        "trace ms",
+        "rays",
+        "Mrays/s"
     );
     for r in &mut rows {
         let build = median(&mut r.build_ms);
         let trace = median(&mut r.trace_ms);
-        println!(
+        outln!(
+            text,
             "{:<28} {:>10} {:>10.1} {:>10.1} {:>14} {:>9.2}",
             r.report.scene,
             r.report.primitives.total,
@@ -136,7 +144,7 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
             r.report.rays.total as f64 / trace / 1e3
         );
     }
-    Ok(())
+    crate::emit(&text)
 }
 
 #[cfg(test)]

@@ -26,6 +26,12 @@ pub struct GenArgs {
     /// Write curved primitives as polygonal patches, as the originals' -t mode does
     #[arg(short, long)]
     pub tessellate: bool,
+    /// Seeded databases (jitter): the size of each object (0.2 sparse, 1 dense)
+    #[arg(long)]
+    pub scale: Option<f64>,
+    /// Seeded databases (jitter): the seed of their random numbers
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// List the databases with their default size and primitive count
     #[arg(long)]
     pub list: bool,
@@ -33,12 +39,17 @@ pub struct GenArgs {
 
 pub fn run(args: &GenArgs) -> Result<(), Failure> {
     if args.list {
-        println!(
+        let mut text = String::new();
+        outln!(
+            text,
             "{:<10} {:>5} {:>11}  description",
-            "name", "size", "primitives"
+            "name",
+            "size",
+            "primitives"
         );
-        for g in glint::spd::generators() {
-            println!(
+        for g in glint::spd::generators().iter().chain(glint::spd::extras()) {
+            outln!(
+                text,
                 "{:<10} {:>5} {:>11}  {}",
                 g.name,
                 g.default_size,
@@ -46,7 +57,7 @@ pub fn run(args: &GenArgs) -> Result<(), Failure> {
                 g.description
             );
         }
-        return Ok(());
+        return crate::emit(&text);
     }
     let name = args.name.as_deref().unwrap_or_default();
     let (generator, mut options) = source::generator(name)?;
@@ -54,6 +65,15 @@ pub fn run(args: &GenArgs) -> Result<(), Failure> {
         options.size = size;
     }
     options.tessellate = args.tessellate;
+    if (args.scale.is_some() || args.seed.is_some()) && !generator.seeded {
+        return Err(Error::Invalid(format!(
+            "{}: --scale and --seed apply only to seeded databases (jitter)",
+            generator.name
+        ))
+        .into());
+    }
+    options.scale = args.scale.unwrap_or(options.scale);
+    options.seed = args.seed.unwrap_or(options.seed);
     // Refuse a bad size before creating any file.
     generator.primitive_counts(&options)?;
     match &args.output {

@@ -24,40 +24,58 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
     }
     let s = &loaded.scene;
     let p = s.primitive_counts();
-    println!("scene       {}", s.name);
-    print!(
+    let mut text = String::new();
+    outln!(text, "scene       {}", s.name);
+    out!(
+        text,
         "primitives  {} total: {} spheres, {} polygons, {} patches, {} cones",
-        p.total, p.sphere, p.polygon, p.patch, p.cone
+        p.total,
+        p.sphere,
+        p.polygon,
+        p.patch,
+        p.cone
     );
     if p.polyhedron > 0 {
-        print!(", {} polyhedra", p.polyhedron);
+        out!(text, ", {} polyhedra", p.polyhedron);
     }
-    println!();
+    outln!(text);
     let b = s.bounds();
     if b.is_empty() {
-        println!("bounds      (empty)");
+        outln!(text, "bounds      (empty)");
     } else {
-        println!("bounds      {}  to  {}", v3(b.min), v3(b.max));
+        outln!(text, "bounds      {}  to  {}", v3(b.min), v3(b.max));
     }
     let c = &s.camera;
-    println!(
+    outln!(
+        text,
         "camera      from {}  at {}  up {}",
         v3(c.from),
         v3(c.at),
         v3(c.up)
     );
-    println!(
+    outln!(
+        text,
         "            angle {}°  hither {}  resolution {} x {}",
-        c.angle, c.hither, c.width, c.height
+        c.angle,
+        c.hither,
+        c.width,
+        c.height
     );
-    println!("background  {}", v3(s.background));
-    println!(
+    outln!(text, "background  {}", v3(s.background));
+    outln!(
+        text,
         "lights      {} (each and the ambient at intensity {:.4})",
         s.lights.len(),
         s.light_intensity()
     );
     for (i, l) in s.lights.iter().enumerate() {
-        println!("  {:>3}  at {}  colour {}", i, v3(l.position), v3(l.color));
+        outln!(
+            text,
+            "  {:>3}  at {}  colour {}",
+            i,
+            v3(l.position),
+            v3(l.color)
+        );
     }
     let mut used = vec![0u64; s.materials.len()];
     for o in &s.objects {
@@ -65,9 +83,10 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
             *u += 1;
         }
     }
-    println!("materials   {}", s.materials.len());
+    outln!(text, "materials   {}", s.materials.len());
     for (i, (m, n)) in s.materials.iter().zip(&used).enumerate() {
-        println!(
+        outln!(
+            text,
             "  {:>3}  colour {}  Kd {} Ks {} Shine {} T {} ior {}  ({} objects)",
             i,
             v3(m.color),
@@ -79,5 +98,5 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
             n
         );
     }
-    Ok(())
+    crate::emit(&text)
 }

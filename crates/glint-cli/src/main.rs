@@ -2,6 +2,26 @@
 //! exit codes: 0 success, 2 bad input (unreadable or malformed scene, bad
 //! option), 1 any other failure (e.g. the output cannot be written).
 
+/// Appends a formatted line to a `String` (formatting into memory cannot
+/// fail); commands collect their output and hand it to `emit`.
+macro_rules! outln {
+    ($out:expr) => {
+        $out.push('\n')
+    };
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($out, $($arg)*);
+    }};
+}
+
+/// As `outln!`, without the newline.
+macro_rules! out {
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = write!($out, $($arg)*);
+    }};
+}
+
 mod bench_cmd;
 mod gen_cmd;
 mod info_cmd;
@@ -51,6 +71,21 @@ fn main() -> ExitCode {
             eprintln!("{}", failure.error);
             ExitCode::from(failure.code)
         }
+    }
+}
+
+/// Writes a command's output to standard output. A reader that stopped
+/// early (`glint info | head`) is not a failure.
+pub fn emit(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::output(glint::Error::io("<stdout>", e))),
     }
 }
 

@@ -90,7 +90,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         write_atomically(path, json.as_bytes()).map_err(crate::Failure::output)?;
     }
     if args.stats {
-        print!("{}", report.to_text());
+        crate::emit(&report.to_text())?;
     }
     Ok(())
 }

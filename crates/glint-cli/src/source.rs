@@ -43,26 +43,51 @@ pub fn load(source: Option<&str>, options: &NffOptions) -> Result<Loaded, Error>
     })
 }
 
-/// Parses `NAME` or `NAME:SIZE` and finds the generator.
+/// Parses `NAME[:SIZE]`, or for a seeded generator (jitter)
+/// `NAME[:SIZE[:SCALE[:SEED]]]`, and finds the generator.
 pub fn generator(
     spec: &str,
 ) -> Result<(&'static glint::spd::Generator, glint::spd::GenOptions), Error> {
-    let (name, size) = match spec.split_once(':') {
-        Some((name, size)) => (name, Some(size)),
-        None => (spec, None),
-    };
+    let mut parts = spec.split(':');
+    let name = parts.next().unwrap_or_default();
     let generator = glint::spd::find(name).ok_or_else(|| {
-        let names: Vec<_> = glint::spd::generators().iter().map(|g| g.name).collect();
+        let names: Vec<_> = glint::spd::generators()
+            .iter()
+            .chain(glint::spd::extras())
+            .map(|g| g.name)
+            .collect();
         Error::Invalid(format!(
             "unknown SPD database '{name}' (expected one of: {})",
             names.join(", ")
         ))
     })?;
     let mut options = generator.default_options();
-    if let Some(size) = size {
-        options.size = size.parse().map_err(|_| {
-            Error::Invalid(format!("spd:{name}: size '{size}' is not a whole number"))
-        })?;
+    let number = |what: &str, text: &str| {
+        Error::Invalid(format!("spd:{name}: {what} '{text}' is not a number"))
+    };
+    if let Some(size) = parts.next() {
+        options.size = size.parse().map_err(|_| number("size", size))?;
+    }
+    let extra: Vec<&str> = parts.collect();
+    if !extra.is_empty() && !generator.seeded {
+        return Err(Error::Invalid(format!(
+            "spd:{name} takes only a size (spd:{name}:SIZE), not '{}'",
+            extra.join(":")
+        )));
+    }
+    match extra.as_slice() {
+        [] => {}
+        [scale] | [scale, _] => {
+            options.scale = scale.parse().map_err(|_| number("scale", scale))?;
+            if let [_, seed] = extra.as_slice() {
+                options.seed = seed.parse().map_err(|_| number("seed", seed))?;
+            }
+        }
+        _ => {
+            return Err(Error::Invalid(format!(
+                "spd:{name}: expected NAME:SIZE:SCALE:SEED at most"
+            )))
+        }
     }
     Ok((generator, options))
 }

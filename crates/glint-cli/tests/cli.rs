@@ -581,3 +581,30 @@ fn a_bad_polyhedron_is_a_positioned_error() {
         .stderr(predicate::str::contains(format!("{scene}:9:1: ")))
         .stderr(predicate::str::contains("open in some direction"));
 }
+
+#[test]
+fn jitter_is_generated_from_the_command_line_and_as_a_source() {
+    let text = glint()
+        .args(["gen", "jitter", "-s", "2", "--scale", "0.2"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(text).unwrap();
+    assert_eq!(text.lines().filter(|l| l.starts_with("l ")).count(), 15);
+    assert!(text.contains("angle 145") && text.contains("resolution 645 486"));
+    glint()
+        .args(["info", "spd:jitter:2:0.2"])
+        .assert()
+        .success()
+        .stdout(
+            predicate::str::contains("spd:jitter:2:0.2")
+                .and(predicate::str::contains("lights      15")),
+        );
+    glint()
+        .args(["gen", "balls", "--scale", "2"])
+        .assert()
+        .code(2);
+    glint().args(["info", "spd:balls:3:2"]).assert().code(2);
+}

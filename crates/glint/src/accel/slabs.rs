@@ -418,7 +418,7 @@ fn insert_all(volumes: &[SlabVolume], order: &[u32]) -> Vec<BuildNode> {
         }
         let own = v.box_area();
         let mut best: Option<(f64, Place)> = None;
-        let better = |cost: f64, best: &Option<(f64, Place)>| best.map_or(true, |b| cost < b.0);
+        let better = |cost: f64, best: &Option<(f64, Place)>| best.is_none_or(|b| cost < b.0);
         queue.clear();
         let root = &tree[0];
         queue.push(Candidate {
