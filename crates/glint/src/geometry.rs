@@ -200,6 +200,36 @@ impl Geometry {
         self.len() == 0
     }
 
+    /// A dense index of the primitive among all kinds, `0..len()`: the
+    /// slot of its ray-id mailbox.
+    #[inline(always)]
+    pub fn slot(&self, id: PrimId) -> usize {
+        let before = match id.kind() {
+            PrimKind::Sphere => 0,
+            PrimKind::Triangle => self.spheres.len(),
+            PrimKind::PatchTriangle => self.spheres.len() + self.triangles.len(),
+            PrimKind::Cone => self.spheres.len() + self.triangles.len() + self.patches.len(),
+            PrimKind::Polygon => {
+                self.spheres.len() + self.triangles.len() + self.patches.len() + self.cones.len()
+            }
+        };
+        before + id.index()
+    }
+
+    /// The material index of a primitive (0 for an id not in this geometry).
+    #[inline]
+    pub fn material(&self, id: PrimId) -> u32 {
+        let i = id.index();
+        let table = match id.kind() {
+            PrimKind::Sphere => &self.sphere_material,
+            PrimKind::Triangle => &self.triangle_material,
+            PrimKind::PatchTriangle => &self.patch_material,
+            PrimKind::Cone => &self.cone_material,
+            PrimKind::Polygon => &self.polygon_material,
+        };
+        table.get(i).copied().unwrap_or(0)
+    }
+
     /// Bytes held by the compiled primitives (for memory reports).
     pub fn heap_bytes(&self) -> usize {
         use std::mem::size_of;
@@ -367,6 +397,30 @@ mod tests {
         assert_eq!(s.geometric_normal, Vec3::Z);
         assert!((s.shading_normal - n0).length() < 1e-5);
         assert_eq!((c.triangle_tests, c.triangle_hits), (1, 1));
+    }
+
+    #[test]
+    fn slots_number_every_primitive_once_and_materials_follow() {
+        let scene = scene_with(vec![
+            Shape::Polygon(Polygon::new(vec![
+                Vec3::ZERO,
+                Vec3::X,
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::Y,
+            ])),
+            Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
+            Shape::Patch(Patch::new(
+                vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+                vec![Vec3::Z; 3],
+            )),
+            Shape::Sphere(Sphere::new(Vec3::X, 1.0, false)),
+        ]);
+        let (g, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
+        let mut slots: Vec<usize> = boxes.iter().map(|b| g.slot(b.id)).collect();
+        slots.sort_unstable();
+        assert_eq!(slots, (0..g.len()).collect::<Vec<_>>());
+        let materials: Vec<u32> = boxes.iter().map(|b| g.material(b.id)).collect();
+        assert_eq!(materials, [0, 0, 1, 2, 3]);
     }
 
     #[test]

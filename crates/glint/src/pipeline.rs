@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use crate::accel::{Accel, AccelKind};
+use crate::accel::{Accel, AccelKind, AccelOptions};
 use crate::geometry::{Geometry, PolygonMode};
 use crate::scene::Scene;
 
@@ -16,10 +16,20 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
+/// `prepare_with` the schemes' default options.
 pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
+    prepare_with(scene, accel, polygons, &AccelOptions::default())
+}
+
+pub fn prepare_with(
+    scene: &Scene,
+    accel: AccelKind,
+    polygons: PolygonMode,
+    options: &AccelOptions,
+) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes) = Geometry::compile(scene, polygons);
-    let accel = Accel::build(accel, boxes);
+    let accel = Accel::build(accel, boxes, options);
     Prepared {
         geometry,
         accel,

@@ -32,6 +32,19 @@ pub struct Counters {
     pub polygon_hits: u64,
     pub triangle_hits: u64,
     pub cone_hits: u64,
+    /// Grid cells entered by rays (uniform grid).
+    pub cells_visited: u64,
+    /// References skipped because the primitive was already tested by the
+    /// same ray (ray-id mailboxes).
+    pub mailbox_skips: u64,
+    /// Shadow rays tested first against the light's last blocker, and how
+    /// many it blocked (shadow cache).
+    pub object_tests: u64,
+    pub object_hits: u64,
+    /// Shadow rays tested against the other objects of the last blocker's
+    /// voxel after the last blocker missed, and how many they blocked.
+    pub voxel_tests: u64,
+    pub voxel_hits: u64,
 }
 
 impl AddAssign for Counters {
@@ -52,6 +65,12 @@ impl AddAssign for Counters {
         self.polygon_hits += o.polygon_hits;
         self.triangle_hits += o.triangle_hits;
         self.cone_hits += o.cone_hits;
+        self.cells_visited += o.cells_visited;
+        self.mailbox_skips += o.mailbox_skips;
+        self.object_tests += o.object_tests;
+        self.object_hits += o.object_hits;
+        self.voxel_tests += o.voxel_tests;
+        self.voxel_hits += o.voxel_hits;
     }
 }
 

@@ -114,7 +114,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         };
         let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
         let (geometry, boxes) = glint::Geometry::compile(&scene, PolygonMode::Triangulate);
-        let list = Accel::build(AccelKind::List, boxes);
+        let list = Accel::build(AccelKind::List, boxes, &Default::default());
         let mut c = Scratch::new();
         let (mut hits, mut agree_t) = (0, 0);
         let rays = random_rays(&scene, 600);

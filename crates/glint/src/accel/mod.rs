@@ -5,12 +5,16 @@
 //! enum over the schemes, so the per-ray dispatch is a predictable `match`.
 
 mod bvh;
+pub mod grid;
 mod list;
+mod options;
 mod sah;
 mod scratch;
 
 pub use bvh::Bvh;
+pub use grid::UniformGrid;
 pub use list::ListAccel;
+pub use options::AccelOptions;
 pub use scratch::Scratch;
 
 use std::fmt;
@@ -38,6 +42,36 @@ pub trait Accelerator: Send + Sync {
     fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> bool {
         self.blocker(geom, ray, t_max, s).is_some()
     }
+    /// `blocker` for a ray whose id the caller has already taken with
+    /// `Scratch::next_ray_id`: primitives it marked as tested
+    /// (`Scratch::mark_tested`, `cell_blocker`) are not tested again. The
+    /// shadow cache's full traversal, after its own tests of the same ray.
+    /// Schemes without mailboxes just answer `blocker`.
+    fn blocker_continued(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Blocker> {
+        self.blocker(geom, ray, t_max, s)
+    }
+    /// The voxel shadow cache's test: a primitive listed in `cell` (a
+    /// `Blocker::cell` of this structure) hit with `0 < t < t_max`, among
+    /// those `opaque` accepts, tested as part of the current ray (the
+    /// caller took its id) and marked so that `blocker_continued` skips
+    /// them. Schemes without cells have none to test.
+    fn cell_blocker(
+        &self,
+        _geom: &Geometry,
+        _ray: &Ray,
+        _t_max: f32,
+        _cell: u32,
+        _opaque: &dyn Fn(PrimId) -> bool,
+        _s: &mut Scratch,
+    ) -> Option<PrimId> {
+        None
+    }
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -47,15 +81,18 @@ pub enum AccelKind {
     Bvh,
     /// Every primitive tested: the ground truth.
     List,
+    /// Uniform grid, 3D-DDA, ray-id mailboxes.
+    Grid,
 }
 
 impl AccelKind {
-    pub const ALL: [AccelKind; 2] = [AccelKind::Bvh, AccelKind::List];
+    pub const ALL: [AccelKind; 3] = [AccelKind::Bvh, AccelKind::List, AccelKind::Grid];
 
     pub fn name(self) -> &'static str {
         match self {
             AccelKind::Bvh => "bvh",
             AccelKind::List => "list",
+            AccelKind::Grid => "grid",
         }
     }
 }
@@ -73,7 +110,11 @@ impl FromStr for AccelKind {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                crate::Error::Invalid(format!("unknown accelerator '{s}' (expected bvh or list)"))
+                let names: Vec<_> = AccelKind::ALL.iter().map(|k| k.name()).collect();
+                crate::Error::Invalid(format!(
+                    "unknown accelerator '{s}' (expected {})",
+                    names.join(", ")
+                ))
             })
     }
 }
@@ -83,13 +124,15 @@ impl FromStr for AccelKind {
 pub enum Accel {
     Bvh(Bvh),
     List(ListAccel),
+    Grid(UniformGrid),
 }
 
 impl Accel {
-    pub fn build(kind: AccelKind, prims: Vec<PrimBox>) -> Accel {
+    pub fn build(kind: AccelKind, prims: Vec<PrimBox>, options: &AccelOptions) -> Accel {
         match kind {
             AccelKind::Bvh => Accel::Bvh(Bvh::build(prims)),
             AccelKind::List => Accel::List(ListAccel::build(prims)),
+            AccelKind::Grid => Accel::Grid(UniformGrid::build(prims, options)),
         }
     }
 
@@ -97,6 +140,7 @@ impl Accel {
         match self {
             Accel::Bvh(_) => AccelKind::Bvh,
             Accel::List(_) => AccelKind::List,
+            Accel::Grid(_) => AccelKind::Grid,
         }
     }
 
@@ -104,7 +148,7 @@ impl Accel {
     /// its name and a JSON object of structure sizes and traversal counts.
     pub fn stats_section(
         &self,
-        _counters: &crate::stats::Counters,
+        counters: &crate::stats::Counters,
     ) -> (&'static str, serde_json::Value) {
         match self {
             Accel::Bvh(b) => (
@@ -112,6 +156,19 @@ impl Accel {
                 serde_json::json!({ "nodes": b.node_count(), "width": 4, "bytes": b.heap_bytes() }),
             ),
             Accel::List(l) => ("list", serde_json::json!({ "bytes": l.heap_bytes() })),
+            Accel::Grid(g) => (
+                "grid",
+                serde_json::json!({
+                    "resolution": g.resolution(),
+                    "cells": g.cells(),
+                    "empty_cells": g.empty_cells(),
+                    "references": g.references(),
+                    "outside_grid": g.outside(),
+                    "cells_visited": counters.cells_visited,
+                    "mailbox_skips": counters.mailbox_skips,
+                    "bytes": g.heap_bytes(),
+                }),
+            ),
         }
     }
 
@@ -120,7 +177,14 @@ impl Accel {
         match self {
             Accel::Bvh(b) => b.heap_bytes(),
             Accel::List(l) => l.heap_bytes(),
+            Accel::Grid(g) => g.heap_bytes(),
         }
+    }
+
+    /// Whether `Blocker::cell` is filled in, so the voxel shadow cache can
+    /// work on this structure.
+    pub fn has_cells(&self) -> bool {
+        matches!(self, Accel::Grid(_))
     }
 }
 
@@ -130,6 +194,7 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.nearest(geom, ray, t_max, s),
             Accel::List(l) => l.nearest(geom, ray, t_max, s),
+            Accel::Grid(g) => g.nearest(geom, ray, t_max, s),
         }
     }
 
@@ -138,6 +203,37 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.blocker(geom, ray, t_max, s),
             Accel::List(l) => l.blocker(geom, ray, t_max, s),
+            Accel::Grid(g) => g.blocker(geom, ray, t_max, s),
+        }
+    }
+
+    #[inline]
+    fn blocker_continued(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Blocker> {
+        match self {
+            Accel::Grid(g) => g.blocker_continued(geom, ray, t_max, s),
+            _ => self.blocker(geom, ray, t_max, s),
+        }
+    }
+
+    #[inline]
+    fn cell_blocker(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        cell: u32,
+        opaque: &dyn Fn(PrimId) -> bool,
+        s: &mut Scratch,
+    ) -> Option<PrimId> {
+        match self {
+            Accel::Grid(g) => g.cell_blocker(geom, ray, t_max, cell, opaque, s),
+            _ => None,
         }
     }
 }

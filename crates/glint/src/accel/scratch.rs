@@ -31,6 +31,41 @@ impl Scratch {
         }
         self.ray_id
     }
+
+    /// Gives the mailbox a slot for each of `prims` primitives; done on a
+    /// thread's first query, after which it is a length check.
+    #[inline]
+    pub fn ensure_mailbox(&mut self, prims: usize) {
+        if self.mailbox.len() < prims {
+            self.mailbox.resize(prims, 0);
+        }
+    }
+
+    /// Whether the current ray has not yet tested the primitive in `slot`;
+    /// marks it as tested. A slot beyond the mailbox is always tested (the
+    /// mailbox only saves work, it never decides a hit).
+    #[inline(always)]
+    pub fn first_test(&mut self, slot: usize) -> bool {
+        match self.mailbox.get_mut(slot) {
+            Some(m) if *m == self.ray_id => false,
+            Some(m) => {
+                *m = self.ray_id;
+                true
+            }
+            None => true,
+        }
+    }
+
+    /// Marks the primitive in `slot` as tested by the current ray, so that a
+    /// traversal continuing this ray skips it (the shadow cache's tests).
+    /// Does nothing while the mailbox is unused, as with schemes that test
+    /// each primitive once anyway.
+    #[inline]
+    pub fn mark_tested(&mut self, slot: usize) {
+        if let Some(m) = self.mailbox.get_mut(slot) {
+            *m = self.ray_id;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -45,5 +80,21 @@ mod tests {
         s.ray_id = u32::MAX;
         assert_eq!(s.next_ray_id(), 1);
         assert_eq!(s.mailbox, vec![0, 0]);
+    }
+
+    #[test]
+    fn a_slot_is_tested_once_per_ray() {
+        let mut s = Scratch::new();
+        s.ensure_mailbox(3);
+        s.next_ray_id();
+        assert!(s.first_test(1));
+        assert!(!s.first_test(1));
+        s.mark_tested(2);
+        assert!(!s.first_test(2));
+        assert!(s.first_test(0));
+        // Beyond the mailbox: always tested, never a panic.
+        assert!(s.first_test(7) && s.first_test(7));
+        s.next_ray_id();
+        assert!(s.first_test(1) && s.first_test(2));
     }
 }
