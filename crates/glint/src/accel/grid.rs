@@ -445,7 +445,7 @@ impl Walk {
             t0 = t0.max(ta.min(tb));
             t1 = t1.min(ta.max(tb));
         }
-        if !(t0 <= t1) {
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
             return None;
         }
         let entry = ray.at(t0);
@@ -511,8 +511,9 @@ impl Walk {
         } else {
             2
         };
-        // `!(a < b)` rather than `a >= b`: a NaN distance ends the walk.
-        if !(self.next[a] < self.t_end) || self.step[a] == 0 {
+        // A NaN distance ends the walk too.
+        let ends_here = self.next[a].is_nan() || self.next[a] >= self.t_end;
+        if ends_here || self.step[a] == 0 {
             return false;
         }
         self.cell[a] += self.step[a];
