@@ -11,16 +11,20 @@
 mod camera;
 mod image;
 mod sampling;
+pub mod shadow_cache;
+mod trace_state;
 mod tracer;
 
 pub use camera::EyeRays;
 pub use image::{quantize, Image};
 pub use sampling::{random_pair, sample_offset, strata};
+pub use shadow_cache::ShadowCacheMode;
+pub use trace_state::TraceState;
 pub use tracer::Tracer;
 
 use rayon::prelude::*;
 
-use crate::accel::{Accel, Scratch};
+use crate::accel::Accel;
 use crate::geometry::Geometry;
 use crate::math::Color;
 use crate::scene::Scene;
@@ -43,6 +47,8 @@ pub struct RenderSettings {
     pub threads: usize,
     /// Tile edge in pixels.
     pub tile_size: u32,
+    /// Shadow cache: off, last object, or last object then its voxel.
+    pub shadow_cache: ShadowCacheMode,
 }
 
 impl RenderSettings {
@@ -58,6 +64,7 @@ impl RenderSettings {
             seed: 0,
             threads: 0,
             tile_size: 16,
+            shadow_cache: ShadowCacheMode::Off,
         }
     }
 
@@ -136,6 +143,7 @@ pub fn render(
             window.x0, window.x1, window.y0, window.y1, settings.width, settings.height
         )));
     }
+    settings.shadow_cache.check(accel)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.thread_count())
         .build()
@@ -146,6 +154,7 @@ pub fn render(
         accel,
         settings.max_depth,
         settings.two_sided,
+        settings.shadow_cache,
     );
     let eye = EyeRays::new(&scene.camera, settings.width, settings.height);
     // In SPD mode the samples are the corners of the window's pixels.
@@ -163,21 +172,26 @@ pub fn render(
     let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
         tiles
             .par_iter()
-            .map_init(Scratch::new, |scratch, tile| {
-                let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
-                for y in tile.y0..tile.y1 {
-                    for x in tile.x0..tile.x1 {
-                        colors.push(if settings.spd {
-                            tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), scratch)
-                        } else {
-                            pixel_color(&tracer, &eye, settings, x, y, scratch)
-                        });
+            .map_init(
+                || tracer.new_state(),
+                |state, tile| {
+                    let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
+                    for y in tile.y0..tile.y1 {
+                        // A tile's row is a piece of a scanline: caches start empty.
+                        state.start_scanline();
+                        for x in tile.x0..tile.x1 {
+                            colors.push(if settings.spd {
+                                tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), state)
+                            } else {
+                                pixel_color(&tracer, &eye, settings, x, y, state)
+                            });
+                        }
                     }
-                }
-                let c = std::mem::take(&mut scratch.counters);
-                progress.tile_done(c.total_rays());
-                (colors, c)
-            })
+                    let c = std::mem::take(&mut state.scratch.counters);
+                    progress.tile_done(c.total_rays());
+                    (colors, c)
+                },
+            )
             .collect()
     });
     let mut samples = Image::new(grid.width(), grid.height());
@@ -205,13 +219,13 @@ fn pixel_color(
     settings: &RenderSettings,
     x: u32,
     y: u32,
-    scratch: &mut Scratch,
+    state: &mut TraceState,
 ) -> Color {
     let n = settings.samples.max(1);
     let mut sum = Color::ZERO;
     for s in 0..n {
         let (u, v) = sample_offset(settings.seed, x, y, s, n);
-        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), scratch);
+        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), state);
     }
     sum / n as f32
 }

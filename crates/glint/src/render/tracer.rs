@@ -4,8 +4,12 @@
 //! rays are spawned (spd-procedure.md, items 7–10): every ray that hits a
 //! reflector or a transmitter spawns a reflection ray below the depth limit,
 //! whatever its weight, and no shadow ray goes to a light behind the normal.
+//! Shadow rays go through the thread's shadow cache (`shadow_cache.rs`),
+//! keyed by light and position in the ray tree.
 
-use crate::accel::{Accel, Accelerator, Scratch};
+use super::shadow_cache::{Occluders, RayTreeNode, ShadowCacheMode};
+use super::trace_state::TraceState;
+use crate::accel::{Accel, Accelerator};
 use crate::geometry::Geometry;
 use crate::math::{offset_origin, reflect, refract, Color, Ray, Vec3};
 use crate::scene::Scene;
@@ -19,6 +23,8 @@ pub struct Tracer<'a> {
     two_sided: bool,
     /// The SPD light and ambient intensity.
     intensity: f32,
+    shadow_cache: ShadowCacheMode,
+    occluders: Occluders<'a>,
 }
 
 /// The origin for a ray leaving a surface point along `dir`: pushed to the
@@ -39,6 +45,7 @@ impl<'a> Tracer<'a> {
         accel: &'a Accel,
         max_depth: u32,
         two_sided: bool,
+        shadow_cache: ShadowCacheMode,
     ) -> Self {
         Tracer {
             scene,
@@ -47,23 +54,30 @@ impl<'a> Tracer<'a> {
             max_depth: max_depth.max(1),
             two_sided,
             intensity: scene.light_intensity(),
+            shadow_cache,
+            occluders: Occluders::new(scene, geometry, accel),
         }
     }
 
-    /// The colour seen along an eye ray (counted here).
-    pub fn trace_eye_ray(&self, ray: &Ray, s: &mut Scratch) -> Color {
-        s.counters.eye += 1;
-        self.trace(ray, 1, s)
+    /// A render thread's state for this tracer: scratch and shadow caches.
+    pub fn new_state(&self) -> TraceState {
+        TraceState::new(self.shadow_cache, self.scene.lights.len(), self.max_depth)
     }
 
-    fn trace(&self, ray: &Ray, depth: u32, scratch: &mut Scratch) -> Color {
+    /// The colour seen along an eye ray (counted here).
+    pub fn trace_eye_ray(&self, ray: &Ray, state: &mut TraceState) -> Color {
+        state.scratch.counters.eye += 1;
+        self.trace(ray, 1, RayTreeNode::EYE, state)
+    }
+
+    fn trace(&self, ray: &Ray, depth: u32, node: RayTreeNode, state: &mut TraceState) -> Color {
         let Some(hit) = self
             .accel
-            .nearest(self.geometry, ray, f32::INFINITY, scratch)
+            .nearest(self.geometry, ray, f32::INFINITY, &mut state.scratch)
         else {
             return self.scene.background;
         };
-        let c = &mut scratch.counters;
+        let c = &mut state.scratch.counters;
         if depth == 1 {
             c.eye_hit += 1;
         }
@@ -84,7 +98,7 @@ impl<'a> Tracer<'a> {
         let i = self.intensity;
 
         let mut color = m.color * (m.kd * i);
-        for light in &self.scene.lights {
+        for (light_index, light) in self.scene.lights.iter().enumerate() {
             let to_light = light.position - p;
             let distance = to_light.length();
             let l = to_light / distance;
@@ -92,13 +106,20 @@ impl<'a> Tracer<'a> {
             if n_dot_l <= 0.0 {
                 continue;
             }
-            scratch.counters.shadow += 1;
+            state.scratch.counters.shadow += 1;
             let origin = leave(p, ng, l);
             let shadow = Ray { origin, dir: l };
             // The light itself is at `distance`; nothing beyond blocks.
             let t_max = (light.position - origin).length();
-            if self.accel.blocked(self.geometry, &shadow, t_max, scratch) {
-                scratch.counters.shadow_blocked += 1;
+            if state.shadow_cache.blocked(
+                light_index,
+                node,
+                &shadow,
+                t_max,
+                &self.occluders,
+                &mut state.scratch,
+            ) {
+                state.scratch.counters.shadow_blocked += 1;
                 continue;
             }
             let mut lit = m.color * (m.kd * n_dot_l);
@@ -122,27 +143,27 @@ impl<'a> Tracer<'a> {
             None
         };
         let total_internal = transmitter && refracted.is_none();
-        scratch.counters.total_internal += total_internal as u64;
+        state.scratch.counters.total_internal += total_internal as u64;
         let reflect_weight = if total_internal {
             m.ks.max(m.transmittance)
         } else {
             m.ks
         };
         let dir = reflect(ray.dir, n).normalize();
-        scratch.counters.reflect += 1;
+        state.scratch.counters.reflect += 1;
         let bounced = Ray {
             origin: leave(p, ng, dir),
             dir,
         };
-        color += self.trace(&bounced, depth + 1, scratch) * reflect_weight;
+        color += self.trace(&bounced, depth + 1, node.reflected(), state) * reflect_weight;
         if let Some(dir) = refracted {
             let dir = dir.normalize();
-            scratch.counters.refract += 1;
+            state.scratch.counters.refract += 1;
             let bent = Ray {
                 origin: leave(p, ng, dir),
                 dir,
             };
-            color += self.trace(&bent, depth + 1, scratch) * m.transmittance;
+            color += self.trace(&bent, depth + 1, node.refracted(), state) * m.transmittance;
         }
         color
     }

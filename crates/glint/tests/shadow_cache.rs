@@ -1,0 +1,183 @@
+//! Shadow caches on the reference SPD scenes: every mode, on the grid,
+//! finds what the hierarchy finds without a cache (the same SPD ray counts
+//! and the same image within one level), and the caches do succeed where
+//! the source text says they should.
+
+mod common;
+
+use glint::accel::{AccelKind, AccelOptions};
+use glint::pipeline::prepare_with;
+use glint::render::{quantize, render, NoProgress, RenderSettings, ShadowCacheMode};
+use glint::{Counters, Image, PolygonMode, Scene};
+
+/// The SPD procedure at a reduced size, to keep the test quick.
+fn spd_settings(name: &str, scene: &Scene, shadow_cache: ShadowCacheMode) -> RenderSettings {
+    RenderSettings {
+        spd: true,
+        width: 128,
+        height: 128,
+        two_sided: name == "teapot",
+        shadow_cache,
+        ..RenderSettings::for_scene(scene)
+    }
+}
+
+fn run(scene: &Scene, accel: AccelKind, settings: &RenderSettings) -> (Image, Counters) {
+    let p = prepare_with(
+        scene,
+        accel,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    );
+    let out = render(scene, &p.geometry, &p.accel, settings, None, &NoProgress).unwrap();
+    (out.image, out.counters)
+}
+
+/// The SPD procedure's ray counts (items 12–14).
+fn ray_counts(c: &Counters) -> [u64; 7] {
+    [
+        c.eye,
+        c.eye_hit,
+        c.shadow,
+        c.shadow_blocked,
+        c.reflect,
+        c.refract,
+        c.total_internal,
+    ]
+}
+
+/// The largest difference of one 8-bit channel between two images.
+fn max_level_difference(a: &Image, b: &Image) -> i32 {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    a.pixels
+        .iter()
+        .zip(&b.pixels)
+        .flat_map(|(p, q)| {
+            (0..3).map(move |i| (quantize(p[i]) as i32 - quantize(q[i]) as i32).abs())
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn every_cache_mode_on_the_grid_finds_what_the_bvh_finds_on_every_spd_scene() {
+    for name in common::SPD_SCENES {
+        let Some(scene) = common::spd_scene(name) else {
+            return;
+        };
+        let (want_image, want) = run(
+            &scene,
+            AccelKind::Bvh,
+            &spd_settings(name, &scene, ShadowCacheMode::Off),
+        );
+        for mode in ShadowCacheMode::ALL {
+            let (image, got) = run(&scene, AccelKind::Grid, &spd_settings(name, &scene, mode));
+            assert_eq!(ray_counts(&got), ray_counts(&want), "{name}, grid, {mode}");
+            let diff = max_level_difference(&image, &want_image);
+            assert!(diff <= 1, "{name}, grid, {mode}: {diff} levels apart");
+        }
+        // The object cache works on the hierarchy too.
+        let (image, got) = run(
+            &scene,
+            AccelKind::Bvh,
+            &spd_settings(name, &scene, ShadowCacheMode::Object),
+        );
+        assert_eq!(ray_counts(&got), ray_counts(&want), "{name}, bvh, object");
+        assert_eq!(image, want_image, "{name}, bvh, object");
+    }
+}
+
+#[test]
+fn caches_succeed_on_balls_and_save_tests() {
+    let Some(scene) = common::spd_scene("balls") else {
+        return;
+    };
+    let count = |mode| {
+        run(
+            &scene,
+            AccelKind::Grid,
+            &spd_settings("balls", &scene, mode),
+        )
+        .1
+    };
+    let (off, object, voxel) = (
+        count(ShadowCacheMode::Off),
+        count(ShadowCacheMode::Object),
+        count(ShadowCacheMode::Voxel),
+    );
+    assert_eq!(
+        (off.object_tests, off.voxel_tests, object.voxel_tests),
+        (0, 0, 0)
+    );
+    // The light's last blocker blocks again often (the source text reports
+    // 50 to 90 %), and accounts for a good share of all blocked rays.
+    assert!(
+        object.object_hits * 10 >= object.object_tests * 3,
+        "{object:?}"
+    );
+    assert!(
+        object.object_hits * 4 >= object.shadow_blocked,
+        "{object:?}"
+    );
+    assert!(voxel.voxel_hits > 0 && voxel.voxel_tests >= voxel.voxel_hits);
+    // A voxel test only follows a failed object test.
+    assert!(voxel.voxel_tests <= voxel.object_tests - voxel.object_hits);
+    let tests = |c: &Counters| c.sphere_tests + c.triangle_tests;
+    assert!(tests(&object) < tests(&off), "the last object saves tests");
+}
+
+#[test]
+fn cache_counts_do_not_depend_on_the_thread_count() {
+    let Some(scene) = common::spd_scene("tree") else {
+        return;
+    };
+    let settings = |threads| RenderSettings {
+        threads,
+        ..spd_settings("tree", &scene, ShadowCacheMode::Voxel)
+    };
+    let (a_image, a) = run(&scene, AccelKind::Grid, &settings(1));
+    let (b_image, b) = run(&scene, AccelKind::Grid, &settings(3));
+    assert_eq!(a_image, b_image);
+    assert_eq!(a, b);
+    assert!(a.object_hits > 0);
+}
+
+#[test]
+fn the_voxel_cache_is_refused_without_a_grid() {
+    let Some(scene) = common::spd_scene("tetra") else {
+        return;
+    };
+    let p = prepare_with(
+        &scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    );
+    let settings = spd_settings("tetra", &scene, ShadowCacheMode::Voxel);
+    let err = render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
+        .err()
+        .expect("refused");
+    assert!(err.to_string().contains("grid"), "{err}");
+}
+
+#[test]
+fn every_scanline_starts_with_empty_caches() {
+    let Some(scene) = common::spd_scene("balls") else {
+        return;
+    };
+    let columns = |width| {
+        let settings = RenderSettings {
+            width,
+            height: 64,
+            shadow_cache: ShadowCacheMode::Voxel,
+            ..RenderSettings::for_scene(&scene)
+        };
+        run(&scene, AccelKind::Grid, &settings).1
+    };
+    // One pixel per row: no shadow ray ever finds an entry of its own row.
+    let one = columns(1);
+    assert!(one.shadow_blocked > 0);
+    assert_eq!(one.object_tests, 0);
+    // Two pixels per row: the second can use the first's blocker.
+    assert!(columns(2).object_tests > 0);
+}
