@@ -228,8 +228,13 @@ impl StatsReport {
         );
         let _ = writeln!(
             out,
-            "settings     accel {}, {}, depth {}, {} thread(s), {} sample(s){}",
+            "settings     accel {}{}, {}, depth {}, {} thread(s), {} sample(s){}",
             s.accel,
+            if s.shadow_cache == "off" {
+                String::new()
+            } else {
+                format!(", shadow cache {}", s.shadow_cache)
+            },
             if s.spd {
                 "SPD procedure"
             } else {
@@ -308,17 +313,79 @@ impl StatsReport {
         );
         let _ = writeln!(out, "speed        {:.2} Mrays/s", self.mrays_per_s());
         for (name, section) in &self.sections {
-            let fields = section
-                .as_object()
-                .map(|o| {
-                    o.iter()
-                        .map(|(k, v)| format!("{k} {v}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                })
-                .unwrap_or_else(|| section.to_string());
-            let _ = writeln!(out, "{name:<12} {fields}");
+            let _ = writeln!(
+                out,
+                "{:<12} {}",
+                name.replace('_', " "),
+                section_text(section)
+            );
         }
         out
+    }
+}
+
+/// A scheme's section as one readable line: words for keys, bare strings,
+/// `a x b x c` for a resolution, and each `X_hits` beside its `X_tests` with
+/// the success rate.
+fn section_text(section: &serde_json::Value) -> String {
+    use serde_json::Value;
+    let Some(fields) = section.as_object() else {
+        return section.to_string();
+    };
+    let plain = |v: &Value| match v {
+        Value::String(s) => s.clone(),
+        Value::Array(items) => items
+            .iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(" x "),
+        other => other.to_string(),
+    };
+    let mut parts = Vec::new();
+    for (key, value) in fields {
+        if let Some(stem) = key.strip_suffix("_hits") {
+            if fields.contains_key(&format!("{stem}_tests")) {
+                continue;
+            }
+        }
+        let mut part = format!("{} {}", key.replace('_', " "), plain(value));
+        if let Some(stem) = key.strip_suffix("_tests") {
+            if let Some(hits) = fields.get(&format!("{stem}_hits")) {
+                let (h, t) = (hits.as_f64().unwrap_or(0.0), value.as_f64().unwrap_or(0.0));
+                let rate = if t > 0.0 { 100.0 * h / t } else { 0.0 };
+                part = format!("{part}, hits {} ({rate:.1} %)", plain(hits));
+            }
+        }
+        parts.push(part);
+    }
+    parts.join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sections_read_as_words_with_success_rates() {
+        let grid = serde_json::json!({
+            "resolution": [35, 35, 24],
+            "cells_visited": 120,
+            "mode": "voxel",
+        });
+        assert_eq!(
+            section_text(&grid),
+            "cells visited 120, mode voxel, resolution 35 x 35 x 24"
+        );
+        let cache = serde_json::json!({
+            "object_tests": 200,
+            "object_hits": 50,
+            "voxel_tests": 0,
+            "voxel_hits": 0,
+        });
+        assert_eq!(
+            section_text(&cache),
+            "object tests 200, hits 50 (25.0 %), voxel tests 0, hits 0 (0.0 %)"
+        );
+        assert_eq!(section_text(&serde_json::json!(3)), "3");
     }
 }
