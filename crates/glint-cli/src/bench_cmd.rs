@@ -44,6 +44,7 @@ struct Row {
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
+    args.trace.validate()?;
     let mut rows = Vec::new();
     for name in &args.scenes {
         let loaded = source::load(Some(name), args.trace.lenient)?;
@@ -53,7 +54,12 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
         let mut trace_ms = Vec::new();
         let mut last = None;
         for run in 0..=args.runs {
-            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+            let prepared = glint::pipeline::prepare_with(
+                &scene,
+                args.trace.accel,
+                args.trace.polygons,
+                &args.trace.accel_options(),
+            );
             let start = Instant::now();
             let out = glint::render(
                 &scene,
@@ -87,6 +93,11 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
             },
         );
         report.sections.insert(name.to_string(), section);
+        if let Some((name, section)) =
+            glint::render::shadow_cache::stats_section(settings.shadow_cache, &counters)
+        {
+            report.sections.insert(name.to_string(), section);
+        }
         rows.push(Row {
             report,
             build_ms,

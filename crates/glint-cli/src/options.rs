@@ -1,13 +1,24 @@
 //! Options shared by `render` and `bench`: how to trace, not where to write.
 
 use clap::Args;
+use glint::accel::AccelOptions;
+use glint::render::ShadowCacheMode;
 use glint::{AccelKind, PolygonMode, RenderSettings, Scene};
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
-    /// Acceleration scheme: bvh (binned-SAH hierarchy) or list (test every object)
+    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object) or grid (uniform grid, 3D-DDA, mailboxes)
     #[arg(long, default_value = "bvh", value_parser = parse_accel)]
     pub accel: AccelKind,
+    /// Grid cells per axis, N or X,Y,Z, instead of the heuristic (--accel grid; capped at 16M cells)
+    #[arg(long, value_name = "N|X,Y,Z", value_parser = parse_grid_res)]
+    pub grid_res: Option<[u32; 3]>,
+    /// Grid cells per object that the resolution heuristic aims for (--accel grid; default 4)
+    #[arg(long, value_name = "D", value_parser = parse_grid_density)]
+    pub grid_density: Option<f32>,
+    /// Shadow cache: off, object (test each light's last blocker first) or voxel (then its grid cell; --accel grid)
+    #[arg(long, default_value = "off", value_parser = parse_shadow_cache)]
+    pub shadow_cache: ShadowCacheMode,
     /// Follow the SPD testing procedure: (w+1)x(h+1) corner rays averaged into w x h pixels
     #[arg(long)]
     pub spd: bool,
@@ -44,6 +55,35 @@ fn parse_accel(s: &str) -> Result<AccelKind, String> {
     s.parse().map_err(|e: glint::Error| e.to_string())
 }
 
+/// `N` (a cube of cells) or `X,Y,Z`, each at least 1.
+fn parse_grid_res(s: &str) -> Result<[u32; 3], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let numbers = parts
+        .iter()
+        .map(|p| p.parse::<u32>().ok().filter(|&n| n > 0))
+        .collect::<Option<Vec<u32>>>();
+    match (numbers.as_deref(), parts.len()) {
+        (Some(&[n]), 1) => Ok([n; 3]),
+        (Some(&[x, y, z]), 3) => Ok([x, y, z]),
+        _ => Err(format!(
+            "'{s}' is not a grid resolution (expected N or X,Y,Z, whole numbers from 1)"
+        )),
+    }
+}
+
+fn parse_grid_density(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(d) if d.is_finite() && d > 0.0 => Ok(d),
+        _ => Err(format!(
+            "'{s}' is not a positive number of cells per object"
+        )),
+    }
+}
+
+fn parse_shadow_cache(s: &str) -> Result<ShadowCacheMode, String> {
+    s.parse().map_err(|e: glint::Error| e.to_string())
+}
+
 fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
     match s {
         "triangulate" => Ok(PolygonMode::Triangulate),
@@ -55,6 +95,35 @@ fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
 }
 
 impl TraceOptions {
+    /// Refuses combinations that cannot work, before any scene is read:
+    /// grid options or the voxel cache with another scheme.
+    pub fn validate(&self) -> glint::Result<()> {
+        let options = self.accel_options();
+        options.validate()?;
+        if self.accel != AccelKind::Grid {
+            if options.has_grid_options() {
+                return Err(glint::Error::Invalid(format!(
+                    "--grid-res and --grid-density apply to --accel grid, not {}",
+                    self.accel
+                )));
+            }
+            if self.shadow_cache == ShadowCacheMode::Voxel {
+                return Err(glint::Error::Invalid(format!(
+                    "--shadow-cache voxel needs --accel grid (not {}); use --shadow-cache object",
+                    self.accel
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn accel_options(&self) -> AccelOptions {
+        AccelOptions {
+            grid_resolution: self.grid_res,
+            grid_density: self.grid_density,
+        }
+    }
+
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
         let mut s = RenderSettings::for_scene(scene);
         s.width = self.width.unwrap_or(s.width);
@@ -65,6 +134,7 @@ impl TraceOptions {
         s.seed = self.seed;
         s.two_sided = self.two_sided;
         s.threads = self.threads.unwrap_or(0) as usize;
+        s.shadow_cache = self.shadow_cache;
         s
     }
 
@@ -74,10 +144,32 @@ impl TraceOptions {
             spd: settings.spd,
             max_depth: settings.max_depth,
             threads: settings.thread_count(),
-            shadow_cache: "off".to_string(),
+            shadow_cache: settings.shadow_cache.name().to_string(),
             samples: settings.samples,
             two_sided: settings.two_sided,
             polygons: self.polygons.name().to_string(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_resolution_is_one_number_or_three() {
+        assert_eq!(parse_grid_res("8"), Ok([8, 8, 8]));
+        assert_eq!(parse_grid_res("4,5, 6"), Ok([4, 5, 6]));
+        for bad in ["", "0", "4,5", "4,5,6,7", "4,0,6", "-3", "x", "1.5"] {
+            assert!(parse_grid_res(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn grid_density_is_positive() {
+        assert_eq!(parse_grid_density("2.5"), Ok(2.5));
+        for bad in ["0", "-1", "nan", "inf", "x"] {
+            assert!(parse_grid_density(bad).is_err(), "{bad}");
         }
     }
 }

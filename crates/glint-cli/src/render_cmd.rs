@@ -35,8 +35,9 @@ pub struct RenderArgs {
 
 pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let start = Instant::now();
-    // Refuse a bad output name before doing any work.
+    // Refuse a bad output name or option before doing any work.
     ImageFormat::from_path(&args.output)?;
+    args.trace.validate()?;
     let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
     if !args.quiet {
         for w in &loaded.warnings {
@@ -45,7 +46,12 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     }
     let scene = loaded.scene;
     let settings = args.trace.settings(&scene);
-    let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.polygons);
+    let prepared = glint::pipeline::prepare_with(
+        &scene,
+        args.trace.accel,
+        args.trace.polygons,
+        &args.trace.accel_options(),
+    );
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
     let out = glint::render(
@@ -77,6 +83,11 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     );
     let (name, section) = prepared.accel.stats_section(&out.counters);
     report.sections.insert(name.to_string(), section);
+    if let Some((name, section)) =
+        glint::render::shadow_cache::stats_section(settings.shadow_cache, &out.counters)
+    {
+        report.sections.insert(name.to_string(), section);
+    }
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;

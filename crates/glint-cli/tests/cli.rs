@@ -298,3 +298,103 @@ fn unwritable_output_exits_1() {
         .code(1)
         .stderr(predicate::str::contains("x.png"));
 }
+
+#[test]
+fn grid_and_shadow_cache_statistics_in_json_and_text() {
+    let dir = tempfile::tempdir().unwrap();
+    let json_path = dir.path().join("stats.json");
+    glint()
+        .current_dir(dir.path())
+        .args([
+            "render",
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--accel",
+            "grid",
+            "--grid-res",
+            "6,5,4",
+            "--shadow-cache",
+            "voxel",
+            "--quiet",
+            "--stats-json",
+        ])
+        .arg(&json_path)
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json_path).unwrap()).unwrap();
+    assert_eq!(v["settings"]["accel"], "grid");
+    assert_eq!(v["settings"]["shadow_cache"], "voxel");
+    let grid = &v["grid"];
+    assert_eq!(grid["resolution"], serde_json::json!([6, 5, 4]));
+    assert_eq!(grid["cells"], 120);
+    for key in [
+        "empty_cells",
+        "references",
+        "cells_visited",
+        "mailbox_skips",
+    ] {
+        assert!(grid[key].is_u64(), "missing grid.{key}");
+    }
+    assert!(grid["cells_visited"].as_u64().unwrap() > 0);
+    for key in ["object_tests", "object_hits", "voxel_tests", "voxel_hits"] {
+        assert!(
+            v["shadow_cache"][key].is_u64(),
+            "missing shadow_cache.{key}"
+        );
+    }
+    // Without a cache there is no cache section, and the settings say off.
+    glint()
+        .current_dir(dir.path())
+        .args(["render", "--width", "16", "--height", "12", "--quiet"])
+        .args(["--accel", "grid", "--grid-density", "2", "--stats-json"])
+        .arg(&json_path)
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json_path).unwrap()).unwrap();
+    assert_eq!(v["settings"]["shadow_cache"], "off");
+    assert!(v.get("shadow_cache").is_none());
+    assert!(v["grid"]["cells"].as_u64().unwrap() >= 1);
+    glint()
+        .current_dir(dir.path())
+        .args(["render", "--width", "32", "--height", "24", "--stats"])
+        .args(["--accel", "grid", "--shadow-cache", "object"])
+        .assert()
+        .success()
+        .stdout(
+            predicate::str::contains("shadow cache object")
+                .and(predicate::str::contains("object tests"))
+                .and(predicate::str::contains("cells visited"))
+                .and(predicate::str::contains("mailbox skips")),
+        );
+}
+
+#[test]
+fn options_that_do_not_fit_the_scheme_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, says) in [
+        (&["--shadow-cache", "voxel"][..], "--accel grid"),
+        (&["--grid-res", "8"][..], "--accel grid"),
+        (
+            &["--accel", "bvh", "--grid-density", "3"][..],
+            "--accel grid",
+        ),
+        (
+            &["--accel", "grid", "--grid-res", "4,0,4"][..],
+            "grid resolution",
+        ),
+        (&["--accel", "grid", "--grid-density=-1"][..], "positive"),
+        (&["--shadow-cache", "last"][..], "off, object or voxel"),
+        (&["--accel", "octree"][..], "bvh, list, grid"),
+    ] {
+        glint()
+            .current_dir(dir.path())
+            .arg("render")
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+        assert!(!dir.path().join("glint.png").exists(), "{args:?}");
+    }
+}

@@ -6,8 +6,8 @@ mod common;
 
 use glint::accel::{Accel, AccelKind, Accelerator, Scratch};
 use glint::pipeline::prepare;
-use glint::render::{random_pair, render, EyeRays, NoProgress, RenderSettings};
-use glint::{Counters, PolygonMode, Ray, Scene, Vec3};
+use glint::render::{render, NoProgress, RenderSettings};
+use glint::{Counters, PolygonMode, Scene};
 
 fn spd_counts(scene: &Scene, two_sided: bool) -> Counters {
     let settings = RenderSettings {
@@ -76,39 +76,9 @@ fn gears_counts_match_the_reference_table() {
     assert!(c.total_internal > 0);
 }
 
-/// Rays from the eye through random image points, and from random points in
-/// the scene box in random directions.
-fn random_rays(scene: &Scene, n: u32) -> Vec<Ray> {
-    let eye = EyeRays::new(&scene.camera, scene.camera.width, scene.camera.height);
-    let b = scene.bounds();
-    (0..n)
-        .map(|i| {
-            let (u, v) = random_pair(42, i, 0, 0);
-            if i % 2 == 0 {
-                eye.ray(
-                    u * scene.camera.width as f32,
-                    v * scene.camera.height as f32,
-                )
-            } else {
-                let (a, c) = random_pair(43, i, 0, 0);
-                let origin = b.min + b.extent() * Vec3::new(u, v, a);
-                let (theta, z) = (
-                    c * std::f32::consts::TAU,
-                    random_pair(44, i, 0, 0).0 * 2.0 - 1.0,
-                );
-                let r = (1.0 - z * z).sqrt();
-                Ray::new(origin, Vec3::new(r * theta.cos(), r * theta.sin(), z))
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
-    for name in [
-        "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice",
-        "jacks", "sombrero",
-    ] {
+    for name in common::SPD_SCENES {
         let Some(scene) = common::spd_scene(name) else {
             return;
         };
@@ -117,7 +87,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         let list = Accel::build(AccelKind::List, boxes, &Default::default());
         let mut c = Scratch::new();
         let (mut hits, mut agree_t) = (0, 0);
-        let rays = random_rays(&scene, 600);
+        let rays = common::random_rays(&scene, 600);
         for (i, ray) in rays.iter().enumerate() {
             let want = list.nearest(&geometry, ray, f32::INFINITY, &mut c);
             let got = p.accel.nearest(&p.geometry, ray, f32::INFINITY, &mut c);
