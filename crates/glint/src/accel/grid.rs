@@ -40,8 +40,10 @@ use crate::geometry::{Geometry, Hit, PrimBox, PrimId, PrimKind};
 use crate::math::{Aabb, Ray, Vec3};
 
 /// Cells per primitive the heuristic aims for (λ) unless `--grid-density`
-/// says otherwise. Measured on the SPD scenes (docs/performance.md): 2 to 8
-/// trace within a few per cent of each other, and fewer cells build faster.
+/// says otherwise. Measured (CPU time, one thread, `--spd`) on balls,
+/// gears, mount, rings and tree: λ = 2 and 4 took the same total time
+/// within 1 %, 1 and 8 some 4 to 8 % more; per scene the best lay between
+/// 1 (balls, mount) and 4 (rings).
 pub const DEFAULT_DENSITY: f32 = 4.0;
 /// At most this many cells (64 MiB of offsets).
 pub const MAX_CELLS: u64 = 1 << 24;

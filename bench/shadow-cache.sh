@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# The shadow-cache table of the source text (Andrew Pearce, "A Suggestion
+# for Speeding Up Shadow Testing Using Voxels", RTNews 3.4), measured with
+# glint's uniform grid on the sparse (scale 0.2) and dense (scale 1.0)
+# jittered-polygon fields and on the SPD balls and tree scenes.
+#
+# Each scene is rendered RUNS times with `--shadow-cache off` and RUNS times
+# with `--shadow-cache voxel`, the two alternating run by run so that
+# machine noise hits both alike. Rows, as in the article:
+#   number of rays              all rays: eye, reflection, refraction, shadow
+#   "last object" success rate  shadow rays blocked by the light's last
+#                               blocker / shadow rays that tested it
+#   "last voxel" success rate   shadow rays blocked by another object of the
+#                               last blocker's voxel / voxel tests (made only
+#                               when the last object missed)
+#   "last voxel" speed-up       1 - median trace time with the voxel cache /
+#                               median without; the article timed the whole
+#                               run (parsing and subdivision included), so
+#                               the whole-run figure is printed too
+#   average hits per ray        confirmed intersections (tests that found a
+#                               hit, nearest or not) / all rays
+#   average hits per primary    the same / eye rays
+# Counts come from the last voxel-cache run (the caches change what is
+# tested, never what is found, so ray counts are the same in both modes).
+#
+# The jittered fields are written by `glint gen jitter -s SIZE --scale F`
+# (SIZE^3 polygons of 8 triangles, 15 lights, 645 x 486, no reflection or
+# refraction) and rendered with 4 samples per pixel as in the article; the
+# SPD scenes follow the SPD procedure (--spd).
+#
+# Usage: bench/shadow-cache.sh [RUNS] [SCENE...]
+#   RUNS    runs per mode and scene (default 3)
+#   SCENE   sparse, dense, balls, tree, or an NFF file (default: the four)
+# Environment: JITTER_SIZE (default 40, the article's), THREADS (default 2),
+# GLINT_SHARED (default ../shared beside the checkout), CARGO_TARGET_DIR.
+# Needs: jq. Builds glint in release mode.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(dirname "$here")
+shared=${GLINT_SHARED:-$repo/../shared}
+runs=${1:-3}
+shift || true
+scenes=("$@")
+[ ${#scenes[@]} -gt 0 ] || scenes=(sparse dense balls tree)
+size=${JITTER_SIZE:-40}
+threads=${THREADS:-2}
+
+command -v jq >/dev/null || { echo "jq not found: apt-get install jq" >&2; exit 1; }
+(cd "$repo" && cargo build --release --quiet -p glint-cli)
+glint=${CARGO_TARGET_DIR:-$repo/target}/release/glint
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+# Sets `file` and `args` for a scene name; fails if it cannot be had.
+scene_setup() {
+    case "$1" in
+    sparse | dense)
+        local scale=0.2
+        [ "$1" = dense ] && scale=1.0
+        file=$out/$1.nff
+        if ! "$glint" gen jitter -s "$size" --scale "$scale" -o "$file" >/dev/null 2>"$out/gen.err"; then
+            echo "note: cannot generate the $1 field ($(head -n 1 "$out/gen.err")); skipped" >&2
+            return 1
+        fi
+        args=(--samples 4)
+        ;;
+    balls | tree)
+        file=$shared/spd/$1.nff
+        args=(--spd)
+        ;;
+    *)
+        file=$1
+        args=()
+        ;;
+    esac
+    [ -r "$file" ] || { echo "note: $file not found; skipped" >&2; return 1; }
+}
+
+names=()
+declare -A row
+for s in "${scenes[@]}"; do
+    scene_setup "$s" || continue
+    names+=("$s")
+    off_trace=() off_total=() vox_trace=() vox_total=()
+    for ((i = 0; i < runs; i++)); do
+        for mode in off voxel; do
+            "$glint" render "$file" "${args[@]}" --accel grid --shadow-cache "$mode" \
+                --threads "$threads" --quiet -o "$out/image.png" --stats-json "$out/$mode.json"
+            trace=$(jq .time_s.trace "$out/$mode.json")
+            total=$(jq .time_s.total "$out/$mode.json")
+            if [ "$mode" = off ]; then
+                off_trace+=("$trace") off_total+=("$total")
+            else
+                vox_trace+=("$trace") vox_total+=("$total")
+            fi
+        done
+    done
+    j=$out/voxel.json
+    lights=$("$glint" info "$file" | awk '$1 == "lights" { print $2 }')
+    row[$s,prims]=$(jq .primitives.total "$j")
+    row[$s,lights]=$lights
+    row[$s,rays]=$(jq .rays.total "$j")
+    row[$s,object]=$(jq -r '.shadow_cache | if .object_tests > 0 then "\(100 * .object_hits / .object_tests * 10 | round / 10) %" else "-" end' "$j")
+    row[$s,voxel]=$(jq -r '.shadow_cache | if .voxel_tests > 0 then "\(100 * .voxel_hits / .voxel_tests * 10 | round / 10) %" else "-" end' "$j")
+    t_off=$(printf '%s\n' "${off_trace[@]}" | median)
+    t_vox=$(printf '%s\n' "${vox_trace[@]}" | median)
+    w_off=$(printf '%s\n' "${off_total[@]}" | median)
+    w_vox=$(printf '%s\n' "${vox_total[@]}" | median)
+    row[$s,times]=$(awk -v a="$t_off" -v b="$t_vox" 'BEGIN { printf "%.3f / %.3f s", a, b }')
+    row[$s,speedup]=$(awk -v a="$t_off" -v b="$t_vox" 'BEGIN { printf "%.1f %%", 100 * (1 - b / a) }')
+    row[$s,whole]=$(awk -v a="$w_off" -v b="$w_vox" 'BEGIN { printf "%.1f %%", 100 * (1 - b / a) }')
+    hits=$(jq '.hits.sphere + .hits.polygon + .hits.triangle + .hits.cone' "$j")
+    row[$s,per_ray]=$(awk -v h="$hits" -v r="$(jq .rays.total "$j")" 'BEGIN { printf "%.3f", h / r }')
+    row[$s,per_eye]=$(awk -v h="$hits" -v r="$(jq .rays.eye "$j")" 'BEGIN { printf "%.3f", h / r }')
+done
+
+[ ${#names[@]} -gt 0 ] || { echo "no scene could be measured" >&2; exit 1; }
+line() {
+    printf '| %s |' "$1"
+    for s in "${names[@]}"; do printf ' %s |' "${row[$s,$2]}"; done
+    printf '\n'
+}
+printf '| scene |'
+for s in "${names[@]}"; do printf ' %s |' "$s"; done
+printf '\n| --- |'
+for s in "${names[@]}"; do printf ' ---: |'; done
+printf '\n'
+line "primitives" prims
+line "shadow-casting lights" lights
+line "number of rays" rays
+line '"last object" success rate' object
+line '"last voxel" success rate' voxel
+line "trace time, off / voxel (median of $runs)" times
+line '"last voxel" speed-up, tracing' speedup
+line '"last voxel" speed-up, whole run' whole
+line "average hits per ray" per_ray
+line "average hits per primary ray" per_eye
