@@ -14,7 +14,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// NFF scene files
+    /// NFF files or spd:NAME[:SIZE]
     #[arg(required = true)]
     pub scenes: Vec<String>,
     /// Timed runs per scene, after one untimed warm-up
@@ -46,6 +46,7 @@ struct Row {
 pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
     args.trace.validate()?;
     let mut rows = Vec::new();
+    args.trace.apply_threads();
     for name in &args.scenes {
         let loaded = source::load(Some(name), args.trace.lenient)?;
         let scene = loaded.scene;

@@ -7,7 +7,7 @@ use glint::{AccelKind, PolygonMode, RenderSettings, Scene};
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
-    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object) or grid (uniform grid, 3D-DDA, mailboxes)
+    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object), slabs (Kay-Kajiya slab hierarchy) or grid (uniform grid, 3D-DDA, mailboxes)
     #[arg(long, default_value = "bvh", value_parser = parse_accel)]
     pub accel: AccelKind,
     /// Grid cells per axis, N or X,Y,Z, instead of the heuristic (--accel grid; capped at 16M cells)
@@ -121,6 +121,17 @@ impl TraceOptions {
         AccelOptions {
             grid_resolution: self.grid_res,
             grid_density: self.grid_density,
+        }
+    }
+
+    /// Makes `--threads` hold for the parallel work outside the render
+    /// itself (building the hierarchy), which runs on rayon's global pool.
+    pub fn apply_threads(&self) {
+        if let Some(n) = self.threads {
+            // Fails only if the pool is already set up, as it then is.
+            let _ = rayon::ThreadPoolBuilder::new()
+                .num_threads(n as usize)
+                .build_global();
         }
     }
 

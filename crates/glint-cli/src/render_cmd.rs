@@ -15,7 +15,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// NFF scene file, or - for standard input (default: the built-in scene)
+    /// NFF file, - for standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
     /// Output image; the format follows the extension (.png, .ppm)
     #[arg(short, long, default_value = "glint.png")]
@@ -35,6 +35,7 @@ pub struct RenderArgs {
 
 pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let start = Instant::now();
+    args.trace.apply_threads();
     // Refuse a bad output name or option before doing any work.
     ImageFormat::from_path(&args.output)?;
     args.trace.validate()?;
@@ -44,10 +45,11 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             eprintln!("warning: {w}");
         }
     }
-    let scene = loaded.scene;
+    let mut scene = loaded.scene;
     let settings = args.trace.settings(&scene);
-    let prepared = glint::pipeline::prepare_with(
-        &scene,
+    let primitives = scene.primitive_counts();
+    let prepared = glint::pipeline::prepare_releasing_objects(
+        &mut scene,
         args.trace.accel,
         args.trace.polygons,
         &args.trace.accel_options(),
@@ -71,7 +73,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         scene.name.clone(),
         (settings.width, settings.height),
         args.trace.report(&settings),
-        scene.primitive_counts(),
+        primitives,
         &out.counters,
         Times {
             parse: loaded.seconds,

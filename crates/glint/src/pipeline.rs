@@ -16,11 +16,11 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
-/// `prepare_with` the schemes' default options.
 pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
     prepare_with(scene, accel, polygons, &AccelOptions::default())
 }
 
+/// As `prepare`, with the schemes' build options (`--grid-res`, ...).
 pub fn prepare_with(
     scene: &Scene,
     accel: AccelKind,
@@ -28,8 +28,36 @@ pub fn prepare_with(
     options: &AccelOptions,
 ) -> Prepared {
     let start = Instant::now();
-    let (geometry, boxes) = Geometry::compile(scene, polygons);
-    let accel = Accel::build(accel, boxes, options);
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, polygons, accel.extent_normals());
+    build(geometry, boxes, &extents, accel, options, start)
+}
+
+/// As `prepare_with`, but empties `scene.objects` once they are compiled:
+/// the renderer needs only the compiled geometry, and a big scene's object
+/// list would otherwise double the memory while the structure is built.
+pub fn prepare_releasing_objects(
+    scene: &mut Scene,
+    accel: AccelKind,
+    polygons: PolygonMode,
+    options: &AccelOptions,
+) -> Prepared {
+    let start = Instant::now();
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, polygons, accel.extent_normals());
+    scene.objects = Vec::new();
+    build(geometry, boxes, &extents, accel, options, start)
+}
+
+fn build(
+    geometry: Geometry,
+    boxes: Vec<crate::geometry::PrimBox>,
+    extents: &[crate::shapes::Extent],
+    accel: AccelKind,
+    options: &AccelOptions,
+    start: Instant,
+) -> Prepared {
+    let accel = Accel::build_with(accel, boxes, extents, options);
     Prepared {
         geometry,
         accel,

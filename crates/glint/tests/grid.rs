@@ -15,7 +15,7 @@ use glint::{PolygonMode, Scene};
 fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOptions) {
     let grid = prepare_with(scene, AccelKind::Grid, PolygonMode::Triangulate, options);
     let (geometry, boxes) = glint::Geometry::compile(scene, PolygonMode::Triangulate);
-    let list = Accel::build(AccelKind::List, boxes, &AccelOptions::default());
+    let list = Accel::build(AccelKind::List, boxes);
     let mut s = Scratch::new();
     let (mut hits, mut same_prim) = (0, 0);
     for (i, ray) in common::random_rays(scene, 600).iter().enumerate() {

@@ -78,13 +78,16 @@ fn gears_counts_match_the_reference_table() {
 
 #[test]
 fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
-    for name in common::SPD_SCENES {
+    for name in [
+        "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice",
+        "jacks", "sombrero",
+    ] {
         let Some(scene) = common::spd_scene(name) else {
             return;
         };
         let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
         let (geometry, boxes) = glint::Geometry::compile(&scene, PolygonMode::Triangulate);
-        let list = Accel::build(AccelKind::List, boxes, &Default::default());
+        let list = Accel::build(AccelKind::List, boxes);
         let mut c = Scratch::new();
         let (mut hits, mut agree_t) = (0, 0);
         let rays = common::random_rays(&scene, 600);

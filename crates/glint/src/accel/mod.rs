@@ -10,18 +10,21 @@ mod list;
 mod options;
 mod sah;
 mod scratch;
+pub mod slabs;
 
 pub use bvh::Bvh;
 pub use grid::UniformGrid;
 pub use list::ListAccel;
 pub use options::AccelOptions;
 pub use scratch::Scratch;
+pub use slabs::SlabHierarchy;
 
 use std::fmt;
 use std::str::FromStr;
 
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
-use crate::math::Ray;
+use crate::math::{Ray, Vec3};
+use crate::shapes::Extent;
 
 /// What stopped a shadow ray: the primitive, and for cell-based schemes the
 /// cell where it was found (for the voxel shadow cache).
@@ -81,18 +84,36 @@ pub enum AccelKind {
     Bvh,
     /// Every primitive tested: the ground truth.
     List,
+    /// Kay–Kajiya hierarchy of seven-slab volumes, Goldsmith–Salmon built.
+    Slabs,
     /// Uniform grid, 3D-DDA, ray-id mailboxes.
     Grid,
 }
 
 impl AccelKind {
-    pub const ALL: [AccelKind; 3] = [AccelKind::Bvh, AccelKind::List, AccelKind::Grid];
+    pub const ALL: [AccelKind; 4] = [
+        AccelKind::Bvh,
+        AccelKind::List,
+        AccelKind::Slabs,
+        AccelKind::Grid,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             AccelKind::Bvh => "bvh",
             AccelKind::List => "list",
+            AccelKind::Slabs => "slabs",
             AccelKind::Grid => "grid",
+        }
+    }
+
+    /// The unit normals along which the scheme wants each primitive's own
+    /// extent (`Geometry::compile_along`, then `Accel::build_with_extents`);
+    /// empty for schemes that work from boxes.
+    pub fn extent_normals(self) -> &'static [Vec3] {
+        match self {
+            AccelKind::Slabs => &slabs::NORMALS,
+            _ => &[],
         }
     }
 }
@@ -112,7 +133,7 @@ impl FromStr for AccelKind {
             .ok_or_else(|| {
                 let names: Vec<_> = AccelKind::ALL.iter().map(|k| k.name()).collect();
                 crate::Error::Invalid(format!(
-                    "unknown accelerator '{s}' (expected {})",
+                    "unknown accelerator '{s}' (expected one of: {})",
                     names.join(", ")
                 ))
             })
@@ -124,14 +145,35 @@ impl FromStr for AccelKind {
 pub enum Accel {
     Bvh(Bvh),
     List(ListAccel),
+    Slabs(SlabHierarchy),
     Grid(UniformGrid),
 }
 
 impl Accel {
-    pub fn build(kind: AccelKind, prims: Vec<PrimBox>, options: &AccelOptions) -> Accel {
+    pub fn build(kind: AccelKind, prims: Vec<PrimBox>) -> Accel {
+        Accel::build_with(kind, prims, &[], &AccelOptions::default())
+    }
+
+    /// As `build`, given each primitive's extents along
+    /// `kind.extent_normals()` (from `Geometry::compile_along`); schemes
+    /// that want none ignore them, and the slab hierarchy falls back to the
+    /// boxes' own extents, looser, when they are missing.
+    pub fn build_with_extents(kind: AccelKind, prims: Vec<PrimBox>, extents: &[Extent]) -> Accel {
+        Accel::build_with(kind, prims, extents, &AccelOptions::default())
+    }
+
+    /// As `build_with_extents`, with the schemes' build options (grid
+    /// resolution and density); a scheme ignores the options not its own.
+    pub fn build_with(
+        kind: AccelKind,
+        prims: Vec<PrimBox>,
+        extents: &[Extent],
+        options: &AccelOptions,
+    ) -> Accel {
         match kind {
             AccelKind::Bvh => Accel::Bvh(Bvh::build(prims)),
             AccelKind::List => Accel::List(ListAccel::build(prims)),
+            AccelKind::Slabs => Accel::Slabs(SlabHierarchy::build(prims, extents)),
             AccelKind::Grid => Accel::Grid(UniformGrid::build(prims, options)),
         }
     }
@@ -140,6 +182,7 @@ impl Accel {
         match self {
             Accel::Bvh(_) => AccelKind::Bvh,
             Accel::List(_) => AccelKind::List,
+            Accel::Slabs(_) => AccelKind::Slabs,
             Accel::Grid(_) => AccelKind::Grid,
         }
     }
@@ -156,6 +199,14 @@ impl Accel {
                 serde_json::json!({ "nodes": b.node_count(), "width": 4, "bytes": b.heap_bytes() }),
             ),
             Accel::List(l) => ("list", serde_json::json!({ "bytes": l.heap_bytes() })),
+            Accel::Slabs(s) => (
+                "slabs",
+                serde_json::json!({
+                    "nodes": s.node_count(),
+                    "volume_tests": counters.volume_tests,
+                    "bytes": s.heap_bytes(),
+                }),
+            ),
             Accel::Grid(g) => (
                 "grid",
                 serde_json::json!({
@@ -177,6 +228,7 @@ impl Accel {
         match self {
             Accel::Bvh(b) => b.heap_bytes(),
             Accel::List(l) => l.heap_bytes(),
+            Accel::Slabs(s) => s.heap_bytes(),
             Accel::Grid(g) => g.heap_bytes(),
         }
     }
@@ -194,6 +246,7 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.nearest(geom, ray, t_max, s),
             Accel::List(l) => l.nearest(geom, ray, t_max, s),
+            Accel::Slabs(a) => a.nearest(geom, ray, t_max, s),
             Accel::Grid(g) => g.nearest(geom, ray, t_max, s),
         }
     }
@@ -203,6 +256,7 @@ impl Accelerator for Accel {
         match self {
             Accel::Bvh(b) => b.blocker(geom, ray, t_max, s),
             Accel::List(l) => l.blocker(geom, ray, t_max, s),
+            Accel::Slabs(a) => a.blocker(geom, ray, t_max, s),
             Accel::Grid(g) => g.blocker(geom, ray, t_max, s),
         }
     }

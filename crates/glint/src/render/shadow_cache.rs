@@ -325,7 +325,7 @@ mod tests {
             grid_resolution: Some([1, 1, 1]),
             ..AccelOptions::default()
         };
-        let accel = Accel::build(kind, boxes, &options);
+        let accel = Accel::build_with(kind, boxes, &[], &options);
         Fixture {
             scene,
             geometry,
@@ -486,7 +486,7 @@ mod tests {
         let grid = fixture(scene(&centres, &glass), AccelKind::Grid);
         let options = AccelOptions::default();
         let (_, boxes) = Geometry::compile(&grid.scene, PolygonMode::Triangulate);
-        let fine = Accel::build(AccelKind::Grid, boxes, &options);
+        let fine = Accel::build_with(AccelKind::Grid, boxes, &[], &options);
         // Lights among the spheres: some blockers of one ray lie beyond the
         // light for the next, and must not count.
         let lights = [Vec3::new(2.0, 3.0, 5.5), Vec3::new(8.0, 6.0, 5.0)];

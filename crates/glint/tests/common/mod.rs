@@ -60,3 +60,23 @@ pub fn random_rays(scene: &Scene, n: u32) -> Vec<Ray> {
         })
         .collect()
 }
+
+/// Every reference SPD scene, by name, in name order (empty when absent).
+pub fn spd_names() -> Vec<String> {
+    let Some(dir) = spd_dir() else {
+        return Vec::new();
+    };
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok())
+                .filter_map(|e| {
+                    let name = e.file_name().into_string().ok()?;
+                    name.strip_suffix(".nff").map(str::to_string)
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
