@@ -48,11 +48,15 @@ fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOption
 
 #[test]
 fn grid_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
-    for name in common::SPD_SCENES {
+    let names = common::spd_names();
+    for name in &names {
         let Some(scene) = common::spd_scene(name) else {
             return;
         };
         assert_grid_agrees_with_list(name, &scene, &AccelOptions::default());
+    }
+    if common::spd_dir().is_some() {
+        assert!(names.len() >= 11, "expected the SPD scenes: {names:?}");
     }
 }
 

@@ -1,4 +1,4 @@
-//! Shadow caches on the reference SPD scenes: every mode, on the grid,
+//! Shadow caches on every reference SPD scene: every mode, on the grid,
 //! finds what the hierarchy finds without a cache (the same SPD ray counts
 //! and the same image within one level), and the caches do succeed where
 //! the source text says they should.
@@ -16,7 +16,7 @@ fn spd_settings(name: &str, scene: &Scene, shadow_cache: ShadowCacheMode) -> Ren
         spd: true,
         width: 128,
         height: 128,
-        two_sided: name == "teapot",
+        two_sided: name.starts_with("teapot"),
         shadow_cache,
         ..RenderSettings::for_scene(scene)
     }
@@ -61,7 +61,8 @@ fn max_level_difference(a: &Image, b: &Image) -> i32 {
 
 #[test]
 fn every_cache_mode_on_the_grid_finds_what_the_bvh_finds_on_every_spd_scene() {
-    for name in common::SPD_SCENES {
+    let names = common::spd_names();
+    for name in &names {
         let Some(scene) = common::spd_scene(name) else {
             return;
         };

@@ -348,43 +348,77 @@ impl UniformGrid {
     }
 
     /// The nearest hit below `t_max` under the current ray id.
-    fn walk_nearest(
-        &self,
-        geom: &Geometry,
-        ray: &Ray,
-        mut t_max: f32,
-        s: &mut Scratch,
-    ) -> Option<Hit> {
-        let mut best = None;
+    fn walk_nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
+        let mut best = Nearest::below(t_max);
         for &id in &self.outside {
-            if let Some(h) = geom.intersect(id, ray, t_max, &mut s.counters) {
-                t_max = h.t;
-                best = Some(h);
+            if let Some(h) = geom.intersect(id, ray, best.limit, &mut s.counters) {
+                best.offer(h, geom.slot(id));
             }
         }
-        let Some(mut walk) = Walk::start(self, ray, t_max) else {
-            return best;
+        let Some(mut walk) = Walk::start(self, ray, best.limit) else {
+            return best.hit;
         };
         loop {
             s.counters.cells_visited += 1;
             for &id in self.cell_refs(walk.cell_index(self)) {
-                if !s.first_test(geom.slot(id)) {
+                let slot = geom.slot(id);
+                if !s.first_test(slot) {
                     s.counters.mailbox_skips += 1;
                     continue;
                 }
-                if let Some(h) = geom.intersect(id, ray, t_max, &mut s.counters) {
-                    t_max = h.t;
-                    best = Some(h);
+                if let Some(h) = geom.intersect(id, ray, best.limit, &mut s.counters) {
+                    best.offer(h, slot);
                 }
             }
             // A hit inside this voxel cannot be beaten by a later one; a hit
-            // beyond it can, so the walk goes on.
-            if best.is_some() && t_max <= walk.exit() {
-                return best;
+            // beyond it can, so the walk goes on. (On the boundary itself a
+            // later voxel could still hold a tie.)
+            if best.hit.is_some_and(|h| h.t < walk.exit()) {
+                return best.hit;
             }
             if !walk.advance(self, ray) {
-                return best;
+                return best.hit;
             }
+        }
+    }
+}
+
+/// The nearest hit so far. Ties at exactly the same distance (coincident
+/// faces, shared edges) go to the lower mailbox slot, so the answer does not
+/// depend on the order in which voxels meet primitives: for primitives of
+/// one kind it is the list's, which keeps the first in scene order.
+struct Nearest {
+    hit: Option<Hit>,
+    slot: usize,
+    /// The distance a primitive test must stay below: the caller's limit,
+    /// then just above the best hit, so that a tie is still reported.
+    limit: f32,
+}
+
+impl Nearest {
+    fn below(t_max: f32) -> Nearest {
+        Nearest {
+            hit: None,
+            slot: usize::MAX,
+            limit: t_max,
+        }
+    }
+
+    #[inline(always)]
+    fn offer(&mut self, h: Hit, slot: usize) {
+        let better = match self.hit {
+            None => true,
+            Some(b) => h.t < b.t || (h.t == b.t && slot < self.slot),
+        };
+        if better {
+            self.hit = Some(h);
+            self.slot = slot;
+            // The next float up: a hit at exactly `h.t` passes a strict test.
+            self.limit = if h.t.is_finite() && h.t >= 0.0 {
+                f32::from_bits(h.t.to_bits() + 1)
+            } else {
+                h.t
+            };
         }
     }
 }

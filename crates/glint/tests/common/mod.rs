@@ -6,12 +6,6 @@ use std::path::PathBuf;
 use glint::render::{random_pair, EyeRays};
 use glint::{Ray, Scene, Vec3};
 
-/// The default-size SPD scenes of `shared/spd`.
-pub const SPD_SCENES: [&str; 11] = [
-    "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice", "jacks",
-    "sombrero",
-];
-
 /// The reference SPD scenes (`$GLINT_SHARED/spd`, else `shared/spd` beside
 /// the checkout), or `None` when absent: tests that need them then skip.
 pub fn spd_dir() -> Option<PathBuf> {
