@@ -48,7 +48,7 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
     let mut rows = Vec::new();
     args.trace.apply_threads();
     for name in &args.scenes {
-        let loaded = source::load(Some(name), args.trace.lenient)?;
+        let loaded = source::load(Some(name), &args.trace.reading.nff())?;
         let scene = loaded.scene;
         let settings = args.trace.settings(&scene);
         let mut build_ms = Vec::new();
@@ -58,7 +58,7 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
             let prepared = glint::pipeline::prepare_with(
                 &scene,
                 args.trace.accel,
-                args.trace.polygons,
+                args.trace.compile(),
                 &args.trace.accel_options(),
             );
             let start = Instant::now();

@@ -2,8 +2,9 @@
 
 use clap::Args;
 use glint::accel::AccelOptions;
+use glint::formats::nff::NffOptions;
 use glint::render::ShadowCacheMode;
-use glint::{AccelKind, PolygonMode, RenderSettings, Scene};
+use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
@@ -46,9 +47,31 @@ pub struct TraceOptions {
     /// How polygons of more than three vertices are intersected: triangulate (ear clipping) or crossing (2D crossing test)
     #[arg(long, default_value = "triangulate", value_parser = parse_polygons)]
     pub polygons: PolygonMode,
+    /// Ray/triangle test: badouel (2D projection), moller (Möller–Trumbore) or snyder-barr (3D barycentric)
+    #[arg(long, default_value = "badouel", value_parser = parse_triangle_test)]
+    pub triangle_test: TriangleTest,
+    #[command(flatten)]
+    pub reading: ReadOptions,
+}
+
+/// How scene files are read (render, bench and info).
+#[derive(Args, Clone, Debug)]
+pub struct ReadOptions {
     /// Skip unknown NFF keywords with a warning instead of failing
     #[arg(long)]
     pub lenient: bool,
+    /// Plain NFF only: refuse glint's extensions (the polyhedron keyword ph)
+    #[arg(long)]
+    pub strict: bool,
+}
+
+impl ReadOptions {
+    pub fn nff(&self) -> NffOptions {
+        NffOptions {
+            lenient: self.lenient,
+            strict: self.strict,
+        }
+    }
 }
 
 fn parse_accel(s: &str) -> Result<AccelKind, String> {
@@ -81,6 +104,10 @@ fn parse_grid_density(s: &str) -> Result<f32, String> {
 }
 
 fn parse_shadow_cache(s: &str) -> Result<ShadowCacheMode, String> {
+    s.parse().map_err(|e: glint::Error| e.to_string())
+}
+
+fn parse_triangle_test(s: &str) -> Result<TriangleTest, String> {
     s.parse().map_err(|e: glint::Error| e.to_string())
 }
 
@@ -135,6 +162,14 @@ impl TraceOptions {
         }
     }
 
+    /// How the scene's shapes are compiled.
+    pub fn compile(&self) -> CompileOptions {
+        CompileOptions {
+            polygons: self.polygons,
+            triangle_test: self.triangle_test,
+        }
+    }
+
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
         let mut s = RenderSettings::for_scene(scene);
         s.width = self.width.unwrap_or(s.width);
@@ -159,6 +194,7 @@ impl TraceOptions {
             samples: settings.samples,
             two_sided: settings.two_sided,
             polygons: self.polygons.name().to_string(),
+            triangle_test: self.triangle_test.name().to_string(),
         }
     }
 }

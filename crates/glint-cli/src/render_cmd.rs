@@ -39,7 +39,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     // Refuse a bad output name or option before doing any work.
     ImageFormat::from_path(&args.output)?;
     args.trace.validate()?;
-    let loaded = source::load(args.scene.as_deref(), args.trace.lenient)?;
+    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.nff())?;
     if !args.quiet {
         for w in &loaded.warnings {
             eprintln!("warning: {w}");
@@ -51,7 +51,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let prepared = glint::pipeline::prepare_releasing_objects(
         &mut scene,
         args.trace.accel,
-        args.trace.polygons,
+        args.trace.compile(),
         &args.trace.accel_options(),
     );
     let bar = Bar::new(args.quiet);

@@ -19,9 +19,8 @@ pub struct Loaded {
     pub seconds: f64,
 }
 
-pub fn load(source: Option<&str>, lenient: bool) -> Result<Loaded, Error> {
+pub fn load(source: Option<&str>, options: &NffOptions) -> Result<Loaded, Error> {
     let start = Instant::now();
-    let options = NffOptions { lenient };
     let source = source.unwrap_or(DEFAULT_SCENE);
     let parsed = if let Some(spec) = source.strip_prefix("spd:") {
         nff::NffScene {
@@ -33,9 +32,9 @@ pub fn load(source: Option<&str>, lenient: bool) -> Result<Loaded, Error> {
         std::io::stdin()
             .read_to_string(&mut text)
             .map_err(|e| Error::io("<stdin>", e))?;
-        nff::parse(&text, "<stdin>", &options)?
+        nff::parse(&text, "<stdin>", options)?
     } else {
-        nff::read_path(Path::new(source), &options)?
+        nff::read_path(Path::new(source), options)?
     };
     Ok(Loaded {
         scene: parsed.scene,

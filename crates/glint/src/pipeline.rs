@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use crate::accel::{Accel, AccelKind, AccelOptions};
-use crate::geometry::{Geometry, PolygonMode};
+use crate::geometry::{CompileOptions, Geometry};
 use crate::scene::Scene;
 
 /// A scene ready to be traced.
@@ -16,20 +16,22 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
-pub fn prepare(scene: &Scene, accel: AccelKind, polygons: PolygonMode) -> Prepared {
-    prepare_with(scene, accel, polygons, &AccelOptions::default())
+/// `compile` is a `CompileOptions`, or a bare `PolygonMode` for the
+/// default triangle test; the schemes build with their default options.
+pub fn prepare(scene: &Scene, accel: AccelKind, compile: impl Into<CompileOptions>) -> Prepared {
+    prepare_with(scene, accel, compile, &AccelOptions::default())
 }
 
 /// As `prepare`, with the schemes' build options (`--grid-res`, ...).
 pub fn prepare_with(
     scene: &Scene,
     accel: AccelKind,
-    polygons: PolygonMode,
+    compile: impl Into<CompileOptions>,
     options: &AccelOptions,
 ) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, polygons, accel.extent_normals());
+        Geometry::compile_along(scene, compile, accel.extent_normals());
     build(geometry, boxes, &extents, accel, options, start)
 }
 
@@ -39,12 +41,12 @@ pub fn prepare_with(
 pub fn prepare_releasing_objects(
     scene: &mut Scene,
     accel: AccelKind,
-    polygons: PolygonMode,
+    compile: impl Into<CompileOptions>,
     options: &AccelOptions,
 ) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, polygons, accel.extent_normals());
+        Geometry::compile_along(scene, compile, accel.extent_normals());
     scene.objects = Vec::new();
     build(geometry, boxes, &extents, accel, options, start)
 }

@@ -27,6 +27,7 @@ pub struct Counters {
     pub polygon_tests: u64,
     pub triangle_tests: u64,
     pub cone_tests: u64,
+    pub polyhedron_tests: u64,
     pub bbox_tests: u64,
     /// Ray/bounding-volume tests of the slab hierarchy (seven slab pairs
     /// each; boxes are counted in `bbox_tests`).
@@ -35,6 +36,7 @@ pub struct Counters {
     pub polygon_hits: u64,
     pub triangle_hits: u64,
     pub cone_hits: u64,
+    pub polyhedron_hits: u64,
     /// Grid cells entered by rays (uniform grid).
     pub cells_visited: u64,
     /// References skipped because the primitive was already tested by the
@@ -63,12 +65,14 @@ impl AddAssign for Counters {
         self.polygon_tests += o.polygon_tests;
         self.triangle_tests += o.triangle_tests;
         self.cone_tests += o.cone_tests;
+        self.polyhedron_tests += o.polyhedron_tests;
         self.bbox_tests += o.bbox_tests;
         self.volume_tests += o.volume_tests;
         self.sphere_hits += o.sphere_hits;
         self.polygon_hits += o.polygon_hits;
         self.triangle_hits += o.triangle_hits;
         self.cone_hits += o.cone_hits;
+        self.polyhedron_hits += o.polyhedron_hits;
         self.cells_visited += o.cells_visited;
         self.mailbox_skips += o.mailbox_skips;
         self.object_tests += o.object_tests;
@@ -95,6 +99,8 @@ pub struct SettingsReport {
     pub samples: u32,
     pub two_sided: bool,
     pub polygons: String,
+    /// The ray/triangle test: `badouel`, `moller` or `snyder-barr`.
+    pub triangle_test: String,
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -117,6 +123,7 @@ pub struct PerTypeReport {
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
+    pub polyhedron: u64,
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -125,6 +132,7 @@ pub struct TestsReport {
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
+    pub polyhedron: u64,
     pub bbox: u64,
     /// Slab-volume tests: reported in the `"slabs"` section, kept here for
     /// the text report.
@@ -191,6 +199,7 @@ impl StatsReport {
                 polygon: c.polygon_tests,
                 triangle: c.triangle_tests,
                 cone: c.cone_tests,
+                polyhedron: c.polyhedron_tests,
                 bbox: c.bbox_tests,
                 volume: c.volume_tests,
             },
@@ -199,6 +208,7 @@ impl StatsReport {
                 polygon: c.polygon_hits,
                 triangle: c.triangle_hits,
                 cone: c.cone_hits,
+                polyhedron: c.polyhedron_hits,
             },
             time_s,
             sections: BTreeMap::new(),
@@ -237,13 +247,14 @@ impl StatsReport {
         );
         let _ = writeln!(
             out,
-            "settings     accel {}{}, {}, depth {}, {} thread(s), {} sample(s){}",
+            "settings     accel {}{}, {} triangles, {}, depth {}, {} thread(s), {} sample(s){}",
             s.accel,
             if s.shadow_cache == "off" {
                 String::new()
             } else {
                 format!(", shadow cache {}", s.shadow_cache)
             },
+            s.triangle_test,
             if s.spd {
                 "SPD procedure"
             } else {
@@ -254,11 +265,15 @@ impl StatsReport {
             s.samples,
             if s.two_sided { ", two-sided" } else { "" }
         );
-        let _ = writeln!(
+        let _ = write!(
             out,
             "primitives   {} total: {} spheres, {} polygons, {} patches, {} cones",
             p.total, p.sphere, p.polygon, p.patch, p.cone
         );
+        if p.polyhedron > 0 {
+            let _ = write!(out, ", {} polyhedra", p.polyhedron);
+        }
+        out.push('\n');
         let _ = writeln!(out, "rays         {:>14} total", r.total);
         let _ = writeln!(
             out,
@@ -286,6 +301,7 @@ impl StatsReport {
             ("polygon", t.polygon, h.polygon),
             ("triangle", t.triangle, h.triangle),
             ("cone", t.cone, h.cone),
+            ("polyhedron", t.polyhedron, h.polyhedron),
         ] {
             if tests > 0 {
                 let _ = writeln!(
@@ -309,7 +325,7 @@ impl StatsReport {
         let _ = writeln!(
             out,
             "per ray      {:.2} object tests, {:.2} box tests{}",
-            per_ray(t.sphere + t.polygon + t.triangle + t.cone),
+            per_ray(t.sphere + t.polygon + t.triangle + t.cone + t.polyhedron),
             per_ray(t.bbox),
             if t.volume > 0 {
                 format!(", {:.2} volume tests", per_ray(t.volume))

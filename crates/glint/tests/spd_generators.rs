@@ -144,6 +144,14 @@ impl SceneSink for Recorder {
                     n.extend(xyz(normal));
                 }
             }
+            // glint's extension; no SPD generator writes one.
+            Shape::Polyhedron(p) => {
+                n.push(p.planes().len() as f64);
+                for plane in p.planes() {
+                    n.extend(xyz(plane.normal));
+                    n.push(plane.offset.into());
+                }
+            }
         }
         self.push(shape.keyword(), n);
     }
@@ -218,7 +226,7 @@ fn check(name: &str) {
         let mut recorder = Recorder::default();
         let options = GenOptions {
             size,
-            tessellate: false,
+            ..GenOptions::default()
         };
         generator.emit(&options, &mut recorder).unwrap();
         match first_difference(&want, &recorder.entities) {
@@ -324,7 +332,7 @@ fn generated_scene_holds_what_was_emitted() {
     let g = spd::find("rings").unwrap();
     let options = GenOptions {
         size: 2,
-        tessellate: false,
+        ..GenOptions::default()
     };
     let scene = g.generate(&options).unwrap();
     let mut recorder = Recorder::default();
