@@ -32,7 +32,9 @@
 #   RUNS    runs per mode and scene (default 3)
 #   SCENE   sparse, dense, balls, tree, or an NFF file (default: the four)
 # Environment: JITTER_SIZE (default 40, the article's), THREADS (default 2),
-# GLINT_SHARED (default ../shared beside the checkout), CARGO_TARGET_DIR.
+# SAMPLES (samples per pixel for an NFF file given by name, default 1; 4 for
+# a jittered field written beforehand), GLINT_SHARED (default ../shared
+# beside the checkout), CARGO_TARGET_DIR.
 # Needs: jq. Builds glint in release mode.
 set -euo pipefail
 
@@ -51,6 +53,9 @@ command -v jq >/dev/null || { echo "jq not found: apt-get install jq" >&2; exit 
 glint=${CARGO_TARGET_DIR:-$repo/target}/release/glint
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+
+# "12.3 %", or "-" when nothing was tried.
+rate() { awk -v h="$1" -v t="$2" 'BEGIN { if (t > 0) printf "%.1f %%", 100 * h / t; else print "-" }'; }
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
@@ -73,7 +78,7 @@ scene_setup() {
         ;;
     *)
         file=$1
-        args=()
+        args=(--samples "${SAMPLES:-1}")
         ;;
     esac
     [ -r "$file" ] || { echo "note: $file not found; skipped" >&2; return 1; }
@@ -81,8 +86,9 @@ scene_setup() {
 
 names=()
 declare -A row
-for s in "${scenes[@]}"; do
-    scene_setup "$s" || continue
+for scene in "${scenes[@]}"; do
+    scene_setup "$scene" || continue
+    s=$(basename "$scene" .nff)
     names+=("$s")
     off_trace=() off_total=() vox_trace=() vox_total=()
     for ((i = 0; i < runs; i++)); do
@@ -103,8 +109,8 @@ for s in "${scenes[@]}"; do
     row[$s,prims]=$(jq .primitives.total "$j")
     row[$s,lights]=$lights
     row[$s,rays]=$(jq .rays.total "$j")
-    row[$s,object]=$(jq -r '.shadow_cache | if .object_tests > 0 then "\(100 * .object_hits / .object_tests * 10 | round / 10) %" else "-" end' "$j")
-    row[$s,voxel]=$(jq -r '.shadow_cache | if .voxel_tests > 0 then "\(100 * .voxel_hits / .voxel_tests * 10 | round / 10) %" else "-" end' "$j")
+    row[$s,object]=$(rate "$(jq .shadow_cache.object_hits "$j")" "$(jq .shadow_cache.object_tests "$j")")
+    row[$s,voxel]=$(rate "$(jq .shadow_cache.voxel_hits "$j")" "$(jq .shadow_cache.voxel_tests "$j")")
     t_off=$(printf '%s\n' "${off_trace[@]}" | median)
     t_vox=$(printf '%s\n' "${vox_trace[@]}" | median)
     w_off=$(printf '%s\n' "${off_total[@]}" | median)
