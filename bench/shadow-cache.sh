@@ -4,9 +4,9 @@
 # glint's uniform grid on the sparse (scale 0.2) and dense (scale 1.0)
 # jittered-polygon fields and on the SPD balls and tree scenes.
 #
-# Each scene is rendered RUNS times with `--shadow-cache off` and RUNS times
-# with `--shadow-cache voxel`, the two alternating run by run so that
-# machine noise hits both alike. Rows, as in the article:
+# Each scene is rendered RUNS times with each of `--shadow-cache off`,
+# `object` and `voxel`, the three alternating run by run so that machine
+# noise hits them alike. Rows, as in the article:
 #   number of rays              all rays: eye, reflection, refraction, shadow
 #   "last object" success rate  shadow rays blocked by the light's last
 #                               blocker / shadow rays that tested it
@@ -14,14 +14,18 @@
 #                               last blocker's voxel / voxel tests (made only
 #                               when the last object missed)
 #   "last voxel" speed-up       1 - median trace time with the voxel cache /
-#                               median without; the article timed the whole
-#                               run (parsing and subdivision included), so
-#                               the whole-run figure is printed too
+#                               median without any cache; the article timed
+#                               the whole run (parsing and subdivision
+#                               included), so the whole-run figure is printed
+#                               too, and so is the speed-up over the last
+#                               object cache alone (Pearce added the voxel to
+#                               Haines's last object, so that may be the
+#                               article's baseline)
 #   average hits per ray        confirmed intersections (tests that found a
 #                               hit, nearest or not) / all rays
 #   average hits per primary    the same / eye rays
 # Counts come from the last voxel-cache run (the caches change what is
-# tested, never what is found, so ray counts are the same in both modes).
+# tested, never what is found, so ray counts are the same in every mode).
 #
 # The jittered fields are written by `glint gen jitter -s SIZE --scale F`
 # (SIZE^3 polygons of 8 triangles, 15 lights, 645 x 486, no reflection or
@@ -57,6 +61,9 @@ trap 'rm -rf "$out"' EXIT
 # "12.3 %", or "-" when nothing was tried.
 rate() { awk -v h="$1" -v t="$2" 'BEGIN { if (t > 0) printf "%.1f %%", 100 * h / t; else print "-" }'; }
 
+# 1 - new / old, as a percentage.
+speedup() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f %%", 100 * (1 - b / a) }'; }
+
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 # Sets `file` and `args` for a scene name; fails if it cannot be had.
@@ -90,18 +97,13 @@ for scene in "${scenes[@]}"; do
     scene_setup "$scene" || continue
     s=$(basename "$scene" .nff)
     names+=("$s")
-    off_trace=() off_total=() vox_trace=() vox_total=()
+    declare -A trace=() total=()
     for ((i = 0; i < runs; i++)); do
-        for mode in off voxel; do
+        for mode in off object voxel; do
             "$glint" render "$file" "${args[@]}" --accel grid --shadow-cache "$mode" \
                 --threads "$threads" --quiet -o "$out/image.png" --stats-json "$out/$mode.json"
-            trace=$(jq .time_s.trace "$out/$mode.json")
-            total=$(jq .time_s.total "$out/$mode.json")
-            if [ "$mode" = off ]; then
-                off_trace+=("$trace") off_total+=("$total")
-            else
-                vox_trace+=("$trace") vox_total+=("$total")
-            fi
+            trace[$mode]+="$(jq .time_s.trace "$out/$mode.json") "
+            total[$mode]+="$(jq .time_s.total "$out/$mode.json") "
         done
     done
     j=$out/voxel.json
@@ -111,14 +113,17 @@ for scene in "${scenes[@]}"; do
     row[$s,rays]=$(jq .rays.total "$j")
     row[$s,object]=$(rate "$(jq .shadow_cache.object_hits "$j")" "$(jq .shadow_cache.object_tests "$j")")
     row[$s,voxel]=$(rate "$(jq .shadow_cache.voxel_hits "$j")" "$(jq .shadow_cache.voxel_tests "$j")")
-    t_off=$(printf '%s\n' "${off_trace[@]}" | median)
-    t_vox=$(printf '%s\n' "${vox_trace[@]}" | median)
-    w_off=$(printf '%s\n' "${off_total[@]}" | median)
-    w_vox=$(printf '%s\n' "${vox_total[@]}" | median)
-    row[$s,times]=$(awk -v a="$t_off" -v b="$t_vox" 'BEGIN { printf "%.3f / %.3f s", a, b }')
-    row[$s,speedup]=$(awk -v a="$t_off" -v b="$t_vox" 'BEGIN { printf "%.1f %%", 100 * (1 - b / a) }')
-    row[$s,whole]=$(awk -v a="$w_off" -v b="$w_vox" 'BEGIN { printf "%.1f %%", 100 * (1 - b / a) }')
-    hits=$(jq '.hits.sphere + .hits.polygon + .hits.triangle + .hits.cone' "$j")
+    declare -A t=() w=()
+    for mode in off object voxel; do
+        t[$mode]=$(printf '%s\n' ${trace[$mode]} | median)
+        w[$mode]=$(printf '%s\n' ${total[$mode]} | median)
+    done
+    row[$s,times]=$(awk -v a="${t[off]}" -v b="${t[object]}" -v c="${t[voxel]}" \
+        'BEGIN { printf "%.3f / %.3f / %.3f s", a, b, c }')
+    row[$s,speedup]=$(speedup "${t[off]}" "${t[voxel]}")
+    row[$s,whole]=$(speedup "${w[off]}" "${w[voxel]}")
+    row[$s,over_object]=$(speedup "${t[object]}" "${t[voxel]}")
+    hits=$(jq '[.hits[]] | add' "$j")
     row[$s,per_ray]=$(awk -v h="$hits" -v r="$(jq .rays.total "$j")" 'BEGIN { printf "%.3f", h / r }')
     row[$s,per_eye]=$(awk -v h="$hits" -v r="$(jq .rays.eye "$j")" 'BEGIN { printf "%.3f", h / r }')
 done
@@ -139,8 +144,9 @@ line "shadow-casting lights" lights
 line "number of rays" rays
 line '"last object" success rate' object
 line '"last voxel" success rate' voxel
-line "trace time, off / voxel (median of $runs)" times
-line '"last voxel" speed-up, tracing' speedup
-line '"last voxel" speed-up, whole run' whole
+line "trace time, off / object / voxel (median of $runs)" times
+line '"last voxel" speed-up over no cache, tracing' speedup
+line '"last voxel" speed-up over no cache, whole run' whole
+line '"last voxel" speed-up over "last object", tracing' over_object
 line "average hits per ray" per_ray
 line "average hits per primary ray" per_eye
