@@ -44,6 +44,7 @@ struct Row {
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
+    args.trace.validate()?;
     let mut rows = Vec::new();
     args.trace.apply_threads();
     for name in &args.scenes {
@@ -54,7 +55,12 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
         let mut trace_ms = Vec::new();
         let mut last = None;
         for run in 0..=args.runs {
-            let prepared = glint::pipeline::prepare(&scene, args.trace.accel, args.trace.compile());
+            let prepared = glint::pipeline::prepare_with(
+                &scene,
+                args.trace.accel,
+                args.trace.compile(),
+                &args.trace.accel_options(),
+            );
             let start = Instant::now();
             let out = glint::render(
                 &scene,
@@ -88,6 +94,11 @@ pub fn run(args: &BenchArgs) -> Result<(), crate::Failure> {
             },
         );
         report.sections.insert(name.to_string(), section);
+        if let Some((name, section)) =
+            glint::render::shadow_cache::stats_section(settings.shadow_cache, &counters)
+        {
+            report.sections.insert(name.to_string(), section);
+        }
         rows.push(Row {
             report,
             build_ms,

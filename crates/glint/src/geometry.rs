@@ -413,6 +413,49 @@ impl Geometry {
         self.len() == 0
     }
 
+    /// A dense index of the primitive among all kinds, `0..len()`: the
+    /// slot of its ray-id mailbox.
+    #[inline(always)]
+    pub fn slot(&self, id: PrimId) -> usize {
+        // Flat and patch triangles live in the array of one test only, so
+        // their material tables give their counts.
+        let spheres = self.spheres.len();
+        let triangles = spheres + self.triangle_material.len();
+        let patches = triangles + self.patch_material.len();
+        let cones = patches + self.cones.len();
+        let polygons = cones + self.polygons.len();
+        let before = match id.kind() {
+            PrimKind::Sphere => 0,
+            PrimKind::Triangle | PrimKind::MollerTriangle | PrimKind::SnyderBarrTriangle => spheres,
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                triangles
+            }
+            PrimKind::Cone => patches,
+            PrimKind::Polygon => cones,
+            PrimKind::Polyhedron => polygons,
+        };
+        before + id.index()
+    }
+
+    /// The material index of a primitive (0 for an id not in this geometry).
+    #[inline]
+    pub fn material(&self, id: PrimId) -> u32 {
+        let i = id.index();
+        let table = match id.kind() {
+            PrimKind::Sphere => &self.sphere_material,
+            PrimKind::Triangle | PrimKind::MollerTriangle | PrimKind::SnyderBarrTriangle => {
+                &self.triangle_material
+            }
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                &self.patch_material
+            }
+            PrimKind::Cone => &self.cone_material,
+            PrimKind::Polygon => &self.polygon_material,
+            PrimKind::Polyhedron => &self.polyhedron_material,
+        };
+        table.get(i).copied().unwrap_or(0)
+    }
+
     /// Bytes held by the compiled primitives (for memory reports).
     pub fn heap_bytes(&self) -> usize {
         use std::mem::size_of;
@@ -655,6 +698,39 @@ mod tests {
         assert_eq!(s.geometric_normal, Vec3::Z);
         assert!((s.shading_normal - n0).length() < 1e-5);
         assert_eq!((c.triangle_tests, c.triangle_hits), (1, 1));
+    }
+
+    #[test]
+    fn slots_number_every_primitive_once_and_materials_follow() {
+        let scene = scene_with(vec![
+            Shape::Polygon(Polygon::new(vec![
+                Vec3::ZERO,
+                Vec3::X,
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::Y,
+            ])),
+            Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
+            Shape::Patch(Patch::new(
+                vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+                vec![Vec3::Z; 3],
+            )),
+            Shape::Sphere(Sphere::new(Vec3::X, 1.0, false)),
+            Shape::Polyhedron(
+                crate::shapes::Polyhedron::new(
+                    &[Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z]
+                        .map(|n| crate::shapes::Plane::new(n, 1.0)),
+                )
+                .unwrap(),
+            ),
+        ]);
+        for test in TriangleTest::ALL {
+            let (g, boxes) = Geometry::compile(&scene, test);
+            let mut slots: Vec<usize> = boxes.iter().map(|b| g.slot(b.id)).collect();
+            slots.sort_unstable();
+            assert_eq!(slots, (0..g.len()).collect::<Vec<_>>(), "{test:?}");
+            let materials: Vec<u32> = boxes.iter().map(|b| g.material(b.id)).collect();
+            assert_eq!(materials, [0, 0, 1, 2, 3, 4], "{test:?}");
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use crate::accel::{Accel, AccelKind};
+use crate::accel::{Accel, AccelKind, AccelOptions};
 use crate::geometry::{CompileOptions, Geometry};
 use crate::scene::Scene;
 
@@ -16,28 +16,39 @@ pub struct Prepared {
     pub build_seconds: f64,
 }
 
-/// `options` is a `CompileOptions`, or a bare `PolygonMode` for the default
-/// triangle test.
-pub fn prepare(scene: &Scene, accel: AccelKind, options: impl Into<CompileOptions>) -> Prepared {
-    let start = Instant::now();
-    let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, options, accel.extent_normals());
-    build(geometry, boxes, &extents, accel, start)
+/// `compile` is a `CompileOptions`, or a bare `PolygonMode` for the
+/// default triangle test; the schemes build with their default options.
+pub fn prepare(scene: &Scene, accel: AccelKind, compile: impl Into<CompileOptions>) -> Prepared {
+    prepare_with(scene, accel, compile, &AccelOptions::default())
 }
 
-/// As `prepare`, but empties `scene.objects` once they are compiled: the
-/// renderer needs only the compiled geometry, and a big scene's object list
-/// would otherwise double the memory while the structure is built.
-pub fn prepare_releasing_objects(
-    scene: &mut Scene,
+/// As `prepare`, with the schemes' build options (`--grid-res`, ...).
+pub fn prepare_with(
+    scene: &Scene,
     accel: AccelKind,
-    options: impl Into<CompileOptions>,
+    compile: impl Into<CompileOptions>,
+    options: &AccelOptions,
 ) -> Prepared {
     let start = Instant::now();
     let (geometry, boxes, extents) =
-        Geometry::compile_along(scene, options, accel.extent_normals());
+        Geometry::compile_along(scene, compile, accel.extent_normals());
+    build(geometry, boxes, &extents, accel, options, start)
+}
+
+/// As `prepare_with`, but empties `scene.objects` once they are compiled:
+/// the renderer needs only the compiled geometry, and a big scene's object
+/// list would otherwise double the memory while the structure is built.
+pub fn prepare_releasing_objects(
+    scene: &mut Scene,
+    accel: AccelKind,
+    compile: impl Into<CompileOptions>,
+    options: &AccelOptions,
+) -> Prepared {
+    let start = Instant::now();
+    let (geometry, boxes, extents) =
+        Geometry::compile_along(scene, compile, accel.extent_normals());
     scene.objects = Vec::new();
-    build(geometry, boxes, &extents, accel, start)
+    build(geometry, boxes, &extents, accel, options, start)
 }
 
 fn build(
@@ -45,9 +56,10 @@ fn build(
     boxes: Vec<crate::geometry::PrimBox>,
     extents: &[crate::shapes::Extent],
     accel: AccelKind,
+    options: &AccelOptions,
     start: Instant,
 ) -> Prepared {
-    let accel = Accel::build_with_extents(accel, boxes, extents);
+    let accel = Accel::build_with(accel, boxes, extents, options);
     Prepared {
         geometry,
         accel,

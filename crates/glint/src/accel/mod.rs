@@ -5,13 +5,17 @@
 //! enum over the schemes, so the per-ray dispatch is a predictable `match`.
 
 mod bvh;
+pub mod grid;
 mod list;
+mod options;
 mod sah;
 mod scratch;
 pub mod slabs;
 
 pub use bvh::Bvh;
+pub use grid::UniformGrid;
 pub use list::ListAccel;
+pub use options::AccelOptions;
 pub use scratch::Scratch;
 pub use slabs::SlabHierarchy;
 
@@ -41,6 +45,36 @@ pub trait Accelerator: Send + Sync {
     fn blocked(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> bool {
         self.blocker(geom, ray, t_max, s).is_some()
     }
+    /// `blocker` for a ray whose id the caller has already taken with
+    /// `Scratch::next_ray_id`: primitives it marked as tested
+    /// (`Scratch::mark_tested`, `cell_blocker`) are not tested again. The
+    /// shadow cache's full traversal, after its own tests of the same ray.
+    /// Schemes without mailboxes just answer `blocker`.
+    fn blocker_continued(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Blocker> {
+        self.blocker(geom, ray, t_max, s)
+    }
+    /// The voxel shadow cache's test: a primitive listed in `cell` (a
+    /// `Blocker::cell` of this structure) hit with `0 < t < t_max`, among
+    /// those `opaque` accepts, tested as part of the current ray (the
+    /// caller took its id) and marked so that `blocker_continued` skips
+    /// them. Schemes without cells have none to test.
+    fn cell_blocker(
+        &self,
+        _geom: &Geometry,
+        _ray: &Ray,
+        _t_max: f32,
+        _cell: u32,
+        _opaque: &dyn Fn(PrimId) -> bool,
+        _s: &mut Scratch,
+    ) -> Option<PrimId> {
+        None
+    }
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -52,16 +86,24 @@ pub enum AccelKind {
     List,
     /// Kay–Kajiya hierarchy of seven-slab volumes, Goldsmith–Salmon built.
     Slabs,
+    /// Uniform grid, 3D-DDA, ray-id mailboxes.
+    Grid,
 }
 
 impl AccelKind {
-    pub const ALL: [AccelKind; 3] = [AccelKind::Bvh, AccelKind::List, AccelKind::Slabs];
+    pub const ALL: [AccelKind; 4] = [
+        AccelKind::Bvh,
+        AccelKind::List,
+        AccelKind::Slabs,
+        AccelKind::Grid,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             AccelKind::Bvh => "bvh",
             AccelKind::List => "list",
             AccelKind::Slabs => "slabs",
+            AccelKind::Grid => "grid",
         }
     }
 
@@ -104,11 +146,12 @@ pub enum Accel {
     Bvh(Bvh),
     List(ListAccel),
     Slabs(SlabHierarchy),
+    Grid(UniformGrid),
 }
 
 impl Accel {
     pub fn build(kind: AccelKind, prims: Vec<PrimBox>) -> Accel {
-        Accel::build_with_extents(kind, prims, &[])
+        Accel::build_with(kind, prims, &[], &AccelOptions::default())
     }
 
     /// As `build`, given each primitive's extents along
@@ -116,10 +159,22 @@ impl Accel {
     /// that want none ignore them, and the slab hierarchy falls back to the
     /// boxes' own extents, looser, when they are missing.
     pub fn build_with_extents(kind: AccelKind, prims: Vec<PrimBox>, extents: &[Extent]) -> Accel {
+        Accel::build_with(kind, prims, extents, &AccelOptions::default())
+    }
+
+    /// As `build_with_extents`, with the schemes' build options (grid
+    /// resolution and density); a scheme ignores the options not its own.
+    pub fn build_with(
+        kind: AccelKind,
+        prims: Vec<PrimBox>,
+        extents: &[Extent],
+        options: &AccelOptions,
+    ) -> Accel {
         match kind {
             AccelKind::Bvh => Accel::Bvh(Bvh::build(prims)),
             AccelKind::List => Accel::List(ListAccel::build(prims)),
             AccelKind::Slabs => Accel::Slabs(SlabHierarchy::build(prims, extents)),
+            AccelKind::Grid => Accel::Grid(UniformGrid::build(prims, options)),
         }
     }
 
@@ -128,6 +183,7 @@ impl Accel {
             Accel::Bvh(_) => AccelKind::Bvh,
             Accel::List(_) => AccelKind::List,
             Accel::Slabs(_) => AccelKind::Slabs,
+            Accel::Grid(_) => AccelKind::Grid,
         }
     }
 
@@ -151,6 +207,19 @@ impl Accel {
                     "bytes": s.heap_bytes(),
                 }),
             ),
+            Accel::Grid(g) => (
+                "grid",
+                serde_json::json!({
+                    "resolution": g.resolution(),
+                    "cells": g.cells(),
+                    "empty_cells": g.empty_cells(),
+                    "references": g.references(),
+                    "outside_grid": g.outside(),
+                    "cells_visited": counters.cells_visited,
+                    "mailbox_skips": counters.mailbox_skips,
+                    "bytes": g.heap_bytes(),
+                }),
+            ),
         }
     }
 
@@ -160,7 +229,14 @@ impl Accel {
             Accel::Bvh(b) => b.heap_bytes(),
             Accel::List(l) => l.heap_bytes(),
             Accel::Slabs(s) => s.heap_bytes(),
+            Accel::Grid(g) => g.heap_bytes(),
         }
+    }
+
+    /// Whether `Blocker::cell` is filled in, so the voxel shadow cache can
+    /// work on this structure.
+    pub fn has_cells(&self) -> bool {
+        matches!(self, Accel::Grid(_))
     }
 }
 
@@ -171,6 +247,7 @@ impl Accelerator for Accel {
             Accel::Bvh(b) => b.nearest(geom, ray, t_max, s),
             Accel::List(l) => l.nearest(geom, ray, t_max, s),
             Accel::Slabs(a) => a.nearest(geom, ray, t_max, s),
+            Accel::Grid(g) => g.nearest(geom, ray, t_max, s),
         }
     }
 
@@ -180,6 +257,37 @@ impl Accelerator for Accel {
             Accel::Bvh(b) => b.blocker(geom, ray, t_max, s),
             Accel::List(l) => l.blocker(geom, ray, t_max, s),
             Accel::Slabs(a) => a.blocker(geom, ray, t_max, s),
+            Accel::Grid(g) => g.blocker(geom, ray, t_max, s),
+        }
+    }
+
+    #[inline]
+    fn blocker_continued(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Blocker> {
+        match self {
+            Accel::Grid(g) => g.blocker_continued(geom, ray, t_max, s),
+            _ => self.blocker(geom, ray, t_max, s),
+        }
+    }
+
+    #[inline]
+    fn cell_blocker(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        t_max: f32,
+        cell: u32,
+        opaque: &dyn Fn(PrimId) -> bool,
+        s: &mut Scratch,
+    ) -> Option<PrimId> {
+        match self {
+            Accel::Grid(g) => g.cell_blocker(geom, ray, t_max, cell, opaque, s),
+            _ => None,
         }
     }
 }
