@@ -8,18 +8,18 @@ use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, Trian
 
 #[derive(Args, Clone, Debug)]
 pub struct TraceOptions {
-    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object), slabs (Kay-Kajiya slab hierarchy) or grid (uniform grid, 3D-DDA, mailboxes)
-    #[arg(long, default_value = "bvh", value_parser = parse_accel)]
-    pub accel: AccelKind,
+    /// Acceleration scheme: bvh (binned-SAH hierarchy), list (test every object), slabs (Kay-Kajiya slab hierarchy) or grid (uniform grid, 3D-DDA, mailboxes); bench takes a comma-separated list
+    #[arg(long, default_value = "bvh", value_parser = parse_accel, value_delimiter = ',')]
+    pub accel: Vec<AccelKind>,
     /// Grid cells per axis, N or X,Y,Z, instead of the heuristic (--accel grid; capped at 16M cells)
     #[arg(long, value_name = "N|X,Y,Z", value_parser = parse_grid_res)]
     pub grid_res: Option<[u32; 3]>,
     /// Grid cells per object that the resolution heuristic aims for (--accel grid; default 4)
     #[arg(long, value_name = "D", value_parser = parse_grid_density)]
     pub grid_density: Option<f32>,
-    /// Shadow cache: off, object (test each light's last blocker first) or voxel (then its grid cell; --accel grid)
-    #[arg(long, default_value = "off", value_parser = parse_shadow_cache)]
-    pub shadow_cache: ShadowCacheMode,
+    /// Shadow cache: off, object (test each light's last blocker first) or voxel (then its grid cell; --accel grid); bench takes a comma-separated list
+    #[arg(long, default_value = "off", value_parser = parse_shadow_cache, value_delimiter = ',')]
+    pub shadow_cache: Vec<ShadowCacheMode>,
     /// Follow the SPD testing procedure: (w+1)x(h+1) corner rays averaged into w x h pixels
     #[arg(long)]
     pub spd: bool,
@@ -121,23 +121,91 @@ fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
     }
 }
 
+/// One efficiency setting: an accelerator and a shadow cache.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Scheme {
+    pub accel: AccelKind,
+    pub shadow_cache: ShadowCacheMode,
+}
+
+impl Scheme {
+    /// `bvh`, or `grid+voxel` when a cache is on.
+    pub fn name(&self) -> String {
+        match self.shadow_cache {
+            ShadowCacheMode::Off => self.accel.name().to_string(),
+            cache => format!("{}+{}", self.accel.name(), cache.name()),
+        }
+    }
+}
+
 impl TraceOptions {
-    /// Refuses combinations that cannot work, before any scene is read:
-    /// grid options or the voxel cache with another scheme.
-    pub fn validate(&self) -> glint::Result<()> {
+    /// The one scheme of a render; lists are for `bench`. Refuses
+    /// combinations that cannot work before any scene is read.
+    pub fn scheme(&self) -> glint::Result<Scheme> {
+        let (&[accel], &[shadow_cache]) = (self.accel.as_slice(), self.shadow_cache.as_slice())
+        else {
+            return Err(glint::Error::Invalid(
+                "render takes one --accel and one --shadow-cache (lists are for bench)".to_string(),
+            ));
+        };
+        let scheme = Scheme {
+            accel,
+            shadow_cache,
+        };
+        self.validate(scheme)?;
+        Ok(scheme)
+    }
+
+    /// Every combination of the listed accelerators and caches that
+    /// applies (the voxel cache only with the grid), for `bench`.
+    pub fn schemes(&self) -> glint::Result<Vec<Scheme>> {
+        let all: Vec<Scheme> = self
+            .accel
+            .iter()
+            .flat_map(|&accel| {
+                self.shadow_cache.iter().map(move |&shadow_cache| Scheme {
+                    accel,
+                    shadow_cache,
+                })
+            })
+            .collect();
+        if all.len() == 1 {
+            self.validate(all[0])?;
+            return Ok(all);
+        }
+        self.accel_options().validate()?;
+        if self.accel_options().has_grid_options() && !self.accel.contains(&AccelKind::Grid) {
+            return Err(glint::Error::Invalid(
+                "--grid-res and --grid-density apply to --accel grid".to_string(),
+            ));
+        }
+        let usable: Vec<Scheme> = all
+            .into_iter()
+            .filter(|s| s.accel == AccelKind::Grid || s.shadow_cache != ShadowCacheMode::Voxel)
+            .collect();
+        if usable.is_empty() {
+            return Err(glint::Error::Invalid(
+                "--shadow-cache voxel needs --accel grid".to_string(),
+            ));
+        }
+        Ok(usable)
+    }
+
+    /// Grid options or the voxel cache with another scheme cannot work.
+    fn validate(&self, scheme: Scheme) -> glint::Result<()> {
         let options = self.accel_options();
         options.validate()?;
-        if self.accel != AccelKind::Grid {
+        if scheme.accel != AccelKind::Grid {
             if options.has_grid_options() {
                 return Err(glint::Error::Invalid(format!(
                     "--grid-res and --grid-density apply to --accel grid, not {}",
-                    self.accel
+                    scheme.accel
                 )));
             }
-            if self.shadow_cache == ShadowCacheMode::Voxel {
+            if scheme.shadow_cache == ShadowCacheMode::Voxel {
                 return Err(glint::Error::Invalid(format!(
                     "--shadow-cache voxel needs --accel grid (not {}); use --shadow-cache object",
-                    self.accel
+                    scheme.accel
                 )));
             }
         }
@@ -170,7 +238,7 @@ impl TraceOptions {
         }
     }
 
-    pub fn settings(&self, scene: &Scene) -> RenderSettings {
+    pub fn settings(&self, scene: &Scene, scheme: Scheme) -> RenderSettings {
         let mut s = RenderSettings::for_scene(scene);
         s.width = self.width.unwrap_or(s.width);
         s.height = self.height.unwrap_or(s.height);
@@ -180,13 +248,17 @@ impl TraceOptions {
         s.seed = self.seed;
         s.two_sided = self.two_sided;
         s.threads = self.threads.unwrap_or(0) as usize;
-        s.shadow_cache = self.shadow_cache;
+        s.shadow_cache = scheme.shadow_cache;
         s
     }
 
-    pub fn report(&self, settings: &RenderSettings) -> glint::stats::SettingsReport {
+    pub fn report(
+        &self,
+        settings: &RenderSettings,
+        scheme: Scheme,
+    ) -> glint::stats::SettingsReport {
         glint::stats::SettingsReport {
-            accel: self.accel.name().to_string(),
+            accel: scheme.accel.name().to_string(),
             spd: settings.spd,
             max_depth: settings.max_depth,
             threads: settings.thread_count(),
@@ -196,6 +268,39 @@ impl TraceOptions {
             polygons: self.polygons.name().to_string(),
             triangle_test: self.triangle_test.name().to_string(),
         }
+    }
+}
+
+/// The statistics of one render under `scheme`, with the sections of its
+/// accelerator and shadow cache.
+pub struct ReportInput<'a> {
+    pub scene: &'a str,
+    pub settings: &'a RenderSettings,
+    pub scheme: Scheme,
+    pub primitives: glint::scene::PrimitiveCounts,
+    pub accel: &'a glint::Accel,
+    pub counters: &'a glint::Counters,
+    pub times: glint::stats::Times,
+}
+
+impl TraceOptions {
+    pub fn stats_report(&self, r: ReportInput) -> glint::StatsReport {
+        let mut report = glint::StatsReport::new(
+            r.scene.to_string(),
+            (r.settings.width, r.settings.height),
+            self.report(r.settings, r.scheme),
+            r.primitives,
+            r.counters,
+            r.times,
+        );
+        let (name, section) = r.accel.stats_section(r.counters);
+        report.sections.insert(name.to_string(), section);
+        if let Some((name, section)) =
+            glint::render::shadow_cache::stats_section(r.scheme.shadow_cache, r.counters)
+        {
+            report.sections.insert(name.to_string(), section);
+        }
+        report
     }
 }
 

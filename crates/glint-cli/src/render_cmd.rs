@@ -6,10 +6,10 @@ use std::time::Instant;
 use clap::Args;
 use glint::formats::atomic::write_atomically;
 use glint::formats::image::{write_image, ImageFormat};
-use glint::stats::{StatsReport, Times};
+use glint::stats::Times;
 use glint::Error;
 
-use crate::options::TraceOptions;
+use crate::options::{ReportInput, TraceOptions};
 use crate::progress::Bar;
 use crate::source;
 
@@ -38,7 +38,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     args.trace.apply_threads();
     // Refuse a bad output name or option before doing any work.
     ImageFormat::from_path(&args.output)?;
-    args.trace.validate()?;
+    let scheme = args.trace.scheme()?;
     let loaded = source::load(args.scene.as_deref(), &args.trace.reading.nff())?;
     if !args.quiet {
         for w in &loaded.warnings {
@@ -46,11 +46,11 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         }
     }
     let mut scene = loaded.scene;
-    let settings = args.trace.settings(&scene);
+    let settings = args.trace.settings(&scene, scheme);
     let primitives = scene.primitive_counts();
     let prepared = glint::pipeline::prepare_releasing_objects(
         &mut scene,
-        args.trace.accel,
+        scheme.accel,
         args.trace.compile(),
         &args.trace.accel_options(),
     );
@@ -69,27 +69,21 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let write_start = Instant::now();
     write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
     let write = write_start.elapsed().as_secs_f64();
-    let mut report = StatsReport::new(
-        scene.name.clone(),
-        (settings.width, settings.height),
-        args.trace.report(&settings),
+    let report = args.trace.stats_report(ReportInput {
+        scene: &scene.name,
+        settings: &settings,
+        scheme,
         primitives,
-        &out.counters,
-        Times {
+        accel: &prepared.accel,
+        counters: &out.counters,
+        times: Times {
             parse: loaded.seconds,
             build: prepared.build_seconds,
             trace,
             write,
             total: start.elapsed().as_secs_f64(),
         },
-    );
-    let (name, section) = prepared.accel.stats_section(&out.counters);
-    report.sections.insert(name.to_string(), section);
-    if let Some((name, section)) =
-        glint::render::shadow_cache::stats_section(settings.shadow_cache, &out.counters)
-    {
-        report.sections.insert(name.to_string(), section);
-    }
+    });
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;

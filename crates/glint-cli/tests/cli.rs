@@ -708,3 +708,86 @@ fn jitter_is_generated_from_the_command_line_and_as_a_source() {
         .code(2);
     glint().args(["info", "spd:balls:3:2"]).assert().code(2);
 }
+
+#[test]
+fn bench_runs_the_matrix_of_schemes_that_apply() {
+    let out = glint()
+        .args([
+            "bench",
+            "spd:tetra:2",
+            "--runs",
+            "1",
+            "--width",
+            "32",
+            "--height",
+            "32",
+        ])
+        .args([
+            "--accel",
+            "bvh,grid,slabs,list",
+            "--shadow-cache",
+            "off,object,voxel",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    for scheme in [
+        "bvh",
+        "bvh+object",
+        "grid",
+        "grid+object",
+        "grid+voxel",
+        "slabs+object",
+        "list+object",
+    ] {
+        assert!(
+            text.lines()
+                .any(|l| l.split_whitespace().next() == Some(scheme)),
+            "{scheme} missing:\n{text}"
+        );
+    }
+    assert!(
+        !text.contains("bvh+voxel") && !text.contains("slabs+voxel"),
+        "{text}"
+    );
+    let out = glint()
+        .args([
+            "bench",
+            "spd:tetra:1",
+            "--runs",
+            "1",
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--json",
+        ])
+        .args(["--accel", "bvh,grid", "--shadow-cache", "off,voxel"])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let names: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["scheme"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["bvh", "grid", "grid+voxel"]);
+    // Every scheme sees the same rays.
+    let rays: Vec<u64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["rays"].as_u64().unwrap())
+        .collect();
+    assert!(rays.windows(2).all(|w| w[0] == w[1]), "{rays:?}");
+}
+
+#[test]
+fn render_refuses_lists_of_schemes() {
+    glint()
+        .args(["render", "--accel", "bvh,grid"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("bench"));
+}
