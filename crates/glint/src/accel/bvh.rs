@@ -139,6 +139,19 @@ impl Bvh {
 
 /// Appends the 4-wide node for interior binary node `index`; returns its
 /// index.
+/// Binary node `k` as one leaf slot, if it is a leaf or a pair of leaves of
+/// one primitive each: a 4-wide node spent on two spheres costs 128 bytes
+/// and saves almost no work, so such pairs share a slot (their primitives
+/// are adjacent in leaf order).
+fn as_leaf(bin: &[sah::BinaryNode], k: usize) -> Option<(u32, u32)> {
+    let n = &bin[k];
+    if n.count > 0 {
+        return Some((n.first_or_second, n.count));
+    }
+    let (a, b) = (&bin[k + 1], &bin[n.first_or_second as usize]);
+    (a.count == 1 && b.count == 1).then_some((a.first_or_second, 2))
+}
+
 fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
     let bin = &tree.nodes;
     let mut kids = [0usize; WIDTH];
@@ -148,7 +161,7 @@ fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
     while len < WIDTH {
         // Open the interior child with the largest surface area.
         let widest = (0..len)
-            .filter(|&i| bin[kids[i]].count == 0)
+            .filter(|&i| as_leaf(bin, kids[i]).is_none())
             .max_by(|&a, &b| {
                 bin[kids[a]]
                     .bounds
@@ -167,11 +180,12 @@ fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
     node.slots = len as u32;
     for (slot, &k) in kids[..len].iter().enumerate() {
         node.set_box(slot, &bin[k].bounds);
-        if bin[k].count > 0 {
-            node.child[slot] = bin[k].first_or_second;
-            node.count[slot] = bin[k].count as u8;
-        } else {
-            node.child[slot] = collapse(tree, k, out);
+        match as_leaf(bin, k) {
+            Some((first, count)) => {
+                node.child[slot] = first;
+                node.count[slot] = count as u8;
+            }
+            None => node.child[slot] = collapse(tree, k, out),
         }
     }
     out[me] = node;
@@ -305,7 +319,8 @@ mod tests {
 
     #[test]
     fn nearest_and_blocked_agree_with_the_list() {
-        for n in [1, 3, 7, 500] {
+        // 20,000 spheres take the parallel build path.
+        for n in [1, 3, 7, 500, 20_000] {
             let scene = cloud(n);
             let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
             let bvh = Bvh::build(boxes.clone());
@@ -359,9 +374,11 @@ mod tests {
             }
         }
         assert!(seen.iter().all(|&s| s == 1));
-        // Wide nodes: on average well over two children each.
+        // Wide nodes: on average well over two children each (pairs of
+        // single-primitive leaves share a slot, so not quite four).
         let slots: u32 = bvh.nodes.iter().map(|n| n.slots).sum();
-        assert!(slots as f32 / bvh.nodes.len() as f32 > 3.0);
+        let average = slots as f32 / bvh.nodes.len() as f32;
+        assert!(average > 2.5, "{average}");
         assert_eq!(std::mem::size_of::<Node>(), 128);
     }
 

@@ -9,10 +9,11 @@ use crate::geometry::{PrimBox, PrimId};
 use crate::math::{Aabb, Vec3};
 use glam::UVec3;
 
-/// Estimated cost of visiting a node, relative to one primitive test. A
-/// visit of the 4-wide tree tests four boxes at once, about the price of
-/// two primitive tests (measured on the SPD scenes; docs/performance.md).
-const TRAVERSAL_COST: f32 = 2.0;
+/// Estimated cost of visiting a node, relative to one primitive test.
+/// Measured against 2.0 (bigger leaves, fewer 4-wide nodes) on the seven
+/// SPD scenes: equal within noise on six, 27 % faster on tree, for about
+/// 25 more bytes per primitive of nodes (docs/performance.md).
+const TRAVERSAL_COST: f32 = 1.0;
 const INTERSECTION_COST: f32 = 1.2;
 const BINS: usize = 16;
 /// Leaves hold at most this many primitives unless they cannot be split.
@@ -49,7 +50,21 @@ pub fn build(mut prims: Vec<PrimBox>) -> BinaryTree {
     let nodes = if prims.is_empty() {
         Vec::new()
     } else {
-        build_subtree(&mut prims, 0, 0)
+        // A tree over n primitives has at most 2n − 1 nodes. Parallel
+        // halves write into disjoint parts of this one array sized for
+        // their bound (leaving gaps that nothing points to), so no subtree
+        // is ever copied and the array is the only node memory.
+        let mut nodes = vec![
+            BinaryNode {
+                bounds: Aabb::EMPTY,
+                first_or_second: 0,
+                count: 0,
+            };
+            2 * prims.len() - 1
+        ];
+        let used = build_into(&mut nodes, 0, &mut prims, 0, 0);
+        nodes.truncate(used);
+        nodes
     };
     // Reuses the boxes' memory for the ids; then give back the rest.
     let mut ids: Vec<PrimId> = prims.into_iter().map(|p| p.id).collect();
@@ -87,69 +102,63 @@ fn bounds_of(items: &[PrimBox]) -> Aabb {
     items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds))
 }
 
-/// The subtree over `items` (which start at `first` in the final primitive
-/// order) in depth-first order, indices relative to its root. Large
-/// subtrees build their two halves in parallel and splice them.
-fn build_subtree(items: &mut [PrimBox], first: usize, depth: usize) -> Vec<BinaryNode> {
-    let n = items.len();
-    if n < PARALLEL_MIN {
-        let mut nodes = Vec::with_capacity(n / 2 + 1);
-        build_sequential(&mut nodes, items, first, depth);
-        return nodes;
-    }
-    let bounds = bounds_of(items);
-    let Some(split) = choose_split(items, &bounds, depth) else {
-        return vec![BinaryNode {
-            bounds,
-            first_or_second: first as u32,
-            count: n as u32,
-        }];
-    };
-    let (left, right) = items.split_at_mut(split);
-    let (left, right) = rayon::join(
-        || build_subtree(left, first, depth + 1),
-        || build_subtree(right, first + split, depth + 1),
-    );
-    let mut nodes = Vec::with_capacity(1 + left.len() + right.len());
-    let second = 1 + left.len();
-    nodes.push(BinaryNode {
-        bounds,
-        first_or_second: second as u32,
-        count: 0,
-    });
-    for (offset, part) in [(1, left), (second, right)] {
-        nodes.extend(part.into_iter().map(|mut node| {
-            if node.count == 0 {
-                node.first_or_second += offset as u32;
-            }
-            node
-        }));
-    }
-    nodes
-}
-
-/// Appends the subtree over `items` to `nodes` in depth-first order, with
-/// indices relative to the start of `nodes`.
-fn build_sequential(
-    nodes: &mut Vec<BinaryNode>,
+/// Builds the subtree over `items` (which start at `first` in the final
+/// primitive order) into `out`, its root at `out[0]`, which is node `base`
+/// of the whole array; returns how much of `out` it spans. Large subtrees
+/// build their halves in parallel, each in the room its bound allows;
+/// smaller ones pack depth-first.
+fn build_into(
+    out: &mut [BinaryNode],
+    base: usize,
     items: &mut [PrimBox],
     first: usize,
     depth: usize,
-) {
+) -> usize {
+    let n = items.len();
     let bounds = bounds_of(items);
-    let index = nodes.len();
-    nodes.push(BinaryNode {
+    let Some(split) = choose_split(items, &bounds, depth) else {
+        out[0] = BinaryNode {
+            bounds,
+            first_or_second: first as u32,
+            count: n as u32,
+        };
+        return 1;
+    };
+    let (left_items, right_items) = items.split_at_mut(split);
+    let (root, rest) = out.split_at_mut(1);
+    let (second, span) = if n >= PARALLEL_MIN {
+        let room = 2 * split - 1;
+        let (left_out, right_out) = rest.split_at_mut(room);
+        let (_, right_used) = rayon::join(
+            || build_into(left_out, base + 1, left_items, first, depth + 1),
+            || {
+                build_into(
+                    right_out,
+                    base + 1 + room,
+                    right_items,
+                    first + split,
+                    depth + 1,
+                )
+            },
+        );
+        (1 + room, 1 + room + right_used)
+    } else {
+        let left_used = build_into(rest, base + 1, left_items, first, depth + 1);
+        let right_used = build_into(
+            &mut rest[left_used..],
+            base + 1 + left_used,
+            right_items,
+            first + split,
+            depth + 1,
+        );
+        (1 + left_used, 1 + left_used + right_used)
+    };
+    root[0] = BinaryNode {
         bounds,
-        first_or_second: first as u32,
-        count: items.len() as u32,
-    });
-    if let Some(split) = choose_split(items, &bounds, depth) {
-        let (left, right) = items.split_at_mut(split);
-        build_sequential(nodes, left, first, depth + 1);
-        nodes[index].first_or_second = nodes.len() as u32;
-        nodes[index].count = 0;
-        build_sequential(nodes, right, first + split, depth + 1);
-    }
+        first_or_second: (base + second) as u32,
+        count: 0,
+    };
+    span
 }
 
 /// The cheapest binned split of `items`: (axis, centroid position, cost).
@@ -248,20 +257,33 @@ mod tests {
 
     #[test]
     fn every_primitive_is_in_exactly_one_small_leaf() {
-        let tree = build(boxes(3000, |i| {
-            let c = Vec3::new((i % 17) as f32, (i % 31) as f32 * 0.5, (i / 97) as f32);
-            Aabb::new(c, c + Vec3::splat(0.3))
-        }));
-        let mut seen = vec![0; 3000];
-        for n in tree.nodes.iter().filter(|n| n.count > 0) {
-            assert!(n.count as usize <= MAX_LEAF * 2);
-            for id in
-                &tree.prims[n.first_or_second as usize..(n.first_or_second + n.count) as usize]
-            {
-                seen[id.index()] += 1;
+        // 40,000 also takes the parallel path, with its gaps in the array.
+        for n in [3000u32, 40_000] {
+            let tree = build(boxes(n, |i| {
+                let c = Vec3::new((i % 17) as f32, (i % 31) as f32 * 0.5, (i / 97) as f32);
+                Aabb::new(c, c + Vec3::splat(0.3))
+            }));
+            // Walk from the root: gaps are never reached.
+            let mut seen = vec![0; n as usize];
+            let mut stack = vec![0usize];
+            while let Some(i) = stack.pop() {
+                let node = &tree.nodes[i];
+                if node.count > 0 {
+                    assert!(node.count as usize <= MAX_LEAF * 2);
+                    for id in &tree.prims[node.first_or_second as usize
+                        ..(node.first_or_second + node.count) as usize]
+                    {
+                        seen[id.index()] += 1;
+                    }
+                } else {
+                    for child in [i + 1, node.first_or_second as usize] {
+                        assert_eq!(node.bounds.union(&tree.nodes[child].bounds), node.bounds);
+                        stack.push(child);
+                    }
+                }
             }
+            assert!(seen.iter().all(|&s| s == 1), "{n}");
         }
-        assert!(seen.iter().all(|&s| s == 1));
     }
 
     #[test]
