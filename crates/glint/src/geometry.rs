@@ -175,6 +175,14 @@ impl PrimId {
     }
 }
 
+/// Counts one test, and a hit if `found` is one.
+#[inline(always)]
+fn counted<T>(tests: &mut u64, hits: &mut u64, found: Option<T>) -> Option<T> {
+    *tests += 1;
+    *hits += found.is_some() as u64;
+    found
+}
+
 /// A primitive and its box: the input of every accelerator's build.
 #[derive(Clone, Copy, Debug)]
 pub struct PrimBox {
@@ -484,68 +492,45 @@ impl Geometry {
     #[inline(always)]
     pub fn intersect(&self, id: PrimId, ray: &Ray, t_max: f32, c: &mut Counters) -> Option<Hit> {
         let i = id.index();
+        // (t, β, γ, face), with the test and any hit counted per type.
         let found = match id.kind() {
-            PrimKind::Sphere => {
-                c.sphere_tests += 1;
-                let t = self.spheres[i].intersect(ray, t_max)?;
-                c.sphere_hits += 1;
-                (t, 0.0, 0.0, 0)
+            PrimKind::Sphere => counted(&mut c.sphere_tests, &mut c.sphere_hits, {
+                self.spheres[i]
+                    .intersect(ray, t_max)
+                    .map(|t| (t, 0.0, 0.0, 0))
+            }),
+            PrimKind::Cone => counted(&mut c.cone_tests, &mut c.cone_hits, {
+                self.cones[i]
+                    .intersect(ray, t_max)
+                    .map(|t| (t, 0.0, 0.0, 0))
+            }),
+            PrimKind::Polygon => counted(&mut c.polygon_tests, &mut c.polygon_hits, {
+                self.polygons[i]
+                    .intersect(ray, t_max, &self.polygon_points)
+                    .map(|t| (t, 0.0, 0.0, 0))
+            }),
+            PrimKind::Polyhedron => counted(&mut c.polyhedron_tests, &mut c.polyhedron_hits, {
+                self.polyhedra[i]
+                    .intersect(ray, t_max, &self.polyhedron_planes)
+                    .map(|(t, face)| (t, 0.0, 0.0, face))
+            }),
+            kind => {
+                let barycentric = match kind {
+                    PrimKind::Triangle => self.triangles[i].intersect(ray, t_max),
+                    PrimKind::PatchTriangle => self.patches[i].intersect(ray, t_max),
+                    PrimKind::MollerTriangle => self.moller_triangles[i].intersect(ray, t_max),
+                    PrimKind::MollerPatch => self.moller_patches[i].intersect(ray, t_max),
+                    PrimKind::SnyderBarrTriangle => {
+                        self.snyder_barr_triangles[i].intersect(ray, t_max)
+                    }
+                    // The last triangle kind: SnyderBarrPatch.
+                    _ => self.snyder_barr_patches[i].intersect(ray, t_max),
+                };
+                counted(&mut c.triangle_tests, &mut c.triangle_hits, {
+                    barycentric.map(|(t, beta, gamma)| (t, beta, gamma, 0))
+                })
             }
-            PrimKind::Triangle => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.triangles[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::PatchTriangle => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.patches[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::MollerTriangle => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.moller_triangles[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::MollerPatch => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.moller_patches[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::SnyderBarrTriangle => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.snyder_barr_triangles[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::SnyderBarrPatch => {
-                c.triangle_tests += 1;
-                let (t, beta, gamma) = self.snyder_barr_patches[i].intersect(ray, t_max)?;
-                c.triangle_hits += 1;
-                (t, beta, gamma, 0)
-            }
-            PrimKind::Cone => {
-                c.cone_tests += 1;
-                let t = self.cones[i].intersect(ray, t_max)?;
-                c.cone_hits += 1;
-                (t, 0.0, 0.0, 0)
-            }
-            PrimKind::Polygon => {
-                c.polygon_tests += 1;
-                let t = self.polygons[i].intersect(ray, t_max, &self.polygon_points)?;
-                c.polygon_hits += 1;
-                (t, 0.0, 0.0, 0)
-            }
-            PrimKind::Polyhedron => {
-                c.polyhedron_tests += 1;
-                let (t, face) = self.polyhedra[i].intersect(ray, t_max, &self.polyhedron_planes)?;
-                c.polyhedron_hits += 1;
-                (t, 0.0, 0.0, face)
-            }
-        };
+        }?;
         Some(Hit {
             t: found.0,
             prim: id,
