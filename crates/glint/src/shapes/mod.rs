@@ -12,6 +12,8 @@ mod polygon;
 mod polyhedron;
 mod sphere;
 mod triangle;
+#[cfg(test)]
+mod triangle_cases;
 mod triangle_moller;
 mod triangle_snyder_barr;
 

@@ -85,34 +85,13 @@ mod tests {
     }
 
     #[test]
-    fn hit_distance_barycentrics_and_normal() {
-        let r = Ray::new(Vec3::new(0.25, 0.5, 2.0), -Vec3::Z);
-        let (t, b, g) = tri().intersect(&r, f32::INFINITY).unwrap();
-        assert!((t - 2.0).abs() < 1e-6);
-        assert!((b - 0.25).abs() < 1e-6 && (g - 0.5).abs() < 1e-6);
-        assert_eq!(tri().normal(), Vec3::Z);
-    }
-
-    #[test]
-    fn misses_outside_each_edge_behind_beyond_and_in_the_plane() {
+    fn the_shared_cases() {
         let t = tri();
-        for (x, y) in [(-0.1, 0.5), (0.5, -0.1), (0.6, 0.6)] {
-            let r = Ray::new(Vec3::new(x, y, 1.0), -Vec3::Z);
-            assert_eq!(t.intersect(&r, f32::INFINITY), None, "{x} {y}");
-        }
-        let behind = Ray::new(Vec3::new(0.2, 0.2, 1.0), Vec3::Z);
-        assert_eq!(t.intersect(&behind, f32::INFINITY), None);
-        let short = Ray::new(Vec3::new(0.2, 0.2, 1.0), -Vec3::Z);
-        assert_eq!(t.intersect(&short, 0.5), None);
-        let in_plane = Ray::new(Vec3::new(-1.0, 0.2, 0.0), Vec3::X);
-        assert_eq!(t.intersect(&in_plane, f32::INFINITY), None);
-    }
-
-    #[test]
-    fn back_side_is_hit_too() {
-        let from_below = Ray::new(Vec3::new(0.2, 0.3, -1.0), Vec3::Z);
-        let (t, b, g) = tri().intersect(&from_below, f32::INFINITY).unwrap();
-        assert!((t - 1.0).abs() < 1e-6 && (b - 0.2).abs() < 1e-6 && (g - 0.3).abs() < 1e-6);
+        let hit = |r: &Ray, t_max: f32| t.intersect(r, t_max);
+        crate::shapes::triangle_cases::hit_distance_and_barycentrics(&hit);
+        crate::shapes::triangle_cases::misses(&hit);
+        crate::shapes::triangle_cases::back_side_is_hit(&hit);
+        assert_eq!(t.normal(), Vec3::Z);
     }
 
     #[test]
