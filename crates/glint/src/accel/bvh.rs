@@ -202,8 +202,10 @@ impl Accelerator for Bvh {
         let mut stack = std::mem::take(&mut s.stack);
         let c = &mut s.counters;
         stack.clear();
-        stack.push((0u32, 0u8, 0f32));
-        while let Some((child, count, t_entry)) = stack.pop() {
+        // The nearest child met goes straight to `next` instead of through
+        // the stack.
+        let mut next = Some((0u32, 0u8, 0f32));
+        while let Some((child, count, t_entry)) = next.take().or_else(|| stack.pop()) {
             if t_entry >= t_max {
                 continue;
             }
@@ -239,9 +241,11 @@ impl Accelerator for Bvh {
                 order[j] = (t, slot);
                 n += 1;
             }
-            for &(t, slot) in &order[..n] {
+            for &(t, slot) in &order[..n - 1] {
                 stack.push((node.child[slot], node.count[slot], t));
             }
+            let (t, slot) = order[n - 1];
+            next = Some((node.child[slot], node.count[slot], t));
         }
         s.stack = stack;
         best
