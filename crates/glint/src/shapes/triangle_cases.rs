@@ -8,6 +8,13 @@ use crate::math::{Ray, Vec3};
 /// Intersects the unit triangle: (t, β, γ) as the tests return them.
 pub type UnitTest<'a> = &'a dyn Fn(&Ray, f32) -> Option<(f32, f32, f32)>;
 
+/// Every case below.
+pub fn all(hit: UnitTest) {
+    hit_distance_and_barycentrics(hit);
+    misses(hit);
+    back_side_is_hit(hit);
+}
+
 /// Distance and barycentric coordinates of a hit from the front.
 pub fn hit_distance_and_barycentrics(hit: UnitTest) {
     let r = Ray::new(Vec3::new(0.25, 0.5, 2.0), -Vec3::Z);

@@ -97,9 +97,7 @@ mod tests {
     fn the_shared_cases() {
         let t = tri();
         let hit = |r: &Ray, t_max: f32| t.intersect(r, t_max);
-        crate::shapes::triangle_cases::hit_distance_and_barycentrics(&hit);
-        crate::shapes::triangle_cases::misses(&hit);
-        crate::shapes::triangle_cases::back_side_is_hit(&hit);
+        crate::shapes::triangle_cases::all(&hit);
         assert_eq!(t.normal(), Vec3::Z);
     }
 
