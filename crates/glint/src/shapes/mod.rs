@@ -10,6 +10,7 @@ mod extent;
 mod patch;
 mod polygon;
 mod polyhedron;
+mod primitive;
 mod sphere;
 mod triangle;
 #[cfg(test)]
@@ -21,6 +22,7 @@ pub use cone::Cone;
 pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
+pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
