@@ -5,6 +5,7 @@
 //! for one of three tests or as crossing-test polygons, polyhedra as plane
 //! sets).
 
+mod axis_frame;
 mod cone;
 mod extent;
 mod patch;
@@ -18,6 +19,7 @@ mod triangle_cases;
 mod triangle_moller;
 mod triangle_snyder_barr;
 
+pub use axis_frame::{axis_frame, turn_around};
 pub use cone::Cone;
 pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
