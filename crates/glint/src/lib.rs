@@ -1,7 +1,8 @@
 //! glint: a fast ray tracer for NFF scenes and the Standard Procedural
 //! Databases, keeping the classic efficiency schemes as measurable options.
 //!
-//! Data flows `formats` → `Scene` → `geometry` + `accel` → `render` → image.
+//! Data flows `formats` → `SceneBuilder` → `Scene` → `PreparedScene`
+//! (`geometry` + `accel`) → `render` → image.
 //! The library never prints and never exits; errors are `glint::Error`.
 
 pub mod accel;
@@ -9,7 +10,7 @@ pub mod error;
 pub mod formats;
 pub mod geometry;
 pub mod math;
-pub mod pipeline;
+pub mod prepared;
 pub mod render;
 pub mod scene;
 pub mod shapes;
@@ -20,7 +21,8 @@ pub use accel::{Accel, AccelKind};
 pub use error::{Error, Result};
 pub use geometry::{CompileOptions, Geometry, PolygonMode, TriangleTest};
 pub use math::{Aabb, Color, Ray, Vec3};
+pub use prepared::PreparedScene;
 pub use render::{render, Image, RenderSettings, Window};
-pub use scene::{Camera, Light, Material, Object, Scene};
+pub use scene::{Camera, Light, Material, Node, Scene, SceneBuilder, Surface};
 pub use shapes::Shape;
 pub use stats::{Counters, StatsReport};

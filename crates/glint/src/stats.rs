@@ -50,6 +50,16 @@ pub struct Counters {
     /// voxel after the last blocker missed, and how many they blocked.
     pub voxel_tests: u64,
     pub voxel_hits: u64,
+    /// Rays moved into an instance's object, and those that hit in it.
+    pub instance_tests: u64,
+    pub instance_hits: u64,
+    /// CSG operations tested, and those that reported a surface.
+    pub csg_tests: u64,
+    pub csg_hits: u64,
+    /// Tests and hits of the primitives of `simple_primitives!`, by
+    /// `SimpleKind`.
+    pub simple_tests: [u64; 16],
+    pub simple_hits: [u64; 16],
 }
 
 impl AddAssign for Counters {
@@ -79,6 +89,14 @@ impl AddAssign for Counters {
         self.object_hits += o.object_hits;
         self.voxel_tests += o.voxel_tests;
         self.voxel_hits += o.voxel_hits;
+        self.instance_tests += o.instance_tests;
+        self.instance_hits += o.instance_hits;
+        self.csg_tests += o.csg_tests;
+        self.csg_hits += o.csg_hits;
+        for k in 0..16 {
+            self.simple_tests[k] += o.simple_tests[k];
+            self.simple_hits[k] += o.simple_hits[k];
+        }
     }
 }
 

@@ -199,9 +199,7 @@ impl Accelerator for Bvh {
         }
         let slab = SlabRay::new(ray);
         let mut best = None;
-        let mut stack = std::mem::take(&mut s.stack);
-        let c = &mut s.counters;
-        stack.clear();
+        let mut stack = s.take_stack();
         // The nearest child met goes straight to `next` instead of through
         // the stack.
         let mut next = Some((0u32, 0u8, 0f32));
@@ -211,7 +209,7 @@ impl Accelerator for Bvh {
             }
             if count > 0 {
                 for &id in self.leaf(child, count) {
-                    if let Some(h) = geom.intersect(id, ray, t_max, c) {
+                    if let Some(h) = geom.intersect(id, ray, t_max, s) {
                         t_max = h.t;
                         best = Some(h);
                     }
@@ -219,7 +217,7 @@ impl Accelerator for Bvh {
                 continue;
             }
             let node = &self.nodes[child as usize];
-            c.bbox_tests += node.slots as u64;
+            s.counters.bbox_tests += node.slots as u64;
             let (near, met) = slab.test(node, t_max);
             let mut mask = met.bitmask();
             if mask == 0 {
@@ -247,7 +245,7 @@ impl Accelerator for Bvh {
             let (t, slot) = order[n - 1];
             next = Some((node.child[slot], node.count[slot], t));
         }
-        s.stack = stack;
+        s.give_stack(stack);
         best
     }
 
@@ -256,14 +254,12 @@ impl Accelerator for Bvh {
             return None;
         }
         let slab = SlabRay::new(ray);
-        let mut stack = std::mem::take(&mut s.stack);
-        let c = &mut s.counters;
-        stack.clear();
+        let mut stack = s.take_stack();
         stack.push((0, 0, 0.0));
         let mut found = None;
         'walk: while let Some((index, _, _)) = stack.pop() {
             let node = &self.nodes[index as usize];
-            c.bbox_tests += node.slots as u64;
+            s.counters.bbox_tests += node.slots as u64;
             let (_, met) = slab.test(node, t_max);
             let mut mask = met.bitmask();
             while mask != 0 {
@@ -274,7 +270,7 @@ impl Accelerator for Bvh {
                     let leaf = self.leaf(node.child[slot], count);
                     if let Some(&prim) = leaf
                         .iter()
-                        .find(|&&id| geom.intersect(id, ray, t_max, c).is_some())
+                        .find(|&&id| geom.intersect(id, ray, t_max, s).is_some())
                     {
                         found = Some(Blocker { prim, cell: None });
                         break 'walk;
@@ -284,7 +280,7 @@ impl Accelerator for Bvh {
                 }
             }
         }
-        s.stack = stack;
+        s.give_stack(stack);
         found
     }
 }

@@ -351,7 +351,7 @@ impl UniformGrid {
     fn walk_nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let mut best = Nearest::below(t_max);
         for &id in &self.outside {
-            if let Some(h) = geom.intersect(id, ray, best.limit, &mut s.counters) {
+            if let Some(h) = geom.intersect(id, ray, best.limit, s) {
                 best.offer(h, geom.slot(id));
             }
         }
@@ -366,7 +366,7 @@ impl UniformGrid {
                     s.counters.mailbox_skips += 1;
                     continue;
                 }
-                if let Some(h) = geom.intersect(id, ray, best.limit, &mut s.counters) {
+                if let Some(h) = geom.intersect(id, ray, best.limit, s) {
                     best.offer(h, slot);
                 }
             }
@@ -563,13 +563,13 @@ impl Walk {
 
 impl Accelerator for UniformGrid {
     fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
-        s.ensure_mailbox(geom.len());
+        s.ensure_mailbox(geom.slot_end());
         s.next_ray_id();
         self.walk_nearest(geom, ray, t_max, s)
     }
 
     fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
-        s.ensure_mailbox(geom.len());
+        s.ensure_mailbox(geom.slot_end());
         s.next_ray_id();
         self.blocker_continued(geom, ray, t_max, s)
     }
@@ -581,9 +581,9 @@ impl Accelerator for UniformGrid {
         t_max: f32,
         s: &mut Scratch,
     ) -> Option<Blocker> {
-        s.ensure_mailbox(geom.len());
+        s.ensure_mailbox(geom.slot_end());
         for &prim in &self.outside {
-            if geom.intersect(prim, ray, t_max, &mut s.counters).is_some() {
+            if geom.intersect(prim, ray, t_max, s).is_some() {
                 return Some(Blocker { prim, cell: None });
             }
         }
@@ -596,7 +596,7 @@ impl Accelerator for UniformGrid {
                     s.counters.mailbox_skips += 1;
                     continue;
                 }
-                if geom.intersect(prim, ray, t_max, &mut s.counters).is_some() {
+                if geom.intersect(prim, ray, t_max, s).is_some() {
                     return Some(Blocker {
                         prim,
                         cell: Some(cell as u32),
@@ -618,7 +618,7 @@ impl Accelerator for UniformGrid {
         opaque: &dyn Fn(PrimId) -> bool,
         s: &mut Scratch,
     ) -> Option<PrimId> {
-        s.ensure_mailbox(geom.len());
+        s.ensure_mailbox(geom.slot_end());
         for &prim in self.cell_refs(cell as usize) {
             // Transparent objects are left to the traversal, untested and
             // unmarked (the source text: the voxel test "ignores transparent
@@ -630,7 +630,7 @@ impl Accelerator for UniformGrid {
                 s.counters.mailbox_skips += 1;
                 continue;
             }
-            if geom.intersect(prim, ray, t_max, &mut s.counters).is_some() {
+            if geom.intersect(prim, ray, t_max, s).is_some() {
                 return Some(prim);
             }
         }

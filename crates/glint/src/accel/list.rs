@@ -26,7 +26,7 @@ impl Accelerator for ListAccel {
     fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let mut best = None;
         for &id in &self.prims {
-            if let Some(h) = geom.intersect(id, ray, t_max, &mut s.counters) {
+            if let Some(h) = geom.intersect(id, ray, t_max, s) {
                 t_max = h.t;
                 best = Some(h);
             }
@@ -38,7 +38,7 @@ impl Accelerator for ListAccel {
         let prim = *self
             .prims
             .iter()
-            .find(|&&id| geom.intersect(id, ray, t_max, &mut s.counters).is_some())?;
+            .find(|&&id| geom.intersect(id, ray, t_max, s).is_some())?;
         Some(Blocker { prim, cell: None })
     }
 }

@@ -13,15 +13,19 @@ pub struct Scratch {
     /// used by the schemes that mailbox; empty otherwise.
     pub mailbox: Vec<u32>,
     /// Id of the current ray; 0 is never used, so a fresh mailbox is clear.
+    /// A traversal nested in another (an instance's object) takes an id of
+    /// its own and gives the outer one back when it returns.
     pub ray_id: u32,
-    /// Traversal stack of the hierarchies, kept between rays so that no
+    /// The last id handed out: ids are never reused until they wrap.
+    last_id: u32,
+    /// Traversal stacks of the hierarchies, kept between rays so that no
     /// ray pays for setting one up: (node or first primitive, primitive
-    /// count or 0 for a node, entry distance).
-    pub stack: Vec<(u32, u8, f32)>,
-    /// Work list of traversals whose depth has no fixed bound (the slab
-    /// hierarchy's priority queue and stack), kept so that no ray allocates.
-    /// Empty between queries.
-    pub queue: Vec<u64>,
+    /// count or 0 for a node, entry distance). One per traversal in
+    /// progress: a nested traversal takes another.
+    stacks: Vec<Vec<(u32, u8, f32)>>,
+    /// Work lists of traversals whose depth has no fixed bound (the slab
+    /// hierarchy's priority queue and stack), likewise.
+    queues: Vec<Vec<u64>>,
 }
 
 impl Scratch {
@@ -32,12 +36,39 @@ impl Scratch {
     /// A new ray id, clearing the mailbox when the ids wrap around.
     #[inline]
     pub fn next_ray_id(&mut self) -> u32 {
-        self.ray_id = self.ray_id.wrapping_add(1);
-        if self.ray_id == 0 {
+        self.last_id = self.last_id.wrapping_add(1);
+        if self.last_id == 0 {
             self.mailbox.iter_mut().for_each(|m| *m = 0);
-            self.ray_id = 1;
+            self.last_id = 1;
         }
+        self.ray_id = self.last_id;
         self.ray_id
+    }
+
+    /// A traversal stack, empty, for the duration of one query.
+    #[inline]
+    pub fn take_stack(&mut self) -> Vec<(u32, u8, f32)> {
+        let mut stack = self.stacks.pop().unwrap_or_default();
+        stack.clear();
+        stack
+    }
+
+    #[inline]
+    pub fn give_stack(&mut self, stack: Vec<(u32, u8, f32)>) {
+        self.stacks.push(stack);
+    }
+
+    /// A work list, empty, for the duration of one query.
+    #[inline]
+    pub fn take_queue(&mut self) -> Vec<u64> {
+        let mut queue = self.queues.pop().unwrap_or_default();
+        queue.clear();
+        queue
+    }
+
+    #[inline]
+    pub fn give_queue(&mut self, queue: Vec<u64>) {
+        self.queues.push(queue);
     }
 
     /// Gives the mailbox a slot for each of `prims` primitives; done on a
@@ -85,7 +116,7 @@ mod tests {
         let mut s = Scratch::new();
         assert_eq!(s.next_ray_id(), 1);
         s.mailbox = vec![5, u32::MAX];
-        s.ray_id = u32::MAX;
+        s.last_id = u32::MAX;
         assert_eq!(s.next_ray_id(), 1);
         assert_eq!(s.mailbox, vec![0, 0]);
     }

@@ -527,12 +527,11 @@ impl Accelerator for SlabHierarchy {
     fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let root = self.nodes.first()?;
         let slab = SlabRay::new(ray);
-        let c = &mut s.counters;
-        c.volume_tests += 1;
+        s.counters.volume_tests += 1;
         let (entry, _) = slab.interval(&root.volume, t_max)?;
         // The heap lives in the scratch between rays, so no ray allocates;
         // an empty vector becomes a heap at no cost.
-        let mut heap = BinaryHeap::from(std::mem::take(&mut s.queue));
+        let mut heap = BinaryHeap::from(s.take_queue());
         heap.push(key(entry, 0));
         let mut best = None;
         while let Some(k) = heap.pop() {
@@ -543,50 +542,46 @@ impl Accelerator for SlabHierarchy {
             }
             let node = &self.nodes[index];
             for &id in self.prims_of(node) {
-                if let Some(h) = geom.intersect(id, ray, t_max, c) {
+                if let Some(h) = geom.intersect(id, ray, t_max, s) {
                     t_max = h.t;
                     best = Some(h);
                 }
             }
             for child in Self::children_of(node) {
-                c.volume_tests += 1;
+                s.counters.volume_tests += 1;
                 if let Some((t, _)) = slab.interval(&self.nodes[child].volume, t_max) {
                     heap.push(key(t, child as u32));
                 }
             }
         }
-        let mut queue = heap.into_vec();
-        queue.clear();
-        s.queue = queue;
+        s.give_queue(heap.into_vec());
         best
     }
 
     fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
         let root = self.nodes.first()?;
         let slab = SlabRay::new(ray);
-        let c = &mut s.counters;
-        c.volume_tests += 1;
+        s.counters.volume_tests += 1;
         slab.interval(&root.volume, t_max)?;
-        let mut stack = std::mem::take(&mut s.queue);
+        let mut stack = s.take_queue();
         stack.push(0);
         let mut found = None;
         'search: while let Some(index) = stack.pop() {
             let node = &self.nodes[index as usize];
             for &prim in self.prims_of(node) {
-                if geom.intersect(prim, ray, t_max, c).is_some() {
+                if geom.intersect(prim, ray, t_max, s).is_some() {
                     found = Some(Blocker { prim, cell: None });
                     break 'search;
                 }
             }
             for child in Self::children_of(node) {
-                c.volume_tests += 1;
+                s.counters.volume_tests += 1;
                 if slab.interval(&self.nodes[child].volume, t_max).is_some() {
                     stack.push(child as u64);
                 }
             }
         }
-        stack.clear();
-        s.queue = stack;
+        s.give_queue(stack);
         found
     }
 }
@@ -812,7 +807,6 @@ mod tests {
                         "{n} objects, ray {i}, t_max {t_max}"
                     );
                 }
-                assert!(s.queue.is_empty());
             }
             if n == 1500 {
                 assert!(hits > 1000, "the test should exercise hits: {hits}");

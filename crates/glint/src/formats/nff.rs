@@ -25,7 +25,7 @@ use glam::DVec3;
 use super::nff_tokens::{Lexer, Token};
 use crate::error::Error;
 use crate::math::{Color, Vec3};
-use crate::scene::{Camera, Light, Material, Object, Scene};
+use crate::scene::{Camera, Light, Material, Scene, SceneSink, TreeBuilder};
 use crate::shapes::{Cone, Patch, Plane, Polygon, Polyhedron, PolyhedronError, Shape, Sphere};
 
 #[derive(Clone, Debug, Default)]
@@ -186,11 +186,11 @@ struct Reader<'a> {
     file: &'a str,
     lenient: bool,
     strict: bool,
-    scene: Scene,
+    /// Where the entities go, in file order.
+    builder: TreeBuilder,
     warnings: Vec<String>,
-    /// Index of the material the last `f` pushed; `None` before any `f`,
-    /// when objects get `Material::default()` (pushed on first use).
-    material: Option<u32>,
+    /// Materials given so far (`f` lines).
+    materials: u64,
     /// Lines of the first `v`, `b` and object, for the ordering rules.
     view_line: Option<usize>,
     background_line: Option<usize>,
@@ -206,12 +206,9 @@ impl<'a> Reader<'a> {
             file,
             lenient: options.lenient,
             strict: options.strict,
-            scene: Scene {
-                name: file.to_string(),
-                ..Scene::default()
-            },
+            builder: TreeBuilder::new(file),
             warnings: Vec::new(),
-            material: None,
+            materials: 0,
             view_line: None,
             background_line: None,
             first_object_line: None,
@@ -226,7 +223,7 @@ impl<'a> Reader<'a> {
             return Err(self.error_at_end("expected a view 'v', found end of file".into()));
         }
         Ok(NffScene {
-            scene: self.scene,
+            scene: self.builder.finish(),
             warnings: self.warnings,
         })
     }
@@ -431,7 +428,7 @@ impl<'a> Reader<'a> {
         self.sub_keyword("resolution")?;
         let width = self.resolution("width")?;
         let height = self.resolution("height")?;
-        self.scene.camera = Camera {
+        self.builder.view(&Camera {
             from,
             at,
             up,
@@ -439,7 +436,8 @@ impl<'a> Reader<'a> {
             hither,
             width,
             height,
-        };
+            ..Camera::default()
+        });
         Ok(())
     }
 
@@ -470,7 +468,8 @@ impl<'a> Reader<'a> {
             return Err(self.error_at(keyword, message));
         }
         self.background_line = Some(self.line_of(keyword));
-        self.scene.background = self.color("background")?;
+        let color = self.color("background")?;
+        self.builder.background(color);
         Ok(())
     }
 
@@ -494,7 +493,7 @@ impl<'a> Reader<'a> {
         } else {
             Color::ONE
         };
-        self.scene.lights.push(Light { position, color });
+        self.builder.light(&Light::point(position, color));
         Ok(())
     }
 
@@ -515,13 +514,14 @@ impl<'a> Reader<'a> {
             );
             return Err(self.error_at(&ior_token, message));
         }
-        let index = u32::try_from(self.scene.materials.len()).map_err(|_| {
-            self.error_at(
+        if self.materials >= u32::MAX as u64 {
+            return Err(self.error_at(
                 &ior_token,
                 "expected at most 2^32 materials, found more".into(),
-            )
-        })?;
-        self.scene.materials.push(Material {
+            ));
+        }
+        self.materials += 1;
+        self.builder.material(&Material {
             color,
             kd,
             ks,
@@ -529,7 +529,6 @@ impl<'a> Reader<'a> {
             transmittance,
             ior,
         });
-        self.material = Some(index);
         Ok(())
     }
 
@@ -548,17 +547,9 @@ impl<'a> Reader<'a> {
     }
 
     fn push_object(&mut self, shape: Shape) {
-        let material = match self.material {
-            Some(index) => index,
-            None => {
-                // Objects before the first `f`: there is no earlier material,
-                // so the default goes first in the table.
-                self.scene.materials.push(Material::default());
-                self.material = Some(0);
-                0
-            }
-        };
-        self.scene.objects.push(Object { shape, material });
+        // Objects before the first `f` get the default material, which
+        // the builder puts first in the table.
+        self.builder.object(shape);
     }
 
     /// `s x y z r`; a negative radius makes it inside-only.
@@ -671,7 +662,11 @@ impl<'a> Reader<'a> {
         }
         // Not `Patch::new`: it would normalise again, and a second rounding
         // would break exact write/read round trips.
-        Ok(Shape::Patch(Patch { vertices, normals }))
+        Ok(Shape::Patch(Patch {
+            vertices,
+            normals,
+            uvs: None,
+        }))
     }
 
     /// `ph n` and `n` planes `nx ny nz d` (glint's extension): the solid

@@ -13,9 +13,8 @@ use std::fmt;
 use std::io::{self, Write};
 
 use crate::math::Vec3;
-use crate::scene::{Camera, Light, Material, Scene};
+use crate::scene::{Camera, Light, Material, Node, PrimitiveNode, Scene, SceneSink};
 use crate::shapes::Shape;
-use crate::spd::SceneSink;
 
 /// Writes `scene` as NFF to `out`.
 ///
@@ -37,9 +36,10 @@ pub fn write(scene: &Scene, out: &mut impl Write) -> io::Result<()> {
     // table than one already written needs that `f` repeated.
     let mut written = 0usize;
     let mut current: Option<u32> = None;
-    for object in &scene.objects {
-        if current != Some(object.material) {
-            let index = object.material as usize;
+    for object in flat_primitives(scene)? {
+        let material = object.surface.unwrap_or(0);
+        if current != Some(material) {
+            let index = material as usize;
             match scene.materials.get(index) {
                 // Past the table: a bug in whoever made the scene; the
                 // default is what a reader would have used.
@@ -52,7 +52,7 @@ pub fn write(scene: &Scene, out: &mut impl Write) -> io::Result<()> {
                 }
                 Some(material) => write_material(&mut out, material)?,
             }
-            current = Some(object.material);
+            current = Some(material);
         }
         write_shape(&mut out, &object.shape)?;
     }
@@ -60,6 +60,31 @@ pub fn write(scene: &Scene, out: &mut impl Write) -> io::Result<()> {
         write_material(&mut out, material)?;
     }
     out.flush()
+}
+
+/// The world's primitives in order, aggregates opened; an error for what
+/// NFF cannot express (instances, CSG, primitives other than its own).
+fn flat_primitives(scene: &Scene) -> io::Result<Vec<&PrimitiveNode>> {
+    let mut out = Vec::new();
+    let mut stack: Vec<&Node> = scene.world.iter().rev().collect();
+    while let Some(node) = stack.pop() {
+        match node {
+            Node::Primitive(p) if p.shape.keyword().is_some() => out.push(p),
+            Node::Aggregate(a) => stack.extend(a.children.iter().rev()),
+            other => {
+                let what = match other {
+                    Node::Primitive(p) => p.shape.name(),
+                    Node::Csg(_) => "a CSG operation",
+                    _ => "an instance",
+                };
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    format!("NFF cannot express {what}"),
+                ));
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// The NFF text of `scene`.
@@ -85,10 +110,16 @@ fn write_view(out: &mut impl Write, c: &Camera) -> io::Result<()> {
 }
 
 fn write_light(out: &mut impl Write, light: &Light) -> io::Result<()> {
+    let Some(position) = light.position() else {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            "NFF cannot express a directional light",
+        ));
+    };
     if light.color == Vec3::ONE {
-        writeln!(out, "l {}", Xyz(light.position))
+        writeln!(out, "l {}", Xyz(position))
     } else {
-        writeln!(out, "l {} {}", Xyz(light.position), Xyz(light.color))
+        writeln!(out, "l {} {}", Xyz(position), Xyz(light.color))
     }
 }
 
@@ -197,6 +228,11 @@ fn write_shape(out: &mut impl Write, shape: &Shape) -> io::Result<()> {
             }
             Ok(())
         }
+        #[allow(unreachable_patterns)]
+        other => Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!("NFF cannot express a {}", other.name()),
+        )),
     }
 }
 

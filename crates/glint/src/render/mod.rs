@@ -24,8 +24,7 @@ pub use tracer::Tracer;
 
 use rayon::prelude::*;
 
-use crate::accel::Accel;
-use crate::geometry::Geometry;
+use crate::geometry::CompiledObject;
 use crate::math::Color;
 use crate::scene::Scene;
 use crate::stats::Counters;
@@ -129,8 +128,7 @@ pub struct RenderOutput {
 /// Renders `window` (default: the whole image) of the scene.
 pub fn render(
     scene: &Scene,
-    geometry: &Geometry,
-    accel: &Accel,
+    root: &CompiledObject,
     settings: &RenderSettings,
     window: Option<Window>,
     progress: &dyn Progress,
@@ -153,15 +151,14 @@ pub fn render(
             settings.width, settings.height
         )));
     }
-    settings.shadow_cache.check(accel)?;
+    settings.shadow_cache.check(&root.accel)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.thread_count())
         .build()
         .map_err(|e| crate::Error::Invalid(format!("cannot start render threads: {e}")))?;
     let tracer = Tracer::new(
         scene,
-        geometry,
-        accel,
+        root,
         settings.max_depth,
         settings.two_sided,
         settings.shadow_cache,

@@ -30,9 +30,9 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::accel::{Accel, Accelerator, Scratch};
-use crate::geometry::{Geometry, PrimId};
+use crate::geometry::{CompiledObject, Geometry, PrimId, NO_SURFACE};
 use crate::math::Ray;
-use crate::scene::Scene;
+use crate::scene::{Scene, ShadingRules};
 use crate::stats::Counters;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -115,27 +115,41 @@ impl RayTreeNode {
     }
 }
 
-/// What a shadow ray can be blocked by, shared by all render threads.
+/// What a shadow ray can be blocked by, shared by all render threads: the
+/// top-level object (its primitives are what the cache remembers).
 pub struct Occluders<'a> {
     pub accel: &'a Accel,
     pub geometry: &'a Geometry,
-    /// Per material: whether it transmits (T > 0).
+    /// Primitives outside the structure (planes), tested first.
+    unbounded: &'a [PrimId],
+    /// Per surface: whether it transmits (T > 0).
     transparent: Vec<bool>,
 }
 
 impl<'a> Occluders<'a> {
-    pub fn new(scene: &Scene, geometry: &'a Geometry, accel: &'a Accel) -> Occluders<'a> {
+    pub fn new(scene: &Scene, object: &'a CompiledObject) -> Occluders<'a> {
+        let transparent = match scene.rules {
+            ShadingRules::Nff => scene.materials.iter().map(|m| m.is_transmitter()).collect(),
+            ShadingRules::Rayshade => scene.surfaces.iter().map(|s| s.is_transparent()).collect(),
+        };
         Occluders {
-            accel,
-            geometry,
-            transparent: scene.materials.iter().map(|m| m.is_transmitter()).collect(),
+            accel: &object.accel,
+            geometry: &object.geometry,
+            unbounded: &object.unbounded,
+            transparent,
         }
     }
 
+    /// Whether a blocker may let light through, so that it is not cached.
+    /// Instances and CSG operations have no surface of their own to judge
+    /// by (their parts may be glass): never cached either.
     #[inline]
     fn is_transparent(&self, prim: PrimId) -> bool {
-        let m = self.geometry.material(prim) as usize;
-        self.transparent.get(m).copied().unwrap_or(false)
+        let m = self.geometry.material(prim);
+        if m == NO_SURFACE {
+            return true;
+        }
+        self.transparent.get(m as usize).copied().unwrap_or(false)
     }
 }
 
@@ -210,6 +224,11 @@ impl ShadowCache {
         s: &mut Scratch,
     ) -> bool {
         let (accel, geom) = (occ.accel, occ.geometry);
+        for &id in occ.unbounded {
+            if geom.intersect(id, ray, t_max, s).is_some() {
+                return true;
+            }
+        }
         let Some(slot) = self.slot(light, node) else {
             return accel.blocked(geom, ray, t_max, s);
         };
@@ -227,10 +246,7 @@ impl ShadowCache {
         if let Some(object) = entry.object {
             s.counters.object_tests += 1;
             s.mark_tested(geom.slot(object));
-            if geom
-                .intersect(object, ray, t_max, &mut s.counters)
-                .is_some()
-            {
+            if geom.intersect(object, ray, t_max, s).is_some() {
                 s.counters.object_hits += 1;
                 return true;
             }

@@ -9,15 +9,17 @@
 
 use super::shadow_cache::{Occluders, RayTreeNode, ShadowCacheMode};
 use super::trace_state::TraceState;
-use crate::accel::{Accel, Accelerator};
-use crate::geometry::Geometry;
+use crate::geometry::CompiledObject;
 use crate::math::{offset_origin, reflect, refract, Color, Ray, Vec3};
-use crate::scene::Scene;
+use crate::scene::{Material, Scene};
+
+const DEFAULT_MATERIAL: Material = Material::DEFAULT;
 
 pub struct Tracer<'a> {
     scene: &'a Scene,
-    geometry: &'a Geometry,
-    accel: &'a Accel,
+    root: &'a CompiledObject,
+    /// Where each light is (NFF lights are points).
+    light_positions: Vec<Vec3>,
     /// Eye rays have depth 1; rays at this depth spawn no further rays.
     max_depth: u32,
     two_sided: bool,
@@ -41,21 +43,24 @@ fn leave(point: Vec3, geometric_normal: Vec3, dir: Vec3) -> Vec3 {
 impl<'a> Tracer<'a> {
     pub fn new(
         scene: &'a Scene,
-        geometry: &'a Geometry,
-        accel: &'a Accel,
+        root: &'a CompiledObject,
         max_depth: u32,
         two_sided: bool,
         shadow_cache: ShadowCacheMode,
     ) -> Self {
         Tracer {
             scene,
-            geometry,
-            accel,
+            root,
+            light_positions: scene
+                .lights
+                .iter()
+                .map(|l| l.position().unwrap_or(Vec3::ZERO))
+                .collect(),
             max_depth: max_depth.max(1),
             two_sided,
             intensity: scene.light_intensity(),
             shadow_cache,
-            occluders: Occluders::new(scene, geometry, accel),
+            occluders: Occluders::new(scene, root),
         }
     }
 
@@ -71,18 +76,21 @@ impl<'a> Tracer<'a> {
     }
 
     fn trace(&self, ray: &Ray, depth: u32, node: RayTreeNode, state: &mut TraceState) -> Color {
-        let Some(hit) = self
-            .accel
-            .nearest(self.geometry, ray, f32::INFINITY, &mut state.scratch)
-        else {
+        let Some(hit) = self.root.nearest(ray, f32::INFINITY, &mut state.scratch) else {
             return self.scene.background;
         };
         let c = &mut state.scratch.counters;
         if depth == 1 {
             c.eye_hit += 1;
         }
-        let s = self.geometry.surface(&hit, ray);
-        let m = &self.scene.materials[s.material as usize];
+        let s = self.root.geometry.surface(&hit, ray);
+        // A primitive the scene gave no material (a hand-built tree) shades
+        // as NFF's default, matte white.
+        let m = self
+            .scene
+            .materials
+            .get(s.material as usize)
+            .unwrap_or(&DEFAULT_MATERIAL);
         let transmitter = m.is_transmitter();
         let entering = ray.dir.dot(s.geometric_normal) < 0.0;
         // One-sided opaque surfaces keep their outward normal; transmitters
@@ -98,8 +106,10 @@ impl<'a> Tracer<'a> {
         let i = self.intensity;
 
         let mut color = m.color * (m.kd * i);
-        for (light_index, light) in self.scene.lights.iter().enumerate() {
-            let to_light = light.position - p;
+        for (light_index, (light, &position)) in
+            self.scene.lights.iter().zip(&self.light_positions).enumerate()
+        {
+            let to_light = position - p;
             let distance = to_light.length();
             let l = to_light / distance;
             let n_dot_l = n.dot(l);
@@ -110,7 +120,7 @@ impl<'a> Tracer<'a> {
             let origin = leave(p, ng, l);
             let shadow = Ray { origin, dir: l };
             // The light itself is at `distance`; nothing beyond blocks.
-            let t_max = (light.position - origin).length();
+            let t_max = (position - origin).length();
             if state.shadow_cache.blocked(
                 light_index,
                 node,

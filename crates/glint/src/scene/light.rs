@@ -1,10 +1,72 @@
-//! A positional (point) light with a colour; NFF gives no intensity, the
-//! renderer applies the SPD convention (see `Scene::light_intensity`).
+//! Light sources: NFF's coloured point lights, and Rayshade's point,
+//! directional, spot, extended (spherical) and area lights (spec 7). None
+//! falls off with distance. NFF gives no intensity; the SPD convention
+//! (`Scene::light_intensity`) is applied by its shading rules.
 
 use crate::math::{Color, Vec3};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LightKind {
+    Point {
+        position: Vec3,
+    },
+    /// Infinitely far away along `direction` (from lit points toward the
+    /// light, unit length).
+    Directional {
+        direction: Vec3,
+    },
+    /// A point light aimed at `at`, scaled by cos^alpha and a smooth ramp
+    /// between the inner and outer cone angles (degrees from the axis).
+    Spot {
+        position: Vec3,
+        at: Vec3,
+        alpha: f32,
+        inner: f32,
+        outer: f32,
+    },
+    /// A sphere of `radius` at `position`: shaded as its centre, shadow
+    /// rays sent to a square around it (soft shadows, once stochastic
+    /// effects render; until then its centre).
+    Extended {
+        position: Vec3,
+        radius: f32,
+    },
+    /// One cell of a parallelogram light (7.7): Rayshade splits an area
+    /// light into `nu × nv` of these, each a share of the colour.
+    AreaCell {
+        corner: Vec3,
+        u: Vec3,
+        v: Vec3,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light {
-    pub position: Vec3,
+    pub kind: LightKind,
     pub color: Color,
+    /// False for Rayshade's `noshadow`: no shadow rays are traced to it.
+    pub casts_shadows: bool,
+}
+
+impl Light {
+    pub fn point(position: Vec3, color: Color) -> Light {
+        Light {
+            kind: LightKind::Point { position },
+            color,
+            casts_shadows: true,
+        }
+    }
+
+    /// Where shadow rays go and the lighting direction is taken from, for
+    /// lights at a finite position (the centre for extended and area
+    /// lights); `None` for directional lights.
+    pub fn position(&self) -> Option<Vec3> {
+        match self.kind {
+            LightKind::Point { position }
+            | LightKind::Spot { position, .. }
+            | LightKind::Extended { position, .. } => Some(position),
+            LightKind::AreaCell { corner, u, v } => Some(corner + (u + v) * 0.5),
+            LightKind::Directional { .. } => None,
+        }
+    }
 }

@@ -18,20 +18,22 @@ pub struct Material {
 }
 
 impl Default for Material {
-    /// A matte white, used for objects declared before any `f`.
     fn default() -> Self {
-        Material {
-            color: Color::ONE,
-            kd: 1.0,
-            ks: 0.0,
-            shine: 0.0,
-            transmittance: 0.0,
-            ior: 1.0,
-        }
+        Material::DEFAULT
     }
 }
 
 impl Material {
+    /// A matte white, used for objects declared before any `f`.
+    pub const DEFAULT: Material = Material {
+        color: Color::ONE,
+        kd: 1.0,
+        ks: 0.0,
+        shine: 0.0,
+        transmittance: 0.0,
+        ior: 1.0,
+    };
+
     pub fn is_transmitter(&self) -> bool {
         self.transmittance > 0.0
     }

@@ -140,6 +140,15 @@ impl Cone {
     }
 }
 
+impl Cone {
+    /// Rayshade's uv at surface point `p` (11.2, cylinder and cone), with
+    /// its directions: v from the base (a Rayshade reader puts the narrow
+    /// end there) to the apex, u around the axis.
+    pub fn uv(&self, p: Vec3) -> (glam::Vec2, Vec3, Vec3) {
+        super::uv::cone_uv(self.base, self.base_radius, self.apex, self.apex_radius, p)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

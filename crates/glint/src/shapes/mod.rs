@@ -1,9 +1,14 @@
-//! The primitives, a closed set: one file each, with bounds, intersection,
-//! normal and tests. `Shape` is the scene model's form (what the file said);
+//! The primitives: one file each, with bounds, intersection, surface and
+//! tests. `Shape` is the scene model's form (what the file said);
 //! `crate::geometry` compiles shapes into the forms the intersection loop
 //! uses (spheres and cones as they are, polygons and patches as triangles
 //! for one of three tests or as crossing-test polygons, polyhedra as plane
-//! sets).
+//! sets, and every primitive of `simple_primitives!` as it is, through the
+//! `Primitive` interface).
+//!
+//! Adding a primitive: its file, implementing `Primitive`, and one line in
+//! `simple_primitives!` below; the shape enum, the compiled tables, the
+//! intersection dispatch and the statistics follow from that line.
 
 mod axis_frame;
 mod cone;
@@ -18,14 +23,17 @@ mod triangle;
 mod triangle_cases;
 mod triangle_moller;
 mod triangle_snyder_barr;
+pub mod uv;
 
 pub use axis_frame::{axis_frame, turn_around};
 pub use cone::Cone;
 pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
-pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
+pub use primitive::{
+    is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED,
+};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
@@ -33,27 +41,75 @@ pub use triangle_snyder_barr::SnyderBarrTriangle;
 
 use crate::math::{Aabb, Vec3};
 
-#[derive(Clone, Debug, PartialEq)]
-pub enum Shape {
-    Sphere(Sphere),
-    Polygon(Polygon),
-    Patch(Patch),
-    Cone(Cone),
-    /// A convex polyhedron as planes: glint's NFF extension `ph`.
-    Polyhedron(Polyhedron),
+/// Calls `$then!` with the list of primitives that implement `Primitive`
+/// and are compiled as they are: `Variant(Type) = "name"`, the name being
+/// the Rayshade keyword and the statistics key. At most 16.
+#[macro_export]
+#[doc(hidden)]
+macro_rules! simple_primitives {
+    ($then:ident) => {
+        $then! {}
+    };
 }
 
-impl Shape {
-    pub fn bounds(&self) -> Aabb {
-        match self {
-            Shape::Sphere(s) => s.bounds(),
-            Shape::Polygon(p) => p.bounds(),
-            Shape::Patch(p) => p.bounds(),
-            Shape::Cone(c) => c.bounds(),
-            Shape::Polyhedron(p) => p.bounds(),
+macro_rules! shape_enum {
+    ($($variant:ident($ty:ty) = $name:literal),* $(,)?) => {
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Shape {
+            Sphere(Sphere),
+            Polygon(Polygon),
+            Patch(Patch),
+            Cone(Cone),
+            /// A convex polyhedron as planes: glint's NFF extension `ph`.
+            Polyhedron(Polyhedron),
+            $($variant($ty),)*
         }
-    }
 
+        impl Shape {
+            /// The kind's name in reports (the Rayshade keyword where
+            /// there is one).
+            pub fn name(&self) -> &'static str {
+                match self {
+                    Shape::Sphere(_) => "sphere",
+                    Shape::Polygon(_) => "polygon",
+                    Shape::Patch(_) => "patch",
+                    Shape::Cone(_) => "cone",
+                    Shape::Polyhedron(_) => "polyhedron",
+                    $(Shape::$variant(_) => $name,)*
+                }
+            }
+
+            pub fn bounds(&self) -> Aabb {
+                match self {
+                    Shape::Sphere(s) => s.bounds(),
+                    Shape::Polygon(p) => p.bounds(),
+                    Shape::Patch(p) => p.bounds(),
+                    Shape::Cone(c) => c.bounds(),
+                    Shape::Polyhedron(p) => p.bounds(),
+                    $(Shape::$variant(p) => Primitive::bounds(p),)*
+                }
+            }
+
+            /// The NFF keyword of this kind of shape; `None` for kinds NFF
+            /// cannot express.
+            pub fn keyword(&self) -> Option<&'static str> {
+                match self {
+                    Shape::Sphere(_) => Some("s"),
+                    Shape::Polygon(_) => Some("p"),
+                    Shape::Patch(_) => Some("pp"),
+                    Shape::Cone(_) => Some("c"),
+                    Shape::Polyhedron(_) => Some("ph"),
+                    #[allow(unreachable_patterns)]
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+simple_primitives!(shape_enum);
+
+impl Shape {
     /// The least and greatest `n·x` over the shape, for a unit `n`.
     pub fn extent_along(&self, n: Vec3) -> Extent {
         match self {
@@ -61,29 +117,30 @@ impl Shape {
             Shape::Polygon(p) => p.extent_along(n),
             Shape::Patch(p) => p.extent_along(n),
             Shape::Cone(c) => c.extent_along(n),
-            // Through its box: exact enough for a bounding volume.
-            Shape::Polyhedron(p) => {
-                let b = p.bounds();
-                let corners: [Vec3; 8] = std::array::from_fn(|i| {
-                    Vec3::new(
-                        if i & 1 == 0 { b.min.x } else { b.max.x },
-                        if i & 2 == 0 { b.min.y } else { b.max.y },
-                        if i & 4 == 0 { b.min.z } else { b.max.z },
-                    )
-                });
-                Extent::of_points(&corners, n)
-            }
+            // Through the box: exact enough for a bounding volume.
+            _ => box_extent(&self.bounds(), n),
         }
     }
+}
 
-    /// The NFF keyword of this kind of shape.
-    pub fn keyword(&self) -> &'static str {
-        match self {
-            Shape::Sphere(_) => "s",
-            Shape::Polygon(_) => "p",
-            Shape::Patch(_) => "pp",
-            Shape::Cone(_) => "c",
-            Shape::Polyhedron(_) => "ph",
-        }
+/// The extent of a box along unit `n`, from its corners.
+pub fn box_extent(b: &Aabb, n: Vec3) -> Extent {
+    if b.is_empty() || is_unbounded(b) {
+        return if b.is_empty() {
+            Extent::EMPTY
+        } else {
+            Extent {
+                min: f32::NEG_INFINITY,
+                max: f32::INFINITY,
+            }
+        };
     }
+    let corners: [Vec3; 8] = std::array::from_fn(|i| {
+        Vec3::new(
+            if i & 1 == 0 { b.min.x } else { b.max.x },
+            if i & 2 == 0 { b.min.y } else { b.max.y },
+            if i & 4 == 0 { b.min.z } else { b.max.z },
+        )
+    });
+    Extent::of_points(&corners, n)
 }

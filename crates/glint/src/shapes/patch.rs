@@ -11,12 +11,19 @@ pub struct Patch {
     pub vertices: Vec<Vec3>,
     /// One per vertex, unit length.
     pub normals: Vec<Vec3>,
+    /// Texture coordinates per vertex (Rayshade's `triangleuv`); NFF
+    /// patches have none.
+    pub uvs: Option<Vec<glam::Vec2>>,
 }
 
 impl Patch {
     pub fn new(vertices: Vec<Vec3>, normals: Vec<Vec3>) -> Patch {
         let normals = normals.into_iter().map(|n| n.normalize()).collect();
-        Patch { vertices, normals }
+        Patch {
+            vertices,
+            normals,
+            uvs: None,
+        }
     }
 
     pub fn bounds(&self) -> Aabb {

@@ -9,7 +9,7 @@
 
 use glam::{DAffine3, DMat3, DVec3};
 
-use super::sink::{white_light, SceneSink};
+use crate::scene::{white_light, SceneSink};
 use super::tessellate::Tessellator;
 use crate::math::Vec3;
 use crate::scene::{Camera, Material};
@@ -158,6 +158,7 @@ impl<'a> Emitter<'a> {
             hither: view.hither as f32,
             width,
             height,
+            ..Camera::default()
         });
     }
 
@@ -280,7 +281,7 @@ fn emit_patch(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spd::sink::SceneBuilder;
+    use crate::scene::TreeBuilder;
 
     #[test]
     fn shine_follows_the_half_angle_rule() {
@@ -306,7 +307,7 @@ mod tests {
 
     #[test]
     fn clean_up_drops_repeated_vertices_and_degenerate_polygons() {
-        let mut b = SceneBuilder::new("t");
+        let mut b = TreeBuilder::new("t");
         let mut e = Emitter::new(&mut b, None);
         let (o, x, y) = (DVec3::ZERO, DVec3::X, DVec3::Y);
         e.polygon(&[o, x, x + DVec3::splat(1e-9), y, o]);
@@ -325,7 +326,7 @@ mod tests {
 
     #[test]
     fn transform_maps_points_and_scales_radii() {
-        let mut b = SceneBuilder::new("t");
+        let mut b = TreeBuilder::new("t");
         let mut e = Emitter::new(&mut b, None);
         e.set_transform(Some(
             DAffine3::from_translation(DVec3::Z) * DAffine3::from_scale(DVec3::splat(2.0)),

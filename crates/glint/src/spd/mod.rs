@@ -14,7 +14,6 @@
 //! `generators` lists only the SPD's, which the reference files check.
 
 mod common;
-mod sink;
 mod tessellate;
 
 mod balls;
@@ -32,7 +31,7 @@ mod tetra;
 mod tree;
 
 pub use jitter::DEFAULT_SEED;
-pub use sink::{SceneBuilder, SceneSink};
+pub use crate::scene::{SceneSink, TreeBuilder};
 
 use crate::error::{Error, Result};
 use crate::scene::{PrimitiveCounts, Scene};
@@ -315,7 +314,7 @@ impl Generator {
         } else {
             format!("spd:{}:{}", self.name, options.size)
         };
-        let mut builder = SceneBuilder::new(name);
+        let mut builder = TreeBuilder::new(name);
         builder.reserve(counts.total.min(MAX_RESERVE) as usize);
         self.emit(options, &mut builder)?;
         Ok(builder.finish())

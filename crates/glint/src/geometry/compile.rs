@@ -1,0 +1,211 @@
+//! From scene tree to compiled objects. The world becomes one object; each
+//! definition that instances refer to becomes one object, compiled once and
+//! shared; every CSG operand becomes an object of its own. Aggregates
+//! (`list`, `grid`) are flattened into the object that holds them, so each
+//! object gets one structure of the chosen scheme over all its primitives,
+//! instances and CSG operations: the two levels (or more) of acceleration.
+//!
+//! Surfaces are resolved here as far as they can be: a primitive without a
+//! surface takes the nearest enclosing aggregate's within the same object;
+//! what is still unbound is decided at hit time by the instances and CSG
+//! operations on the hit's path (`surface.rs`).
+
+use std::sync::Arc;
+
+use super::csg::CsgPrim;
+use super::hit::MAX_NESTING;
+use super::instance::InstancePrim;
+use super::object::CompiledObject;
+use super::{Built, CompileOptions, Geometry, NO_SURFACE};
+use crate::accel::{Accel, AccelKind, AccelOptions};
+use crate::math::Aabb;
+use crate::scene::{Node, ObjectId, Scene};
+use crate::shapes::is_unbounded;
+
+/// A scene compiled for tracing.
+#[derive(Clone, Debug)]
+pub struct CompiledScene {
+    pub root: Arc<CompiledObject>,
+    /// Compiled objects in all (the world, definitions, CSG operands).
+    pub objects: usize,
+    /// Mailbox slots over all objects.
+    pub slots: usize,
+}
+
+/// Compiles the scene's world and everything it refers to. Fails on a
+/// tree nested deeper than hits can record, or on an instance of a
+/// definition that does not exist.
+pub fn compile_scene(
+    scene: &Scene,
+    options: CompileOptions,
+    accel: AccelKind,
+    accel_options: &AccelOptions,
+) -> crate::Result<CompiledScene> {
+    let mut c = Compiler {
+        scene,
+        options,
+        accel,
+        accel_options,
+        definitions: vec![Definition::NotYet; scene.objects.len()],
+        slots: 0,
+        objects: 0,
+    };
+    let (root, height) = c.object(&scene.world, 0)?;
+    if height > MAX_NESTING {
+        return Err(too_deep());
+    }
+    Ok(CompiledScene {
+        root: Arc::new(root),
+        objects: c.objects,
+        slots: c.slots,
+    })
+}
+
+struct Compiler<'a> {
+    scene: &'a Scene,
+    options: CompileOptions,
+    accel: AccelKind,
+    accel_options: &'a AccelOptions,
+    /// Definitions compiled so far, with their height (instances and CSG
+    /// operations nested inside them).
+    definitions: Vec<Definition>,
+    slots: usize,
+    objects: usize,
+}
+
+impl Compiler<'_> {
+    /// One object from `nodes`, at nesting `depth` below the world, and
+    /// its height.
+    fn object(&mut self, nodes: &[Node], depth: usize) -> crate::Result<(CompiledObject, usize)> {
+        if depth > MAX_NESTING {
+            return Err(too_deep());
+        }
+        let mut height = 0;
+        let normals = self.accel.extent_normals();
+        let mut geometry = Geometry::new(self.options, 0);
+        let mut built = Built::new(normals);
+        built.boxes.reserve(nodes.len());
+        built.extents.reserve(nodes.len() * normals.len());
+        // Explicit stack: aggregates nest to any depth without recursion.
+        let mut stack: Vec<(&Node, u32)> = nodes.iter().rev().map(|n| (n, NO_SURFACE)).collect();
+        while let Some((node, inherited)) = stack.pop() {
+            match node {
+                Node::Primitive(p) => {
+                    geometry.add_shape(&p.shape, p.surface.unwrap_or(inherited), &mut built)
+                }
+                Node::Aggregate(a) => {
+                    let s = a.surface.unwrap_or(inherited);
+                    stack.extend(a.children.iter().rev().map(|n| (n, s)));
+                }
+                Node::Instance(i) => {
+                    let (object, inner) = self.definition(i.object, depth)?;
+                    height = height.max(inner + 1);
+                    let surface = i.surface.unwrap_or(inherited);
+                    geometry.add_instance(
+                        InstancePrim::new(object, &i.transform.matrix, surface),
+                        &mut built,
+                    );
+                }
+                Node::Csg(g) => {
+                    let (a, ha) = self.object(std::slice::from_ref(&g.operands[0]), depth + 1)?;
+                    let (b, hb) = self.object(std::slice::from_ref(&g.operands[1]), depth + 1)?;
+                    height = height.max(ha.max(hb) + 1);
+                    let (a, b) = (Arc::new(a), Arc::new(b));
+                    let surface = g.surface.unwrap_or(inherited);
+                    geometry.add_csg(CsgPrim::new(g.op, a, b, surface), &mut built);
+                }
+            }
+        }
+        geometry.slot_base = self.slots;
+        self.slots += geometry.len();
+        self.objects += 1;
+        Ok((self.finish(geometry, built), height))
+    }
+
+    /// The compiled object of definition `id`, compiled on first use, and
+    /// its height.
+    fn definition(&mut self, id: ObjectId, depth: usize) -> crate::Result<(Arc<CompiledObject>, usize)> {
+        let k = id.0 as usize;
+        match self.definitions.get(k) {
+            Some(Definition::Done(object, height)) => return Ok((object.clone(), *height)),
+            Some(Definition::InProgress) => {
+                return Err(crate::Error::Invalid(format!(
+                    "object definition {} contains itself",
+                    self.name(k)
+                )))
+            }
+            Some(Definition::NotYet) => {}
+            None => {
+                return Err(crate::Error::Invalid(format!(
+                    "an instance refers to object definition {k}, and the scene has {}",
+                    self.scene.objects.len()
+                )))
+            }
+        }
+        self.definitions[k] = Definition::InProgress;
+        let root = &self.scene.objects[k].root;
+        let (object, height) = self.object(std::slice::from_ref(root), depth + 1)?;
+        let object = Arc::new(object);
+        self.definitions[k] = Definition::Done(object.clone(), height);
+        Ok((object, height))
+    }
+
+    fn name(&self, k: usize) -> String {
+        match self.scene.objects.get(k).and_then(|o| o.name.as_deref()) {
+            Some(name) => format!("'{name}'"),
+            None => k.to_string(),
+        }
+    }
+
+    fn finish(&self, geometry: Geometry, built: Built) -> CompiledObject {
+        let Built {
+            boxes, extents, ..
+        } = built;
+        let per = self.accel.extent_normals().len();
+        let (mut boxes, mut extents) = (boxes, extents);
+        let mut unbounded = Vec::new();
+        // Rare (Rayshade's planes): split the unbounded out, keeping order.
+        if boxes.iter().any(|b| is_unbounded(&b.bounds)) {
+            let mut kept = Vec::with_capacity(boxes.len());
+            let mut kept_extents = Vec::with_capacity(extents.len());
+            for (i, b) in boxes.into_iter().enumerate() {
+                if is_unbounded(&b.bounds) {
+                    unbounded.push(b.id);
+                } else {
+                    kept.push(b);
+                    if per > 0 {
+                        kept_extents.extend_from_slice(&extents[i * per..(i + 1) * per]);
+                    }
+                }
+            }
+            boxes = kept;
+            extents = kept_extents;
+        }
+        let bounds = if unbounded.is_empty() {
+            boxes.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds))
+        } else {
+            crate::shapes::UNBOUNDED
+        };
+        let (bounded, bounded_extents) = (boxes, extents);
+        let accel = Accel::build_with(self.accel, bounded, &bounded_extents, self.accel_options);
+        CompiledObject {
+            geometry,
+            accel,
+            unbounded,
+            bounds,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+enum Definition {
+    NotYet,
+    InProgress,
+    Done(Arc<CompiledObject>, usize),
+}
+
+fn too_deep() -> crate::Error {
+    crate::Error::Invalid(format!(
+        "the scene nests instances and CSG operations more than {MAX_NESTING} deep"
+    ))
+}

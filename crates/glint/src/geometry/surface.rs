@@ -1,0 +1,247 @@
+//! The surface at a hit: the primitive's point, normals and texture
+//! coordinates in its own space, brought to the space of the query through
+//! the hit's path of instances, with the surface bound by the nearest node
+//! on that path that carries one (Rayshade 8.6: the primitive's own, else
+//! its innermost holder's). Texture coordinates cost a few transcendental
+//! functions, so they are worked out only when asked for.
+
+use super::hit::{Hit, SurfacePoint};
+use super::prim_id::PrimKind;
+use super::{bound_surface, Geometry, NO_SURFACE};
+use crate::math::{Ray, Vec3};
+use super::instance::InstancePrim;
+use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
+
+impl Geometry {
+    /// Point, normals and surface of a hit found along `ray` (in the space
+    /// of this geometry), without texture coordinates.
+    pub fn surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+        self.surface_at(hit, ray, false)
+    }
+
+    /// As `surface`, with the primitive's uv and its directions.
+    pub fn surface_with_uv(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+        self.surface_at(hit, ray, true)
+    }
+
+    fn surface_at(&self, hit: &Hit, ray: &Ray, want_uv: bool) -> SurfacePoint {
+        if hit.path.is_empty() {
+            let (s, surface) = self.leaf_surface(hit, ray, hit.t, want_uv);
+            return point_of(s, s.point, bound_surface(surface), hit.csg_entering);
+        }
+        let leaf = self.descend(hit, ray);
+        let (geometry, ray, t, bound, frames) = (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
+        let (s, surface) = geometry.leaf_surface(hit, &ray, t, want_uv);
+        let object_point = s.point;
+        let mut s = s;
+        // Back out, innermost first.
+        for instance in frames.iter().rev() {
+            s = instance.surface_to_outer(&s);
+        }
+        point_of(
+            s,
+            object_point,
+            bound_surface(surface).or(bound),
+            hit.csg_entering,
+        )
+    }
+
+    /// Follows a hit's path down to the geometry of its primitive, moving
+    /// the ray (and the hit's distance) into each level.
+    fn descend<'g>(&'g self, hit: &Hit, ray: &Ray) -> Leaf<'g> {
+        let mut leaf = Leaf {
+            geometry: self,
+            ray: *ray,
+            t: hit.t,
+            bound: None,
+            frames: Vec::with_capacity(hit.path.len()),
+        };
+        for step in hit.path.outer_to_inner() {
+            let geometry = leaf.geometry;
+            match step.csg_operand() {
+                None => {
+                    let Some(instance) = geometry.instances.get(step.index()) else {
+                        break;
+                    };
+                    leaf.bound = bound_surface(instance.surface()).or(leaf.bound);
+                    if let Some((inner, scale)) = instance.ray_to_object(&leaf.ray) {
+                        leaf.ray = inner;
+                        leaf.t *= scale;
+                    }
+                    leaf.frames.push(instance);
+                    leaf.geometry = &instance.object().geometry;
+                }
+                Some(b) => {
+                    let Some(csg) = geometry.csgs.get(step.index()) else {
+                        break;
+                    };
+                    leaf.bound = bound_surface(csg.surface()).or(leaf.bound);
+                    leaf.geometry = &csg.operand(b).geometry;
+                }
+            }
+        }
+        leaf
+    }
+
+    /// Whether `ray` enters the solid of the primitive it hit (for CSG,
+    /// Rayshade 11.4): spheres and boxes ask whether the ray starts outside
+    /// them, every other primitive answers by the sign of the direction
+    /// against its geometric normal (a sign no transform changes).
+    pub(crate) fn enters(&self, hit: &Hit, ray: &Ray) -> bool {
+        if let Some(e) = hit.csg_entering {
+            return e;
+        }
+        let leaf = self.descend(hit, ray);
+        let g = leaf.geometry;
+        let i = hit.prim.index();
+        match hit.prim.kind() {
+            PrimKind::Sphere => {
+                let sphere = &g.spheres[i];
+                return (leaf.ray.origin - sphere.center).length_squared() >= sphere.radius * sphere.radius;
+            }
+            PrimKind::Simple => {
+                if let Some(p) = hit.prim.simple_kind().and_then(|k| g.simple.get(k, i)) {
+                    if p.inside_test() == InsideTest::Point {
+                        return !p.contains(leaf.ray.origin);
+                    }
+                }
+            }
+            _ => {}
+        }
+        let (s, _) = g.leaf_surface(hit, &leaf.ray, leaf.t, false);
+        leaf.ray.dir.dot(s.geometric_normal) < 0.0
+    }
+
+    /// The surface of the hit primitive in this geometry's own space, and
+    /// its own surface binding; `t` is the hit's distance along `ray`.
+    fn leaf_surface(
+        &self,
+        hit: &Hit,
+        ray: &Ray,
+        t: f32,
+        want_uv: bool,
+    ) -> (SurfaceInteraction, u32) {
+        let i = hit.prim.index();
+        let p = ray.at(t);
+        let flat = SurfaceInteraction::flat;
+        let (mut s, surface) = match hit.prim.kind() {
+            PrimKind::Sphere => {
+                let sphere = &self.spheres[i];
+                let (q, n) = sphere.surface(p);
+                let mut s = flat(q, n);
+                if want_uv {
+                    (s.uv, s.dpdu, s.dpdv) = uv::sphere_uv(sphere.center, sphere.radius, q);
+                }
+                (s, self.sphere_surface[i])
+            }
+            PrimKind::Triangle | PrimKind::MollerTriangle | PrimKind::SnyderBarrTriangle => {
+                let n = match hit.prim.kind() {
+                    PrimKind::MollerTriangle => self.moller_triangles[i].normal(),
+                    PrimKind::SnyderBarrTriangle => self.snyder_barr_triangles[i].normal(),
+                    _ => self.triangles[i].normal(),
+                };
+                let mut s = flat(p, n);
+                if want_uv {
+                    // Rayshade's barycentric rule.
+                    s.uv = uv::triangle_uv(1.0 - hit.beta - hit.gamma, hit.beta, hit.gamma);
+                }
+                (s, self.triangle_surface[i])
+            }
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                let n = match hit.prim.kind() {
+                    PrimKind::MollerPatch => self.moller_patches[i].normal(),
+                    PrimKind::SnyderBarrPatch => self.snyder_barr_patches[i].normal(),
+                    _ => self.patches[i].normal(),
+                };
+                let shading = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
+                let shading = if shading == Vec3::ZERO { n } else { shading };
+                let mut s = flat(p, n);
+                s.shading_normal = shading;
+                if want_uv {
+                    let b = [1.0 - hit.beta - hit.gamma, hit.beta, hit.gamma];
+                    s.uv = match self.patch_uvs.get(i) {
+                        Some(Some(corners)) => uv::interpolated_uv(b, *corners),
+                        _ => uv::triangle_uv(b[0], b[1], b[2]),
+                    };
+                }
+                (s, self.patch_surface[i])
+            }
+            PrimKind::Cone => {
+                let cone = &self.cones[i];
+                let mut s = flat(p, cone.normal(p));
+                if want_uv {
+                    (s.uv, s.dpdu, s.dpdv) = cone.uv(p);
+                }
+                (s, self.cone_surface[i])
+            }
+            PrimKind::Polygon => {
+                let mut s = flat(p, self.polygons[i].normal);
+                if want_uv {
+                    s.uv = uv::polygon_uv(p);
+                    (s.dpdu, s.dpdv) = (Vec3::X, Vec3::Y);
+                }
+                (s, self.polygon_surface[i])
+            }
+            PrimKind::Polyhedron => (
+                flat(p, self.polyhedra[i].normal(hit.face, &self.polyhedron_planes)),
+                self.polyhedron_surface[i],
+            ),
+            PrimKind::Simple => {
+                let prim = hit
+                    .prim
+                    .simple_kind()
+                    .and_then(|k| self.simple.get(k, i).map(|p| (k, p)));
+                match prim {
+                    Some((kind, prim)) => {
+                        let h = PrimHit {
+                            t,
+                            u: hit.beta,
+                            v: hit.gamma,
+                            face: hit.face,
+                        };
+                        let surface = self.simple_surface[kind as usize]
+                            .get(i)
+                            .copied()
+                            .unwrap_or(NO_SURFACE);
+                        (prim.surface(ray, &h), surface)
+                    }
+                    None => (flat(p, -ray.dir), NO_SURFACE),
+                }
+            }
+            // A hit names its innermost primitive, never an instance or a
+            // CSG operation; answer something sane all the same.
+            PrimKind::Instance | PrimKind::Csg => (flat(p, -ray.dir), NO_SURFACE),
+        };
+        (s, surface)
+    }
+}
+
+fn point_of(
+    s: SurfaceInteraction,
+    object_point: Vec3,
+    surface: Option<u32>,
+    csg_entering: Option<bool>,
+) -> SurfacePoint {
+    SurfacePoint {
+        point: s.point,
+        geometric_normal: s.geometric_normal,
+        shading_normal: s.shading_normal,
+        surface,
+        material: surface.unwrap_or(0),
+        uv: s.uv,
+        dpdu: s.dpdu,
+        dpdv: s.dpdv,
+        object_point,
+        csg_entering,
+    }
+}
+
+/// Where `descend` arrives: the primitive's geometry, the ray and distance
+/// in its space, the surface bound on the way, and the instances passed.
+struct Leaf<'g> {
+    geometry: &'g Geometry,
+    ray: Ray,
+    t: f32,
+    bound: Option<u32>,
+    frames: Vec<&'g InstancePrim>,
+}
