@@ -5,9 +5,12 @@
 //! for one of three tests or as crossing-test polygons, polyhedra as plane
 //! sets).
 
+mod axis_box;
 mod axis_frame;
 mod cone;
+mod disc;
 mod extent;
+mod infinite_plane;
 mod patch;
 mod polygon;
 mod polyhedron;
@@ -18,18 +21,25 @@ mod triangle;
 mod triangle_cases;
 mod triangle_moller;
 mod triangle_snyder_barr;
+mod uv;
 
+pub use axis_box::AxisBox;
 pub use axis_frame::{axis_frame, turn_around};
 pub use cone::Cone;
+pub use disc::Disc;
 pub use extent::Extent;
+pub use infinite_plane::InfinitePlane;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
-pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
+pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
 pub use triangle_snyder_barr::SnyderBarrTriangle;
+pub use uv::{
+    cone_uv, cylinder_uv, interpolated_uv, narrow_first, polygon_uv, sphere_uv, triangle_uv,
+};
 
 use crate::math::{Aabb, Vec3};
 
