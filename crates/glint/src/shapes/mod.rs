@@ -10,9 +10,12 @@
 //! `simple_primitives!` below; the shape enum, the compiled tables, the
 //! intersection dispatch and the statistics follow from that line.
 
+mod axis_box;
 mod axis_frame;
 mod cone;
+mod disc;
 mod extent;
+mod infinite_plane;
 mod patch;
 mod polygon;
 mod polyhedron;
@@ -25,9 +28,12 @@ mod triangle_moller;
 mod triangle_snyder_barr;
 pub mod uv;
 
+pub use axis_box::AxisBox;
 pub use axis_frame::{axis_frame, turn_around};
 pub use cone::Cone;
+pub use disc::Disc;
 pub use extent::Extent;
+pub use infinite_plane::InfinitePlane;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
@@ -48,7 +54,11 @@ use crate::math::{Aabb, Vec3};
 #[doc(hidden)]
 macro_rules! simple_primitives {
     ($then:ident) => {
-        $then! {}
+        $then! {
+            AxisBox(AxisBox) = "box",
+            InfinitePlane(InfinitePlane) = "plane",
+            Disc(Disc) = "disc",
+        }
     };
 }
 
