@@ -12,10 +12,10 @@ use std::time::Instant;
 use clap::Args;
 use glint::render::NoProgress;
 use glint::stats::{StatsReport, Times};
-use glint::{Counters, Error};
+use glint::{Counters, Error, PreparedScene};
 use serde_json::json;
 
-use crate::options::{ReportInput, Scheme, TraceOptions};
+use crate::options::{Scheme, TraceOptions};
 use crate::source;
 
 #[derive(Args, Debug)]
@@ -95,7 +95,7 @@ fn bench_scene(
     name: &str,
     schemes: &[Scheme],
 ) -> Result<Vec<Row>, crate::Failure> {
-    let loaded = source::load(Some(name), &args.trace.reading.nff())?;
+    let loaded = source::load(Some(name), &args.trace.reading.load())?;
     let scene = loaded.scene;
     let mut rows = Vec::new();
     for &scheme in schemes {
@@ -104,21 +104,14 @@ fn bench_scene(
         let mut trace_ms = Vec::new();
         let mut last = None;
         for run in 0..=args.runs {
-            let prepared = glint::pipeline::prepare_with(
+            let prepared = PreparedScene::from_scene(
                 &scene,
                 scheme.accel,
                 args.trace.compile(),
                 &args.trace.accel_options(),
-            );
-            let start = Instant::now();
-            let out = glint::render(
-                &scene,
-                &prepared.geometry,
-                &prepared.accel,
-                &settings,
-                None,
-                &NoProgress,
             )?;
+            let start = Instant::now();
+            let out = prepared.render(&settings, None, &NoProgress)?;
             let trace = start.elapsed().as_secs_f64();
             if run > 0 {
                 build_ms.push(prepared.build_seconds * 1e3);
@@ -127,21 +120,17 @@ fn bench_scene(
             last = Some((out.counters, prepared, trace));
         }
         let (counters, prepared, trace) = last.expect("at least one run");
-        let report = args.trace.stats_report(ReportInput {
-            scene: &scene.name,
-            settings: &settings,
-            scheme,
-            primitives: scene.primitive_counts(),
-            accel: &prepared.accel,
-            counters: &counters,
-            times: Times {
+        let report = prepared.stats_report(
+            &settings,
+            &counters,
+            Times {
                 parse: loaded.seconds,
                 build: prepared.build_seconds,
                 trace,
                 write: 0.0,
                 total: loaded.seconds + prepared.build_seconds + trace,
             },
-        });
+        );
         rows.push(Row {
             scheme,
             report,

@@ -10,7 +10,7 @@ use glint::formats::atomic::write_atomically_with;
 use glint::formats::nff_write::NffStream;
 use glint::Error;
 
-use crate::{source, Failure};
+use crate::Failure;
 
 #[derive(Args, Debug)]
 pub struct GenArgs {
@@ -60,7 +60,7 @@ pub fn run(args: &GenArgs) -> Result<(), Failure> {
         return crate::emit(&text);
     }
     let name = args.name.as_deref().unwrap_or_default();
-    let (generator, mut options) = source::generator(name)?;
+    let (generator, mut options) = glint::formats::load::generator(name)?;
     if let Some(size) = args.size {
         options.size = size;
     }

@@ -18,7 +18,7 @@ fn v3(v: glint::Vec3) -> String {
 }
 
 pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
-    let loaded = source::load(args.scene.as_deref(), &args.reading.nff())?;
+    let loaded = source::load(args.scene.as_deref(), &args.reading.load())?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
@@ -69,18 +69,25 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
         s.light_intensity()
     );
     for (i, l) in s.lights.iter().enumerate() {
-        outln!(
-            text,
-            "  {:>3}  at {}  colour {}",
-            i,
-            v3(l.position),
-            v3(l.color)
-        );
+        let place = match l.kind {
+            glint::scene::LightKind::Directional { direction } => {
+                format!("towards {}", v3(direction))
+            }
+            _ => format!("at {}", v3(l.position().unwrap_or_default())),
+        };
+        outln!(text, "  {:>3}  {}  colour {}", i, place, v3(l.color));
     }
     let mut used = vec![0u64; s.materials.len()];
-    for o in &s.objects {
-        if let Some(u) = used.get_mut(o.material as usize) {
-            *u += 1;
+    let mut stack: Vec<&glint::Node> = s.world.iter().collect();
+    while let Some(node) = stack.pop() {
+        match node {
+            glint::Node::Primitive(p) => {
+                if let Some(u) = p.surface.and_then(|m| used.get_mut(m as usize)) {
+                    *u += 1;
+                }
+            }
+            glint::Node::Aggregate(a) => stack.extend(&a.children),
+            _ => {}
         }
     }
     outln!(text, "materials   {}", s.materials.len());

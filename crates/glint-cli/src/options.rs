@@ -2,6 +2,7 @@
 
 use clap::Args;
 use glint::accel::AccelOptions;
+use glint::formats::load::LoadOptions;
 use glint::formats::nff::NffOptions;
 use glint::render::ShadowCacheMode;
 use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
@@ -60,9 +61,15 @@ pub struct ReadOptions {
     /// Skip unknown NFF keywords with a warning instead of failing
     #[arg(long)]
     pub lenient: bool,
-    /// Plain NFF only: refuse glint's extensions (the polyhedron keyword ph)
+    /// Plain formats only: refuse glint's extensions (NFF's polyhedron ph; Rayshade's hyperboloid and capped cylinders and cones)
     #[arg(long)]
     pub strict: bool,
+    /// Define a preprocessor macro for Rayshade scenes, NAME or NAME=VALUE
+    #[arg(short = 'D', long = "define", value_name = "NAME[=VALUE]")]
+    pub define: Vec<String>,
+    /// Add a directory to search for Rayshade #include files
+    #[arg(short = 'I', long = "include", value_name = "DIR")]
+    pub include: Vec<std::path::PathBuf>,
 }
 
 impl ReadOptions {
@@ -71,6 +78,23 @@ impl ReadOptions {
             lenient: self.lenient,
             strict: self.strict,
         }
+    }
+
+    pub fn load(&self) -> LoadOptions {
+        LoadOptions {
+            nff: self.nff(),
+            defines: self.define.iter().map(|d| split_define(d)).collect(),
+            include_dirs: self.include.clone(),
+            strict: self.strict,
+        }
+    }
+}
+
+/// `NAME=VALUE`, or `NAME` for the value 1 (as cpp's -D).
+fn split_define(d: &str) -> (String, String) {
+    match d.split_once('=') {
+        Some((name, value)) => (name.to_string(), value.to_string()),
+        None => (d.to_string(), "1".to_string()),
     }
 }
 
@@ -250,57 +274,6 @@ impl TraceOptions {
         s.threads = self.threads.unwrap_or(0) as usize;
         s.shadow_cache = scheme.shadow_cache;
         s
-    }
-
-    pub fn report(
-        &self,
-        settings: &RenderSettings,
-        scheme: Scheme,
-    ) -> glint::stats::SettingsReport {
-        glint::stats::SettingsReport {
-            accel: scheme.accel.name().to_string(),
-            spd: settings.spd,
-            max_depth: settings.max_depth,
-            threads: settings.thread_count(),
-            shadow_cache: settings.shadow_cache.name().to_string(),
-            samples: settings.samples,
-            two_sided: settings.two_sided,
-            polygons: self.polygons.name().to_string(),
-            triangle_test: self.triangle_test.name().to_string(),
-        }
-    }
-}
-
-/// The statistics of one render under `scheme`, with the sections of its
-/// accelerator and shadow cache.
-pub struct ReportInput<'a> {
-    pub scene: &'a str,
-    pub settings: &'a RenderSettings,
-    pub scheme: Scheme,
-    pub primitives: glint::scene::PrimitiveCounts,
-    pub accel: &'a glint::Accel,
-    pub counters: &'a glint::Counters,
-    pub times: glint::stats::Times,
-}
-
-impl TraceOptions {
-    pub fn stats_report(&self, r: ReportInput) -> glint::StatsReport {
-        let mut report = glint::StatsReport::new(
-            r.scene.to_string(),
-            (r.settings.width, r.settings.height),
-            self.report(r.settings, r.scheme),
-            r.primitives,
-            r.counters,
-            r.times,
-        );
-        let (name, section) = r.accel.stats_section(r.counters);
-        report.sections.insert(name.to_string(), section);
-        if let Some((name, section)) =
-            glint::render::shadow_cache::stats_section(r.scheme.shadow_cache, r.counters)
-        {
-            report.sections.insert(name.to_string(), section);
-        }
-        report
     }
 }
 

@@ -7,9 +7,9 @@ use clap::Args;
 use glint::formats::atomic::write_atomically;
 use glint::formats::image::{write_image, ImageFormat};
 use glint::stats::Times;
-use glint::Error;
+use glint::{Error, PreparedScene};
 
-use crate::options::{ReportInput, TraceOptions};
+use crate::options::TraceOptions;
 use crate::progress::Bar;
 use crate::source;
 
@@ -39,51 +39,39 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     // Refuse a bad output name or option before doing any work.
     ImageFormat::from_path(&args.output)?;
     let scheme = args.trace.scheme()?;
-    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.nff())?;
+    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.load())?;
     if !args.quiet {
         for w in &loaded.warnings {
             eprintln!("warning: {w}");
         }
     }
-    let mut scene = loaded.scene;
+    let scene = loaded.scene;
     let settings = args.trace.settings(&scene, scheme);
-    let primitives = scene.primitive_counts();
-    let prepared = glint::pipeline::prepare_releasing_objects(
-        &mut scene,
+    let prepared = PreparedScene::new(
+        scene,
         scheme.accel,
         args.trace.compile(),
         &args.trace.accel_options(),
-    );
+    )?;
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
-    let out = glint::render(
-        &scene,
-        &prepared.geometry,
-        &prepared.accel,
-        &settings,
-        None,
-        &bar,
-    )?;
+    let out = prepared.render(&settings, None, &bar)?;
     let trace = trace_start.elapsed().as_secs_f64();
     bar.finish();
     let write_start = Instant::now();
     write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
     let write = write_start.elapsed().as_secs_f64();
-    let report = args.trace.stats_report(ReportInput {
-        scene: &scene.name,
-        settings: &settings,
-        scheme,
-        primitives,
-        accel: &prepared.accel,
-        counters: &out.counters,
-        times: Times {
+    let report = prepared.stats_report(
+        &settings,
+        &out.counters,
+        Times {
             parse: loaded.seconds,
             build: prepared.build_seconds,
             trace,
             write,
             total: start.elapsed().as_secs_f64(),
         },
-    });
+    );
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;

@@ -11,6 +11,7 @@ use crate::accel::{AccelKind, AccelOptions};
 use crate::geometry::{compile_scene, CompileOptions, CompiledObject, CompiledScene};
 use crate::render::{Progress, RenderOutput, RenderSettings, Window};
 use crate::scene::{PrimitiveCounts, Scene, TreeCounts};
+use crate::stats::{Counters, SettingsReport, StatsReport, Times};
 
 pub struct PreparedScene {
     /// Camera, lights, surfaces, options. Its world and definitions are
@@ -50,6 +51,42 @@ impl PreparedScene {
         })
     }
 
+    /// As `new`, leaving `scene` as it is (for renders of one scene with
+    /// several schemes).
+    pub fn from_scene(
+        scene: &Scene,
+        accel: AccelKind,
+        compile: impl Into<CompileOptions>,
+        options: &AccelOptions,
+    ) -> crate::Result<PreparedScene> {
+        let compile = compile.into();
+        let counts = scene.tree_counts();
+        let start = Instant::now();
+        let compiled = compile_scene(scene, compile, accel, options)?;
+        let build_seconds = start.elapsed().as_secs_f64();
+        Ok(PreparedScene {
+            scene: Scene {
+                world: Vec::new(),
+                objects: Vec::new(),
+                name: scene.name.clone(),
+                camera: scene.camera,
+                background: scene.background,
+                lights: scene.lights.clone(),
+                ambient: scene.ambient,
+                rules: scene.rules,
+                materials: scene.materials.clone(),
+                surfaces: scene.surfaces.clone(),
+                options: scene.options.clone(),
+                atmosphere: scene.atmosphere.clone(),
+            },
+            compiled,
+            counts,
+            accel,
+            compile,
+            build_seconds,
+        })
+    }
+
     /// With the default scheme and options.
     pub fn with_defaults(scene: Scene) -> crate::Result<PreparedScene> {
         PreparedScene::new(
@@ -67,6 +104,59 @@ impl PreparedScene {
 
     pub fn primitives(&self) -> &PrimitiveCounts {
         &self.counts.primitives
+    }
+
+    /// The statistics of a render of this scene (the report of DESIGN.md,
+    /// with the sections of the scheme and the shadow cache).
+    pub fn stats_report(
+        &self,
+        settings: &RenderSettings,
+        counters: &Counters,
+        times: Times,
+    ) -> StatsReport {
+        let report_settings = SettingsReport {
+            accel: self.accel.name().to_string(),
+            spd: settings.spd,
+            max_depth: settings.max_depth,
+            threads: settings.thread_count(),
+            shadow_cache: settings.shadow_cache.name().to_string(),
+            samples: settings.samples,
+            two_sided: settings.two_sided,
+            polygons: self.compile.polygons.name().to_string(),
+            triangle_test: self.compile.triangle_test.name().to_string(),
+        };
+        let mut report = StatsReport::new(
+            self.scene.name.clone(),
+            (settings.width, settings.height),
+            report_settings,
+            self.counts.primitives.clone(),
+            counters,
+            times,
+        );
+        let (name, section) = self.root().accel.stats_section(counters);
+        report.sections.insert(name.to_string(), section);
+        if let Some((name, section)) =
+            crate::render::shadow_cache::stats_section(settings.shadow_cache, counters)
+        {
+            report.sections.insert(name.to_string(), section);
+        }
+        if self.counts.instances + self.counts.csg > 0 {
+            report.sections.insert(
+                "tree".to_string(),
+                serde_json::json!({
+                    "objects": self.compiled.objects,
+                    "definitions": self.counts.definitions,
+                    "instances": self.counts.instances,
+                    "csg": self.counts.csg,
+                    "aggregates": self.counts.aggregates,
+                    "instance_tests": counters.instance_tests,
+                    "instance_hits": counters.instance_hits,
+                    "csg_tests": counters.csg_tests,
+                    "csg_hits": counters.csg_hits,
+                }),
+            );
+        }
+        report
     }
 
     /// Renders `window` of the image (default: all of it).

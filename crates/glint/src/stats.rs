@@ -135,22 +135,29 @@ pub struct RaysReport {
     pub total_internal: u64,
 }
 
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize)]
 pub struct PerTypeReport {
     pub sphere: u64,
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
     pub polyhedron: u64,
+    /// Every other kind that was tested (`box`, `torus`, ..., `instance`,
+    /// `csg`), by name.
+    #[serde(flatten)]
+    pub others: BTreeMap<String, u64>,
 }
 
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize)]
 pub struct TestsReport {
     pub sphere: u64,
     pub polygon: u64,
     pub triangle: u64,
     pub cone: u64,
     pub polyhedron: u64,
+    /// As in `PerTypeReport`.
+    #[serde(flatten)]
+    pub others: BTreeMap<String, u64>,
     pub bbox: u64,
     /// Slab-volume tests: reported in the `"slabs"` section, kept here for
     /// the text report.
@@ -218,6 +225,7 @@ impl StatsReport {
                 triangle: c.triangle_tests,
                 cone: c.cone_tests,
                 polyhedron: c.polyhedron_tests,
+                others: other_kinds(c, true),
                 bbox: c.bbox_tests,
                 volume: c.volume_tests,
             },
@@ -227,6 +235,7 @@ impl StatsReport {
                 triangle: c.triangle_hits,
                 cone: c.cone_hits,
                 polyhedron: c.polyhedron_hits,
+                others: other_kinds(c, false),
             },
             time_s,
             sections: BTreeMap::new(),
@@ -291,6 +300,9 @@ impl StatsReport {
         if p.polyhedron > 0 {
             let _ = write!(out, ", {} polyhedra", p.polyhedron);
         }
+        for (kind, n) in &p.others {
+            let _ = write!(out, ", {n} {kind}");
+        }
         out.push('\n');
         let _ = writeln!(out, "rays         {:>14} total", r.total);
         let _ = writeln!(
@@ -320,7 +332,13 @@ impl StatsReport {
             ("triangle", t.triangle, h.triangle),
             ("cone", t.cone, h.cone),
             ("polyhedron", t.polyhedron, h.polyhedron),
-        ] {
+        ]
+        .into_iter()
+        .chain(
+            t.others
+                .iter()
+                .map(|(k, &n)| (k.as_str(), n, h.others.get(k).copied().unwrap_or(0))),
+        ) {
             if tests > 0 {
                 let _ = writeln!(
                     out,
@@ -343,7 +361,14 @@ impl StatsReport {
         let _ = writeln!(
             out,
             "per ray      {:.2} object tests, {:.2} box tests{}",
-            per_ray(t.sphere + t.polygon + t.triangle + t.cone + t.polyhedron),
+            per_ray(
+                t.sphere
+                    + t.polygon
+                    + t.triangle
+                    + t.cone
+                    + t.polyhedron
+                    + t.others.values().sum::<u64>()
+            ),
             per_ray(t.bbox),
             if t.volume > 0 {
                 format!(", {:.2} volume tests", per_ray(t.volume))
@@ -373,6 +398,26 @@ impl StatsReport {
         }
         out
     }
+}
+
+/// Tests (or hits) of the kinds beyond the schema's fixed five, by name;
+/// kinds never tested are left out.
+fn other_kinds(c: &Counters, tests: bool) -> BTreeMap<String, u64> {
+    let pick = |t: u64, h: u64| if tests { t } else { h };
+    let mut out = BTreeMap::new();
+    for &k in crate::geometry::SimpleKind::ALL {
+        let i = k as usize;
+        if c.simple_tests[i] > 0 {
+            out.insert(k.name().to_string(), pick(c.simple_tests[i], c.simple_hits[i]));
+        }
+    }
+    if c.instance_tests > 0 {
+        out.insert("instance".into(), pick(c.instance_tests, c.instance_hits));
+    }
+    if c.csg_tests > 0 {
+        out.insert("csg".into(), pick(c.csg_tests, c.csg_hits));
+    }
+    out
 }
 
 /// A scheme's section as one readable line: words for keys, bare strings,

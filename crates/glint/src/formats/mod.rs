@@ -2,6 +2,8 @@
 
 pub mod atomic;
 pub mod image;
+pub mod load;
 pub mod nff;
 mod nff_tokens;
 pub mod nff_write;
+pub mod rayshade;

@@ -422,10 +422,6 @@ impl Geometry {
         &self.csgs
     }
 
-    pub(crate) fn simple(&self) -> &SimplePrims {
-        &self.simple
-    }
-
     /// Bytes held by the compiled primitives (for memory reports), not
     /// counting the objects instances refer to.
     pub fn heap_bytes(&self) -> usize {

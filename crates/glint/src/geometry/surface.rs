@@ -124,7 +124,7 @@ impl Geometry {
         let i = hit.prim.index();
         let p = ray.at(t);
         let flat = SurfaceInteraction::flat;
-        let (mut s, surface) = match hit.prim.kind() {
+        let (s, surface) = match hit.prim.kind() {
             PrimKind::Sphere => {
                 let sphere = &self.spheres[i];
                 let (q, n) = sphere.surface(p);
