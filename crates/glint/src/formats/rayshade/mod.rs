@@ -1,20 +1,79 @@
-//! The Rayshade 4 scene language (spec/rayshade.md): preprocessor, lexer,
-//! expressions and parser, feeding a `SceneBuilder`.
+//! The Rayshade 4 scene language (spec/rayshade.md): the preprocessor
+//! (2.3), the lexer (2.4), expressions (3) and the parser (4–16), feeding a
+//! `SceneBuilder`. `read_path` and `read_text` are the ways in; both give
+//! the scene, the warnings (`FILE:LINE:COLUMN: warning: …`) and the lines
+//! `print` statements produced (the library never prints).
+//!
+//! Transforms that vary with time store their value at the file's start
+//! time. Since `starttime` may come after them, a file with such
+//! transforms whose start time is not 0 is parsed a second time with the
+//! start time known from the first pass.
+
+mod expr;
+mod lexer;
+mod lights;
+mod objects;
+mod parser;
+mod preprocess_shim;
+mod primitives;
+mod statements;
+mod surfaces;
+mod textures;
+mod transforms;
+
+#[cfg(test)]
+mod tests;
 
 use std::path::Path;
 
 use super::load::LoadOptions;
-use crate::scene::Scene;
+use crate::scene::{Scene, TreeBuilder};
+use preprocess_shim as preprocess;
+use preprocess::{PreprocessOptions, Preprocessed};
 
 pub struct RayshadeScene {
     pub scene: Scene,
+    /// `FILE:LINE:COLUMN: warning: …` lines, in the order found.
     pub warnings: Vec<String>,
+    /// What `print` statements printed, one line each.
+    pub messages: Vec<String>,
 }
 
-/// Reads the Rayshade scene at `path`.
-pub fn read_path(path: &Path, _options: &LoadOptions) -> crate::Result<RayshadeScene> {
-    Err(crate::Error::Invalid(format!(
-        "{}: the Rayshade reader is being written",
-        path.display()
-    )))
+fn preprocess_options(options: &LoadOptions) -> PreprocessOptions {
+    PreprocessOptions {
+        defines: options.defines.clone(),
+        undefines: Vec::new(),
+        include_dirs: options.include_dirs.clone(),
+    }
+}
+
+/// Reads the Rayshade scene at `path`; the scene is named by the path as
+/// given.
+pub fn read_path(path: &Path, options: &LoadOptions) -> crate::Result<RayshadeScene> {
+    let pre = preprocess::preprocess_file(path, &preprocess_options(options))?;
+    parse(&pre, &path.display().to_string(), options)
+}
+
+/// Reads Rayshade `text` named `name` (in messages and as the scene name),
+/// as if it were a file in `dir` (for `#include` and the files it names).
+pub fn read_text(text: &str, name: &str, dir: &Path, options: &LoadOptions) -> crate::Result<RayshadeScene> {
+    let pre = preprocess::preprocess_text(text, name, dir, &preprocess_options(options))?;
+    parse(&pre, name, options)
+}
+
+fn parse(pre: &Preprocessed, name: &str, options: &LoadOptions) -> crate::Result<RayshadeScene> {
+    let mut time0 = 0.0;
+    loop {
+        let mut builder = TreeBuilder::new(name);
+        let outcome = parser::Parser::new(pre, &mut builder, options.strict, time0).run()?;
+        if outcome.animated && outcome.start_time != time0 && time0 == 0.0 {
+            time0 = outcome.start_time;
+            continue;
+        }
+        return Ok(RayshadeScene {
+            scene: builder.finish(),
+            warnings: outcome.warnings,
+            messages: outcome.messages,
+        });
+    }
 }
