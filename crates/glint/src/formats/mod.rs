@@ -1,6 +1,7 @@
 //! Scene readers and writers, and image writers.
 
 pub mod atomic;
+pub mod heightfield;
 pub mod image;
 pub mod nff;
 mod nff_tokens;
