@@ -115,3 +115,31 @@ pub const UNBOUNDED: Aabb = Aabb {
 pub fn is_unbounded(b: &Aabb) -> bool {
     !(b.min.is_finite() && b.max.is_finite())
 }
+
+/// A boxed primitive is the primitive (large ones are boxed so that every
+/// `Shape` does not grow to their size).
+impl<T: Primitive + ?Sized> Primitive for Box<T> {
+    fn bounds(&self) -> Aabb {
+        (**self).bounds()
+    }
+
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<PrimHit> {
+        (**self).intersect(ray, t_max)
+    }
+
+    fn surface(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
+        (**self).surface(ray, hit)
+    }
+
+    fn is_closed(&self) -> bool {
+        (**self).is_closed()
+    }
+
+    fn inside_test(&self) -> InsideTest {
+        (**self).inside_test()
+    }
+
+    fn contains(&self, p: Vec3) -> bool {
+        (**self).contains(p)
+    }
+}
