@@ -408,7 +408,10 @@ fn other_kinds(c: &Counters, tests: bool) -> BTreeMap<String, u64> {
     for &k in crate::geometry::SimpleKind::ALL {
         let i = k as usize;
         if c.simple_tests[i] > 0 {
-            out.insert(k.name().to_string(), pick(c.simple_tests[i], c.simple_hits[i]));
+            out.insert(
+                k.name().to_string(),
+                pick(c.simple_tests[i], c.simple_hits[i]),
+            );
         }
     }
     if c.instance_tests > 0 {

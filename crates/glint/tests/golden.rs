@@ -5,11 +5,12 @@
 //! before committing).
 
 use glint::accel::AccelKind;
+use glint::accel::AccelOptions;
 use glint::formats::image::write_image;
 use glint::formats::nff::{read_path, NffOptions};
-use glint::pipeline::prepare;
-use glint::render::{render, NoProgress, RenderSettings};
+use glint::render::{NoProgress, RenderSettings};
 use glint::PolygonMode;
+use glint::PreparedScene;
 use std::path::Path;
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/glint.nff");
@@ -26,10 +27,14 @@ fn example_scene_matches_the_golden_image() {
         samples: 4,
         ..RenderSettings::for_scene(&scene)
     };
-    let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
-    let image = render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
-        .unwrap()
-        .image;
+    let p = PreparedScene::from_scene(
+        &scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let image = p.render(&settings, None, &NoProgress).unwrap().image;
     if std::env::var_os("GLINT_BLESS").is_some() {
         write_image(&image, Path::new(GOLDEN)).unwrap();
     }

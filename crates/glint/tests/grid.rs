@@ -6,14 +6,15 @@
 mod common;
 
 use glint::accel::{Accel, AccelKind, AccelOptions, Accelerator, Scratch};
-use glint::pipeline::prepare_with;
-use glint::render::{render, NoProgress, RenderSettings};
+use glint::render::{NoProgress, RenderSettings};
+use glint::PreparedScene;
 use glint::{PolygonMode, Scene};
 
 /// Asserts the grid built with `options` answers like the list on random
 /// rays; returns how many rays hit.
 fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOptions) {
-    let grid = prepare_with(scene, AccelKind::Grid, PolygonMode::Triangulate, options);
+    let grid = PreparedScene::from_scene(scene, AccelKind::Grid, PolygonMode::Triangulate, options)
+        .unwrap();
     let (geometry, boxes) = glint::Geometry::compile(scene, PolygonMode::Triangulate);
     let list = Accel::build(AccelKind::List, boxes);
     let mut s = Scratch::new();
@@ -21,8 +22,9 @@ fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOption
     for (i, ray) in common::random_rays(scene, 600).iter().enumerate() {
         let want = list.nearest(&geometry, ray, f32::INFINITY, &mut s);
         let got = grid
+            .root()
             .accel
-            .nearest(&grid.geometry, ray, f32::INFINITY, &mut s);
+            .nearest(&grid.root().geometry, ray, f32::INFINITY, &mut s);
         assert_eq!(want.is_some(), got.is_some(), "{name} ray {i}");
         if let (Some(w), Some(g)) = (want, got) {
             hits += 1;
@@ -34,7 +36,9 @@ fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOption
         for t_max in [want.map_or(10.0, |h| h.t * 0.99), f32::INFINITY] {
             assert_eq!(
                 list.blocked(&geometry, ray, t_max, &mut s),
-                grid.accel.blocked(&grid.geometry, ray, t_max, &mut s),
+                grid.root()
+                    .accel
+                    .blocked(&grid.root().geometry, ray, t_max, &mut s),
                 "{name} ray {i} t_max {t_max}"
             );
         }
@@ -90,12 +94,13 @@ fn the_grid_renders_the_same_on_one_thread_and_on_four() {
     let Some(scene) = common::spd_scene("balls") else {
         return;
     };
-    let p = prepare_with(
+    let p = PreparedScene::from_scene(
         &scene,
         AccelKind::Grid,
         PolygonMode::Triangulate,
         &AccelOptions::default(),
-    );
+    )
+    .unwrap();
     let run = |threads| {
         let settings = RenderSettings {
             width: 96,
@@ -103,7 +108,7 @@ fn the_grid_renders_the_same_on_one_thread_and_on_four() {
             threads,
             ..RenderSettings::for_scene(&scene)
         };
-        render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress).unwrap()
+        p.render(&settings, None, &NoProgress).unwrap()
     };
     let (one, four) = (run(1), run(4));
     assert_eq!(one.image, four.image);

@@ -4,10 +4,11 @@
 //! through the plane they exit by.
 
 use glint::accel::AccelKind;
-use glint::pipeline::prepare;
-use glint::render::{quantize, render, NoProgress, RenderSettings};
+use glint::accel::AccelOptions;
+use glint::render::{quantize, NoProgress, RenderSettings};
 use glint::shapes::{Plane, Polygon, Polyhedron, Shape};
-use glint::{Camera, Color, Counters, Light, Material, Object, PolygonMode, Scene, Vec3};
+use glint::PreparedScene;
+use glint::{Camera, Color, Counters, Light, Material, Node, PolygonMode, Scene, Vec3};
 
 /// A unit-half-side cube at `center`, turned by `turn`: its six planes, and
 /// its six faces wound counter-clockwise seen from outside.
@@ -39,29 +40,26 @@ fn scene(material: Material, as_planes: bool) -> Scene {
     let turn = glam::Quat::from_euler(glam::EulerRot::XYZ, 0.4, -0.7, 0.25);
     let (planes, faces) = cube(Vec3::new(0.2, -0.1, 0.0), turn);
     let objects = if as_planes {
-        vec![Object {
-            shape: Shape::Polyhedron(Polyhedron::new(&planes).unwrap()),
-            material: 1,
-        }]
+        vec![Node::primitive(
+            Shape::Polyhedron(Polyhedron::new(&planes).unwrap()),
+            1,
+        )]
     } else {
         faces
             .into_iter()
-            .map(|f| Object {
-                shape: Shape::Polygon(Polygon::new(f)),
-                material: 1,
-            })
+            .map(|f| Node::primitive(Shape::Polygon(Polygon::new(f)), 1))
             .collect()
     };
     // A floor under it, for shadows and for something to see through glass.
-    let floor = Object {
-        shape: Shape::Polygon(Polygon::new(vec![
+    let floor = Node::primitive(
+        Shape::Polygon(Polygon::new(vec![
             Vec3::new(-8.0, -8.0, -2.0),
             Vec3::new(8.0, -8.0, -2.0),
             Vec3::new(8.0, 8.0, -2.0),
             Vec3::new(-8.0, 8.0, -2.0),
         ])),
-        material: 0,
-    };
+        0,
+    );
     Scene {
         name: "cube".into(),
         camera: Camera {
@@ -72,17 +70,12 @@ fn scene(material: Material, as_planes: bool) -> Scene {
             hither: 1.0,
             width: 96,
             height: 96,
+            ..Camera::default()
         },
         background: Color::new(0.1, 0.2, 0.4),
         lights: vec![
-            Light {
-                position: Vec3::new(-4.0, -3.0, 8.0),
-                color: Color::ONE,
-            },
-            Light {
-                position: Vec3::new(5.0, -6.0, 2.0),
-                color: Color::ONE,
-            },
+            Light::point(Vec3::new(-4.0, -3.0, 8.0), Color::ONE),
+            Light::point(Vec3::new(5.0, -6.0, 2.0), Color::ONE),
         ],
         materials: vec![
             Material {
@@ -91,14 +84,21 @@ fn scene(material: Material, as_planes: bool) -> Scene {
             },
             material,
         ],
-        objects: std::iter::once(floor).chain(objects).collect(),
+        world: std::iter::once(floor).chain(objects).collect(),
+        ..Scene::default()
     }
 }
 
 fn run(scene: &Scene) -> (Vec<[u8; 3]>, Counters) {
     let settings = RenderSettings::for_scene(scene);
-    let p = prepare(scene, AccelKind::Bvh, PolygonMode::Triangulate);
-    let out = render(scene, &p.geometry, &p.accel, &settings, None, &NoProgress).unwrap();
+    let p = PreparedScene::from_scene(
+        scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let out = p.render(&settings, None, &NoProgress).unwrap();
     let pixels = out
         .image
         .pixels

@@ -2,10 +2,11 @@
 //! worked out by hand from the shading model of nff.md.
 
 use glint::accel::AccelKind;
-use glint::pipeline::prepare;
-use glint::render::{quantize, render, NoProgress, RenderSettings, Window};
+use glint::accel::AccelOptions;
+use glint::render::{quantize, NoProgress, RenderSettings, Window};
 use glint::shapes::{Polygon, Shape, Sphere};
-use glint::{Camera, Color, Light, Material, Object, PolygonMode, Scene, Vec3};
+use glint::PreparedScene;
+use glint::{Camera, Color, Light, Material, Node, PolygonMode, Scene, Vec3};
 
 fn camera(size: u32) -> Camera {
     Camera {
@@ -16,6 +17,7 @@ fn camera(size: u32) -> Camera {
         hither: 1.0,
         width: size,
         height: size,
+        ..Camera::default()
     }
 }
 
@@ -30,11 +32,8 @@ fn matte(color: Color, kd: f32) -> Material {
     }
 }
 
-fn sphere(center: Vec3, radius: f32, material: u32) -> Object {
-    Object {
-        shape: Shape::Sphere(Sphere::new(center, radius, false)),
-        material,
-    }
+fn sphere(center: Vec3, radius: f32, material: u32) -> Node {
+    Node::primitive(Shape::Sphere(Sphere::new(center, radius, false)), material)
 }
 
 fn run(
@@ -42,8 +41,14 @@ fn run(
     settings: &RenderSettings,
     accel: AccelKind,
 ) -> (glint::Image, glint::Counters) {
-    let p = prepare(scene, accel, PolygonMode::Triangulate);
-    let out = render(scene, &p.geometry, &p.accel, settings, None, &NoProgress).unwrap();
+    let p = PreparedScene::from_scene(
+        scene,
+        accel,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let out = p.render(settings, None, &NoProgress).unwrap();
     (out.image, out.counters)
 }
 
@@ -57,12 +62,10 @@ fn lit_sphere() -> Scene {
         name: "lit sphere".into(),
         camera: camera(101),
         background: Color::new(0.1, 0.2, 0.3),
-        lights: vec![Light {
-            position: Vec3::new(0.0, 0.0, 10.0),
-            color: Color::ONE,
-        }],
+        lights: vec![Light::point(Vec3::new(0.0, 0.0, 10.0), Color::ONE)],
         materials: vec![matte(Color::new(1.0, 0.5, 0.25), 0.8)],
-        objects: vec![sphere(Vec3::ZERO, 1.0, 0)],
+        world: vec![sphere(Vec3::ZERO, 1.0, 0)],
+        ..Scene::default()
     }
 }
 
@@ -97,8 +100,8 @@ fn lambert_and_ambient_at_the_centre_and_background_at_the_corner() {
 fn an_occluder_leaves_only_ambient() {
     let mut scene = lit_sphere();
     // Light from above, with a small sphere between it and the big one.
-    scene.lights[0].position = Vec3::new(0.0, 10.0, 0.0);
-    scene.objects.push(sphere(Vec3::new(0.0, 5.0, 0.0), 0.5, 0));
+    scene.lights[0] = Light::point(Vec3::new(0.0, 10.0, 0.0), scene.lights[0].color);
+    scene.world.push(sphere(Vec3::new(0.0, 5.0, 0.0), 0.5, 0));
     let settings = RenderSettings::for_scene(&scene);
     let (img, c) = run(&scene, &settings, AccelKind::Bvh);
     // The top of the big sphere (seen at the centre column, upper rows)
@@ -176,7 +179,7 @@ fn same_image_and_counts_for_any_thread_count_and_with_supersampling() {
     let mut scene = lit_sphere();
     scene.materials[0].ks = 0.3;
     scene.materials[0].shine = 20.0;
-    scene.objects.push(sphere(Vec3::new(1.2, 0.8, 0.5), 0.5, 0));
+    scene.world.push(sphere(Vec3::new(1.2, 0.8, 0.5), 0.5, 0));
     let base = RenderSettings {
         samples: 4,
         seed: 7,
@@ -224,26 +227,21 @@ fn a_window_is_the_same_as_that_part_of_the_whole_image() {
             spd,
             ..RenderSettings::for_scene(&scene)
         };
-        let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
-        let whole = render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
-            .unwrap()
-            .image;
+        let p = PreparedScene::from_scene(
+            &scene,
+            AccelKind::Bvh,
+            PolygonMode::Triangulate,
+            &AccelOptions::default(),
+        )
+        .unwrap();
+        let whole = p.render(&settings, None, &NoProgress).unwrap().image;
         let w = Window {
             x0: 30,
             y0: 40,
             x1: 70,
             y1: 61,
         };
-        let part = render(
-            &scene,
-            &p.geometry,
-            &p.accel,
-            &settings,
-            Some(w),
-            &NoProgress,
-        )
-        .unwrap()
-        .image;
+        let part = p.render(&settings, Some(w), &NoProgress).unwrap().image;
         assert_eq!((part.width, part.height), (40, 21));
         for y in 0..21 {
             for x in 0..40 {
@@ -252,22 +250,20 @@ fn a_window_is_the_same_as_that_part_of_the_whole_image() {
         }
     }
     let settings = RenderSettings::for_scene(&scene);
-    let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
+    let p = PreparedScene::from_scene(
+        &scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
     let outside = Window {
         x0: 0,
         y0: 0,
         x1: 200,
         y1: 10,
     };
-    assert!(render(
-        &scene,
-        &p.geometry,
-        &p.accel,
-        &settings,
-        Some(outside),
-        &NoProgress
-    )
-    .is_err());
+    assert!(p.render(&settings, Some(outside), &NoProgress).is_err());
 }
 
 #[test]
@@ -281,10 +277,7 @@ fn one_sided_polygon_seen_from_behind_is_dark_unless_two_sided() {
     ]);
     assert!(square.normal().z < 0.0);
     let mut scene = lit_sphere();
-    scene.objects = vec![Object {
-        shape: Shape::Polygon(square),
-        material: 0,
-    }];
+    scene.world = vec![Node::primitive(Shape::Polygon(square), 0)];
     let settings = RenderSettings::for_scene(&scene);
     let (img, c) = run(&scene, &settings, AccelKind::Bvh);
     // Back face, one-sided: the normal points away from the light: ambient.
@@ -312,7 +305,7 @@ fn list_and_bvh_render_the_same_image() {
     });
     for i in 0..60 {
         let a = i as f32 * 0.7;
-        scene.objects.push(sphere(
+        scene.world.push(sphere(
             Vec3::new(
                 a.cos() * (1.0 + i as f32 * 0.05),
                 a.sin() * 1.7,

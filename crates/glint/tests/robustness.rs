@@ -5,8 +5,8 @@
 
 use glint::accel::{AccelKind, AccelOptions};
 use glint::formats::nff::{parse, NffOptions};
-use glint::pipeline::prepare_with;
-use glint::render::{render, NoProgress, RenderSettings};
+use glint::render::{NoProgress, RenderSettings};
+use glint::PreparedScene;
 use glint::{PolygonMode, Scene};
 
 const SCENE: &str = "b 0.1 0.2 0.3\nv\nfrom 0 -6 2\nat 0 0 0.5\nup 0 0 1\nangle 40\nhither 1\nresolution 8 8\n\
@@ -74,18 +74,19 @@ fn render_everywhere(scene: &Scene) {
         AccelKind::Slabs,
         AccelKind::List,
     ] {
-        let p = prepare_with(
+        let p = PreparedScene::from_scene(
             scene,
             kind,
             PolygonMode::Triangulate,
             &AccelOptions::default(),
-        );
-        let _ = render(scene, &p.geometry, &p.accel, &settings, None, &NoProgress);
+        )
+        .unwrap();
+        let _ = p.render(&settings, None, &NoProgress);
         let spd = RenderSettings {
             spd: true,
             ..settings.clone()
         };
-        let _ = render(scene, &p.geometry, &p.accel, &spd, None, &NoProgress);
+        let _ = p.render(&spd, None, &NoProgress);
     }
 }
 
@@ -94,7 +95,7 @@ fn the_unmangled_scene_parses_and_renders() {
     let scene = parse(SCENE, "all.nff", &NffOptions::default())
         .unwrap()
         .scene;
-    assert_eq!(scene.objects.len(), 7);
+    assert_eq!(scene.world.len(), 7);
     render_everywhere(&scene);
 }
 

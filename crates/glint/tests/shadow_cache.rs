@@ -6,8 +6,8 @@
 mod common;
 
 use glint::accel::{AccelKind, AccelOptions};
-use glint::pipeline::prepare_with;
-use glint::render::{quantize, render, NoProgress, RenderSettings, ShadowCacheMode};
+use glint::render::{quantize, NoProgress, RenderSettings, ShadowCacheMode};
+use glint::PreparedScene;
 use glint::{Counters, Image, PolygonMode, Scene};
 
 /// The SPD procedure at a reduced size, to keep the test quick.
@@ -23,13 +23,14 @@ fn spd_settings(name: &str, scene: &Scene, shadow_cache: ShadowCacheMode) -> Ren
 }
 
 fn run(scene: &Scene, accel: AccelKind, settings: &RenderSettings) -> (Image, Counters) {
-    let p = prepare_with(
+    let p = PreparedScene::from_scene(
         scene,
         accel,
         PolygonMode::Triangulate,
         &AccelOptions::default(),
-    );
-    let out = render(scene, &p.geometry, &p.accel, settings, None, &NoProgress).unwrap();
+    )
+    .unwrap();
+    let out = p.render(settings, None, &NoProgress).unwrap();
     (out.image, out.counters)
 }
 
@@ -148,14 +149,16 @@ fn the_voxel_cache_is_refused_without_a_grid() {
     let Some(scene) = common::spd_scene("tetra") else {
         return;
     };
-    let p = prepare_with(
+    let p = PreparedScene::from_scene(
         &scene,
         AccelKind::Bvh,
         PolygonMode::Triangulate,
         &AccelOptions::default(),
-    );
+    )
+    .unwrap();
     let settings = spd_settings("tetra", &scene, ShadowCacheMode::Voxel);
-    let err = render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
+    let err = p
+        .render(&settings, None, &NoProgress)
         .err()
         .expect("refused");
     assert!(err.to_string().contains("grid"), "{err}");

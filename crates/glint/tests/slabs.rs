@@ -4,9 +4,10 @@
 
 mod common;
 
+use glint::accel::AccelOptions;
 use glint::accel::{Accel, AccelKind, Accelerator, Scratch};
-use glint::pipeline::prepare;
-use glint::render::{render, NoProgress, RenderSettings};
+use glint::render::{NoProgress, RenderSettings};
+use glint::PreparedScene;
 use glint::{Counters, Geometry, PolygonMode};
 
 #[test]
@@ -16,15 +17,24 @@ fn slabs_find_the_same_nearest_hit_and_blocker_as_the_list_on_every_spd_scene() 
         let Some(scene) = common::spd_scene(name) else {
             return;
         };
-        let p = prepare(&scene, AccelKind::Slabs, PolygonMode::Triangulate);
-        assert_eq!(p.accel.kind(), AccelKind::Slabs);
+        let p = PreparedScene::from_scene(
+            &scene,
+            AccelKind::Slabs,
+            PolygonMode::Triangulate,
+            &AccelOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(p.root().accel.kind(), AccelKind::Slabs);
         let (geometry, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
         let list = Accel::build(AccelKind::List, boxes);
         let mut s = Scratch::new();
         let mut hits = 0;
         for (i, ray) in common::random_rays(&scene, 600).iter().enumerate() {
             let want = list.nearest(&geometry, ray, f32::INFINITY, &mut s);
-            let got = p.accel.nearest(&p.geometry, ray, f32::INFINITY, &mut s);
+            let got = p
+                .root()
+                .accel
+                .nearest(&p.root().geometry, ray, f32::INFINITY, &mut s);
             assert_eq!(want.is_some(), got.is_some(), "{name} ray {i}");
             if let (Some(w), Some(g)) = (want, got) {
                 hits += 1;
@@ -43,7 +53,9 @@ fn slabs_find_the_same_nearest_hit_and_blocker_as_the_list_on_every_spd_scene() 
             for t_max in t_maxes {
                 assert_eq!(
                     list.blocked(&geometry, ray, t_max, &mut s),
-                    p.accel.blocked(&p.geometry, ray, t_max, &mut s),
+                    p.root()
+                        .accel
+                        .blocked(&p.root().geometry, ray, t_max, &mut s),
                     "{name} ray {i}, t_max {t_max}"
                 );
             }
@@ -61,8 +73,14 @@ fn spd_counts(name: &str, accel: AccelKind) -> Option<Counters> {
         spd: true,
         ..RenderSettings::for_scene(&scene)
     };
-    let p = prepare(&scene, accel, PolygonMode::Triangulate);
-    let out = render(&scene, &p.geometry, &p.accel, &settings, None, &NoProgress).unwrap();
+    let p = PreparedScene::from_scene(
+        &scene,
+        accel,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let out = p.render(&settings, None, &NoProgress).unwrap();
     Some(out.counters)
 }
 

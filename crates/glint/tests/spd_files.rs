@@ -102,9 +102,9 @@ fn every_reference_file_reads_with_the_expected_counts() {
         let size = if name == "jacks" { 256 } else { 512 };
         assert_eq!((s.camera.width, s.camera.height), (size, size), "{name}");
         assert!(s
-            .objects
-            .iter()
-            .all(|o| (o.material as usize) < s.materials.len()));
+            .flat_primitives()
+            .into_iter()
+            .all(|o| (o.material() as usize) < s.materials.len()));
     }
 }
 
@@ -121,7 +121,7 @@ fn tetra_s1_exact_values() {
         (c.angle, c.hither, c.width, c.height),
         (45.0, 1.0, 512, 512)
     );
-    assert_eq!(s.lights[0].position, Vec3::new(2.0, -18.0, -5.0));
+    assert_eq!(s.lights[0].position().unwrap(), Vec3::new(2.0, -18.0, -5.0));
     assert_eq!(s.lights[0].color, Vec3::ONE);
     assert_eq!(
         s.materials,
@@ -134,7 +134,7 @@ fn tetra_s1_exact_values() {
             ior: 0.0,
         }]
     );
-    let Shape::Polygon(p) = &s.objects[0].shape else {
+    let Shape::Polygon(p) = &s.flat_primitives()[0].shape else {
         panic!("first object is not a polygon")
     };
     assert_eq!(
@@ -145,7 +145,7 @@ fn tetra_s1_exact_values() {
             Vec3::new(1.0, -1.0, -1.0)
         ]
     );
-    assert!(s.objects.iter().all(|o| o.material == 0));
+    assert!(s.flat_primitives().into_iter().all(|o| o.material() == 0));
 }
 
 #[test]
@@ -155,8 +155,8 @@ fn cones_spheres_and_patches_keep_their_values() {
     // 0.128258 0.222149 0.075`.
     let jacks = read(&dir, "jacks").scene;
     let cone = jacks
-        .objects
-        .iter()
+        .flat_primitives()
+        .into_iter()
         .find_map(|o| match &o.shape {
             Shape::Cone(c) => Some(*c),
             _ => None,
@@ -173,8 +173,8 @@ fn cones_spheres_and_patches_keep_their_values() {
     // lines in a row leave the first material unused.
     let teapot = read(&dir, "teapot-s1").scene;
     assert_eq!(teapot.materials.len(), 3);
-    assert_eq!(teapot.objects[0].material, 1);
-    let Shape::Patch(patch) = &teapot.objects[1].shape else {
+    assert_eq!(teapot.flat_primitives()[0].material(), 1);
+    let Shape::Patch(patch) = &teapot.flat_primitives()[1].shape else {
         panic!("second object is not a patch")
     };
     assert_eq!(patch.vertices[0], Vec3::new(1.4, 0.0, 2.4));
@@ -200,7 +200,12 @@ fn every_reference_file_round_trips_through_the_writer() {
         assert_eq!(again.camera, scene.camera, "{name}");
         assert_eq!(again.lights, scene.lights, "{name}");
         assert_eq!(again.materials, scene.materials, "{name}");
-        for (i, (a, b)) in again.objects.iter().zip(&scene.objects).enumerate() {
+        for (i, (a, b)) in again
+            .flat_primitives()
+            .into_iter()
+            .zip(scene.flat_primitives())
+            .enumerate()
+        {
             assert_eq!(a, b, "{name}: object {i}");
         }
         assert_eq!(again, scene, "{name}");

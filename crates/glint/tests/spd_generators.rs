@@ -109,7 +109,7 @@ impl SceneSink for Recorder {
     fn light(&mut self, light: &Light) {
         // The SPD writes positions only; a light's colour is white then.
         assert_eq!(light.color, Vec3::ONE);
-        self.push("l", xyz(light.position).to_vec());
+        self.push("l", xyz(light.position().unwrap()).to_vec());
     }
 
     fn material(&mut self, m: &Material) {
@@ -152,8 +152,9 @@ impl SceneSink for Recorder {
                     n.push(plane.offset.into());
                 }
             }
+            other => panic!("no SPD generator makes a {}", other.name()),
         }
-        self.push(shape.keyword(), n);
+        self.push(shape.keyword().unwrap_or("?"), n);
     }
 }
 
@@ -340,6 +341,6 @@ fn generated_scene_holds_what_was_emitted() {
     let count = |k: &str| recorder.entities.iter().filter(|e| e.keyword == k).count();
     assert_eq!(scene.materials.len(), count("f"));
     assert_eq!(scene.lights.len(), count("l"));
-    assert_eq!(scene.objects.len(), count("s") + count("c") + count("p"));
+    assert_eq!(scene.world.len(), count("s") + count("c") + count("p"));
     assert_eq!(scene.name, "spd:rings:2");
 }

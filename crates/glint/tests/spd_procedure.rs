@@ -4,9 +4,10 @@
 
 mod common;
 
+use glint::accel::AccelOptions;
 use glint::accel::{Accel, AccelKind, Accelerator, Scratch};
-use glint::pipeline::prepare;
-use glint::render::{render, NoProgress, RenderSettings};
+use glint::render::{NoProgress, RenderSettings};
+use glint::PreparedScene;
 use glint::{Counters, PolygonMode, Scene};
 
 fn spd_counts(scene: &Scene, two_sided: bool) -> Counters {
@@ -15,10 +16,14 @@ fn spd_counts(scene: &Scene, two_sided: bool) -> Counters {
         two_sided,
         ..RenderSettings::for_scene(scene)
     };
-    let p = prepare(scene, AccelKind::Bvh, PolygonMode::Triangulate);
-    render(scene, &p.geometry, &p.accel, &settings, None, &NoProgress)
-        .unwrap()
-        .counters
+    let p = PreparedScene::from_scene(
+        scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    p.render(&settings, None, &NoProgress).unwrap().counters
 }
 
 fn assert_within_2_percent(what: &str, got: u64, reference: u64) {
@@ -85,7 +90,13 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         let Some(scene) = common::spd_scene(name) else {
             return;
         };
-        let p = prepare(&scene, AccelKind::Bvh, PolygonMode::Triangulate);
+        let p = PreparedScene::from_scene(
+            &scene,
+            AccelKind::Bvh,
+            PolygonMode::Triangulate,
+            &AccelOptions::default(),
+        )
+        .unwrap();
         let (geometry, boxes) = glint::Geometry::compile(&scene, PolygonMode::Triangulate);
         let list = Accel::build(AccelKind::List, boxes);
         let mut c = Scratch::new();
@@ -93,7 +104,10 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         let rays = common::random_rays(&scene, 600);
         for (i, ray) in rays.iter().enumerate() {
             let want = list.nearest(&geometry, ray, f32::INFINITY, &mut c);
-            let got = p.accel.nearest(&p.geometry, ray, f32::INFINITY, &mut c);
+            let got = p
+                .root()
+                .accel
+                .nearest(&p.root().geometry, ray, f32::INFINITY, &mut c);
             assert_eq!(want.is_some(), got.is_some(), "{name} ray {i}");
             if let (Some(w), Some(g)) = (want, got) {
                 hits += 1;
@@ -109,7 +123,9 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
             let t_max = want.map_or(10.0, |h| h.t * 0.99);
             assert_eq!(
                 list.blocked(&geometry, ray, t_max, &mut c),
-                p.accel.blocked(&p.geometry, ray, t_max, &mut c),
+                p.root()
+                    .accel
+                    .blocked(&p.root().geometry, ray, t_max, &mut c),
                 "{name} ray {i}"
             );
         }

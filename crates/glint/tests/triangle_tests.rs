@@ -5,10 +5,11 @@
 //! a whole SPD render.
 
 use glint::accel::AccelKind;
+use glint::accel::AccelOptions;
 use glint::geometry::{CompileOptions, TriangleTest};
-use glint::pipeline::prepare;
-use glint::render::{quantize, render, NoProgress, RenderSettings};
+use glint::render::{quantize, NoProgress, RenderSettings};
 use glint::shapes::{MollerTriangle, SnyderBarrTriangle, Triangle};
+use glint::PreparedScene;
 use glint::{spd, Counters, Ray, Scene, Vec3};
 
 type Found = Option<(f32, f32, f32)>;
@@ -227,9 +228,10 @@ fn spd_render(scene: &Scene, triangle_test: TriangleTest) -> (Counters, Vec<[u8;
         triangle_test,
         ..CompileOptions::default()
     };
-    let p = prepare(scene, AccelKind::Bvh, options);
-    assert_eq!(p.geometry.options().triangle_test, triangle_test);
-    let out = render(scene, &p.geometry, &p.accel, &settings, None, &NoProgress).unwrap();
+    let p = PreparedScene::from_scene(scene, AccelKind::Bvh, options, &AccelOptions::default())
+        .unwrap();
+    assert_eq!(p.root().geometry.options().triangle_test, triangle_test);
+    let out = p.render(&settings, None, &NoProgress).unwrap();
     let pixels = out
         .image
         .pixels

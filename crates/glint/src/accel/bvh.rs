@@ -291,7 +291,7 @@ mod tests {
     use crate::accel::ListAccel;
     use crate::geometry::PolygonMode;
     use crate::math::Vec3;
-    use crate::scene::{Object, Scene};
+    use crate::scene::{Node, Scene};
     use crate::shapes::{Shape, Sphere};
 
     /// A deterministic cloud of spheres.
@@ -302,17 +302,19 @@ mod tests {
             (state >> 8) as f32 / (1 << 24) as f32
         };
         let objects = (0..n)
-            .map(|_| Object {
-                shape: Shape::Sphere(Sphere::new(
-                    Vec3::new(next(), next(), next()) * 10.0,
-                    0.05 + 0.3 * next(),
-                    false,
-                )),
-                material: 0,
+            .map(|_| {
+                Node::primitive(
+                    Shape::Sphere(Sphere::new(
+                        Vec3::new(next(), next(), next()) * 10.0,
+                        0.05 + 0.3 * next(),
+                        false,
+                    )),
+                    0,
+                )
             })
             .collect();
         Scene {
-            objects,
+            world: objects,
             ..Scene::default()
         }
     }
@@ -379,7 +381,7 @@ mod tests {
         let slots: u32 = bvh.nodes.iter().map(|n| n.slots).sum();
         let average = slots as f32 / bvh.nodes.len() as f32;
         assert!(average > 2.5, "{average}");
-        assert_eq!(std::mem::size_of::<Node>(), 128);
+        assert_eq!(std::mem::size_of::<super::Node>(), 128);
     }
 
     #[test]

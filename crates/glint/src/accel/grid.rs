@@ -643,7 +643,7 @@ mod tests {
     use super::*;
     use crate::accel::ListAccel;
     use crate::geometry::PolygonMode;
-    use crate::scene::{Object, Scene};
+    use crate::scene::{Node, Scene};
     use crate::shapes::{Polygon, Shape, Sphere};
 
     /// A deterministic generator of numbers in [0, 1).
@@ -657,9 +657,9 @@ mod tests {
 
     fn scene_of(shapes: Vec<Shape>) -> Scene {
         Scene {
-            objects: shapes
+            world: shapes
                 .into_iter()
-                .map(|shape| Object { shape, material: 0 })
+                .map(|shape| Node::primitive(shape, 0))
                 .collect(),
             ..Scene::default()
         }
@@ -1048,15 +1048,15 @@ mod tests {
         // A room around a field that fills it stays in the grid.
         let mut field = clutter(300, 9);
         for z in [-1.0, 11.0] {
-            field.objects.push(Object {
-                shape: Shape::Polygon(Polygon::new(vec![
+            field.world.push(Node::primitive(
+                Shape::Polygon(Polygon::new(vec![
                     Vec3::new(-1.0, -1.0, z),
                     Vec3::new(11.0, -1.0, z),
                     Vec3::new(11.0, 11.0, z),
                     Vec3::new(-1.0, 11.0, z),
                 ])),
-                material: 0,
-            });
+                0,
+            ));
         }
         let (_, boxes) = Geometry::compile(&field, PolygonMode::Triangulate);
         assert_eq!(

@@ -591,7 +591,7 @@ mod tests {
     use super::*;
     use crate::accel::ListAccel;
     use crate::geometry::PolygonMode;
-    use crate::scene::{Object, Scene};
+    use crate::scene::{Node, Scene};
     use crate::shapes::{Polygon, Shape, Sphere};
 
     const SQRT_3: f32 = 1.732_050_8;
@@ -733,11 +733,11 @@ mod tests {
                 } else {
                     Shape::Sphere(Sphere::new(c, 0.05 + 0.3 * next(), false))
                 };
-                Object { shape, material: 0 }
+                Node::primitive(shape, 0)
             })
             .collect();
         Scene {
-            objects,
+            world: objects,
             ..Scene::default()
         }
     }
@@ -775,7 +775,7 @@ mod tests {
         assert!(seen.iter().all(|&s| s == 1));
         assert!(reached.iter().all(|&r| r));
         assert_eq!(slabs.prims.len(), boxes.len());
-        assert_eq!(std::mem::size_of::<Node>(), 68);
+        assert_eq!(std::mem::size_of::<super::Node>(), 68);
     }
 
     #[test]
@@ -820,14 +820,14 @@ mod tests {
         // the empty corner of the box: the box volume lets the ray reach the
         // triangle test, the triangle's own extents do not.
         let scene = Scene {
-            objects: vec![Object {
-                shape: Shape::Polygon(Polygon::new(vec![
+            world: vec![Node::primitive(
+                Shape::Polygon(Polygon::new(vec![
                     Vec3::new(0.0, 0.0, 0.0),
                     Vec3::new(1.0, 0.0, 1.0),
                     Vec3::new(0.0, 1.0, 1.0),
                 ])),
-                material: 0,
-            }],
+                0,
+            )],
             ..Scene::default()
         };
         let (geom, boxes, extents) =
@@ -848,24 +848,26 @@ mod tests {
         // Two clusters of eight spheres on the x axis, the far one listed
         // first. A ray along the axis meets the near cluster at t = 9 and
         // must never open the far one (entered at t ≈ 100).
-        let sphere = |x: f32, k: usize| Object {
-            shape: Shape::Sphere(Sphere::new(
-                Vec3::new(
-                    x + (k % 2) as f32 * 2.5,
-                    (k / 2 % 2) as f32 * 2.5,
-                    (k / 4) as f32 * 2.5,
-                ),
-                1.0,
-                false,
-            )),
-            material: 0,
+        let sphere = |x: f32, k: usize| {
+            Node::primitive(
+                Shape::Sphere(Sphere::new(
+                    Vec3::new(
+                        x + (k % 2) as f32 * 2.5,
+                        (k / 2 % 2) as f32 * 2.5,
+                        (k / 4) as f32 * 2.5,
+                    ),
+                    1.0,
+                    false,
+                )),
+                0,
+            )
         };
         let objects = (0..8)
             .map(|k| sphere(110.0, k))
             .chain((0..8).map(|k| sphere(0.0, k)))
             .collect();
         let scene = Scene {
-            objects,
+            world: objects,
             ..Scene::default()
         };
         let (geom, slabs, _) = slabs_of(&scene);
@@ -890,13 +892,15 @@ mod tests {
         // Inserted in this order, Goldsmith–Salmon would hang each sphere
         // below the last and build a chain; the shuffled order does not.
         let objects = (0..4096)
-            .map(|i| Object {
-                shape: Shape::Sphere(Sphere::new(Vec3::new(i as f32 * 3.0, 0.0, 0.0), 1.0, false)),
-                material: 0,
+            .map(|i| {
+                Node::primitive(
+                    Shape::Sphere(Sphere::new(Vec3::new(i as f32 * 3.0, 0.0, 0.0), 1.0, false)),
+                    0,
+                )
             })
             .collect();
         let scene = Scene {
-            objects,
+            world: objects,
             ..Scene::default()
         };
         let (_, slabs, _) = slabs_of(&scene);
@@ -913,13 +917,10 @@ mod tests {
     #[test]
     fn coincident_objects_build_quickly_into_bounded_nodes() {
         let objects = (0..20_000)
-            .map(|_| Object {
-                shape: Shape::Sphere(Sphere::new(Vec3::ONE, 1.0, false)),
-                material: 0,
-            })
+            .map(|_| Node::primitive(Shape::Sphere(Sphere::new(Vec3::ONE, 1.0, false)), 0))
             .collect();
         let scene = Scene {
-            objects,
+            world: objects,
             ..Scene::default()
         };
         let (geom, slabs, _) = slabs_of(&scene);

@@ -805,8 +805,8 @@ mod tests {
     }
 
     fn only_shape(s: &Scene) -> &Shape {
-        assert_eq!(s.objects.len(), 1);
-        &s.objects[0].shape
+        assert_eq!(s.world.len(), 1);
+        &s.flat_primitives()[0].shape
     }
 
     // --- good input -------------------------------------------------------
@@ -827,7 +827,7 @@ mod tests {
     #[test]
     fn a_view_alone_is_an_empty_scene_with_black_background() {
         let s = scene("");
-        assert!(s.objects.is_empty() && s.lights.is_empty() && s.materials.is_empty());
+        assert!(s.world.is_empty() && s.lights.is_empty() && s.materials.is_empty());
         assert_eq!(s.background, Color::ZERO);
         assert_eq!(s.primitive_counts().total, 0);
     }
@@ -882,10 +882,7 @@ mod tests {
         assert_eq!(s.lights.len(), 3);
         assert_eq!(
             s.lights[0],
-            Light {
-                position: Vec3::new(1.0, 2.0, 3.0),
-                color: Color::ONE
-            }
+            Light::point(Vec3::new(1.0, 2.0, 3.0), Color::ONE)
         );
         assert_eq!(s.lights[1].color, Vec3::new(0.5, 0.25, 1.0));
         assert_eq!(s.lights[2].color, Color::ONE);
@@ -898,11 +895,11 @@ mod tests {
     #[test]
     fn inside_only_sphere_and_cone() {
         let s = scene("s 0 0 0 -2\nc 0 0 0 -1 0 0 1 -0.5\nc 0 0 0 -1 0 0 1 0\n");
-        let Shape::Sphere(sp) = &s.objects[0].shape else {
+        let Shape::Sphere(sp) = &s.flat_primitives()[0].shape else {
             panic!("not a sphere")
         };
         assert_eq!((sp.radius, sp.inside_only), (2.0, true));
-        for (object, apex_radius) in s.objects[1..].iter().zip([0.5, 0.0]) {
+        for (object, apex_radius) in s.flat_primitives()[1..].iter().zip([0.5, 0.0]) {
             let Shape::Cone(c) = &object.shape else {
                 panic!("not a cone")
             };
@@ -918,12 +915,12 @@ mod tests {
         let s = scene(
             "p 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\npp 3\n0 0 0 0 0 2\n1 0 0 0 0 1\n0 1 0 0 0.5 0.5\n",
         );
-        let Shape::Polygon(p) = &s.objects[0].shape else {
+        let Shape::Polygon(p) = &s.flat_primitives()[0].shape else {
             panic!("not a polygon")
         };
         assert_eq!(p.vertices.len(), 4);
         assert_eq!(p.vertices[2], Vec3::new(1.0, 1.0, 0.0));
-        let Shape::Patch(pp) = &s.objects[1].shape else {
+        let Shape::Patch(pp) = &s.flat_primitives()[1].shape else {
             panic!("not a patch")
         };
         assert_eq!(pp.vertices, vec![Vec3::ZERO, Vec3::X, Vec3::Y]);
@@ -954,18 +951,25 @@ mod tests {
             (last.kd, last.ks, last.shine, last.transmittance, last.ior),
             (0.5, 0.5, 10.0, 0.5, 1.5)
         );
-        let used: Vec<u32> = s.objects.iter().map(|o| o.material).collect();
+        let used: Vec<u32> = s
+            .flat_primitives()
+            .into_iter()
+            .map(|o| o.material())
+            .collect();
         assert_eq!(used, [0, 1, 1, 3]);
         // No default when the first object already has an `f`.
         let s = scene("f 1 1 1 1 0 0 0 0\ns 0 0 0 1\n");
-        assert_eq!((s.materials.len(), s.objects[0].material), (1, 0));
+        assert_eq!(
+            (s.materials.len(), s.flat_primitives()[0].material()),
+            (1, 0)
+        );
     }
 
     #[test]
     fn f_and_b_may_come_before_the_view() {
         let s = read(&format!("b 1 1 1\nf 1 0 0 1 0 0 0 0\n{VIEW}s 0 0 0 1\n")).scene;
         assert_eq!(s.background, Color::ONE);
-        assert_eq!(s.objects[0].material, 0);
+        assert_eq!(s.flat_primitives()[0].material(), 0);
         assert_eq!(s.materials[0].color, Vec3::X);
     }
 
@@ -983,7 +987,7 @@ mod tests {
             ..NffOptions::default()
         };
         let read = parse(&text, "t.nff", &lenient).unwrap();
-        assert_eq!(read.scene.objects.len(), 2);
+        assert_eq!(read.scene.world.len(), 2);
         assert_eq!(
             read.warnings,
             [
@@ -1679,7 +1683,7 @@ mod tests {
             strict: true,
         };
         let read = parse(&text, "t.nff", &options).unwrap();
-        assert_eq!(read.scene.objects.len(), 1);
+        assert_eq!(read.scene.world.len(), 1);
         assert_eq!(
             read.warnings,
             ["t.nff:9:3: skipped glint's extension 'ph' (polyhedron), which strict mode (--strict) refuses"]

@@ -266,7 +266,7 @@ mod tests {
     use super::*;
     use crate::formats::nff::{parse, NffOptions};
     use crate::math::Color;
-    use crate::scene::{Camera, Light, Object};
+    use crate::scene::{Camera, Light, Node};
     use crate::shapes::{Cone, Patch, Polygon, Sphere};
 
     fn read(text: &str) -> Scene {
@@ -371,39 +371,36 @@ mod tests {
             ior: 1.52,
         };
         let objects = vec![
-            Object {
-                shape: Shape::Sphere(Sphere::new(Vec3::new(1.0, 2.0, 3.0), 0.75, true)),
-                material: 0,
-            },
-            Object {
-                shape: Shape::Cone(Cone::new(
+            Node::primitive(
+                Shape::Sphere(Sphere::new(Vec3::new(1.0, 2.0, 3.0), 0.75, true)),
+                0,
+            ),
+            Node::primitive(
+                Shape::Cone(Cone::new(
                     Vec3::ZERO,
                     1.0,
                     Vec3::new(0.0, 1.0 / 3.0, 2.0),
                     0.0,
                     true,
                 )),
-                material: 0,
-            },
-            Object {
-                shape: Shape::Polygon(Polygon::new(vec![
+                0,
+            ),
+            Node::primitive(
+                Shape::Polygon(Polygon::new(vec![
                     Vec3::ZERO,
                     Vec3::X,
                     Vec3::new(0.1, 0.7, 0.0),
                 ])),
-                material: 1,
-            },
-            Object {
-                shape: Shape::Patch(Patch::new(
+                1,
+            ),
+            Node::primitive(
+                Shape::Patch(Patch::new(
                     vec![Vec3::ZERO, Vec3::X, Vec3::Y],
                     vec![Vec3::new(0.3, 0.1, 1.0), Vec3::Z, Vec3::new(-0.2, 0.4, 0.9)],
                 )),
-                material: 1,
-            },
-            Object {
-                shape: Shape::Sphere(Sphere::new(Vec3::ZERO, 0.1, false)),
-                material: 0,
-            },
+                1,
+            ),
+            Node::primitive(Shape::Sphere(Sphere::new(Vec3::ZERO, 0.1, false)), 0),
         ];
         let scene = Scene {
             name: "built".into(),
@@ -415,17 +412,12 @@ mod tests {
             },
             background: Color::new(0.0, 0.25, 1.0 / 3.0),
             lights: vec![
-                Light {
-                    position: Vec3::new(-1.0, 10.0, 5.5),
-                    color: Color::ONE,
-                },
-                Light {
-                    position: Vec3::new(3.0, 3.0, 3.0),
-                    color: Color::new(0.9, 0.8, 0.7),
-                },
+                Light::point(Vec3::new(-1.0, 10.0, 5.5), Color::ONE),
+                Light::point(Vec3::new(3.0, 3.0, 3.0), Color::new(0.9, 0.8, 0.7)),
             ],
             materials: vec![red, glass],
-            objects,
+            world: objects,
+            ..Scene::default()
         };
         // The last object goes back to material 0, which the writer repeats;
         // reading back then adds a third material. Everything but the table
@@ -435,17 +427,21 @@ mod tests {
         assert_eq!(again.background, scene.background);
         assert_eq!(again.lights, scene.lights);
         assert_eq!(again.materials, [red, glass, red]);
-        for (a, b) in again.objects.iter().zip(&scene.objects) {
+        for (a, b) in again
+            .flat_primitives()
+            .into_iter()
+            .zip(scene.flat_primitives())
+        {
             assert_eq!(a.shape, b.shape);
             assert_eq!(
-                again.materials[a.material as usize],
-                scene.materials[b.material as usize]
+                again.materials[a.material() as usize],
+                scene.materials[b.material() as usize]
             );
         }
-        assert_eq!(again.objects.len(), scene.objects.len());
+        assert_eq!(again.world.len(), scene.world.len());
         // Objects in table order round-trip exactly.
         let mut ordered = scene.clone();
-        ordered.objects.pop();
+        ordered.world.pop();
         assert_round_trip(&ordered);
     }
 
@@ -485,10 +481,10 @@ mod tests {
     #[test]
     fn a_material_index_past_the_table_writes_the_default() {
         let scene = Scene {
-            objects: vec![Object {
-                shape: Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
-                material: 7,
-            }],
+            world: vec![Node::primitive(
+                Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
+                7,
+            )],
             ..Scene::default()
         };
         let again = read(&to_string(&scene));

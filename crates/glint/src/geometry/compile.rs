@@ -124,7 +124,11 @@ impl Compiler<'_> {
 
     /// The compiled object of definition `id`, compiled on first use, and
     /// its height.
-    fn definition(&mut self, id: ObjectId, depth: usize) -> crate::Result<(Arc<CompiledObject>, usize)> {
+    fn definition(
+        &mut self,
+        id: ObjectId,
+        depth: usize,
+    ) -> crate::Result<(Arc<CompiledObject>, usize)> {
         let k = id.0 as usize;
         match self.definitions.get(k) {
             Some(Definition::Done(object, height)) => return Ok((object.clone(), *height)),
@@ -158,9 +162,7 @@ impl Compiler<'_> {
     }
 
     fn finish(&self, geometry: Geometry, built: Built) -> CompiledObject {
-        let Built {
-            boxes, extents, ..
-        } = built;
+        let Built { boxes, extents, .. } = built;
         let per = self.accel.extent_normals().len();
         let (mut boxes, mut extents) = (boxes, extents);
         let mut unbounded = Vec::new();

@@ -102,7 +102,11 @@ impl InstancePrim {
 
     /// A surface found in the object's space, in the holder's.
     pub fn surface_to_outer(&self, s: &SurfaceInteraction) -> SurfaceInteraction {
-        let normal = |n: Vec3| (self.normal_to_outer * Vec3A::from(n)).normalize_or_zero().into();
+        let normal = |n: Vec3| {
+            (self.normal_to_outer * Vec3A::from(n))
+                .normalize_or_zero()
+                .into()
+        };
         let vector = |v: Vec3| self.to_outer.transform_vector3a(Vec3A::from(v)).into();
         SurfaceInteraction {
             point: self.to_outer.transform_point3a(Vec3A::from(s.point)).into(),

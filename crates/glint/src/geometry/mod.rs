@@ -203,7 +203,8 @@ impl Geometry {
                     let normals = [i, j, k].map(|n| p.normals[n as usize]);
                     if let Some(b) = self.add_triangle(corners, normal, Some(normals), m) {
                         if let Some(uvs) = &p.uvs {
-                            let uv = [i, j, k].map(|n| uvs.get(n as usize).copied().unwrap_or_default());
+                            let uv =
+                                [i, j, k].map(|n| uvs.get(n as usize).copied().unwrap_or_default());
                             self.set_patch_uvs(b.id.index(), uv);
                         }
                         out.push(b.id, b.bounds, &|n| Extent::of_points(&corners, n));

@@ -104,4 +104,3 @@ impl From<TriangleTest> for CompileOptions {
         }
     }
 }
-

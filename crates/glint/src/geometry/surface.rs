@@ -6,10 +6,10 @@
 //! functions, so they are worked out only when asked for.
 
 use super::hit::{Hit, SurfacePoint};
+use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
 use crate::math::{Ray, Vec3};
-use super::instance::InstancePrim;
 use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
 
 impl Geometry {
@@ -30,7 +30,8 @@ impl Geometry {
             return point_of(s, s.point, bound_surface(surface), hit.csg_entering);
         }
         let leaf = self.descend(hit, ray);
-        let (geometry, ray, t, bound, frames) = (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
+        let (geometry, ray, t, bound, frames) =
+            (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
         let (s, surface) = geometry.leaf_surface(hit, &ray, t, want_uv);
         let object_point = s.point;
         let mut s = s;
@@ -97,7 +98,8 @@ impl Geometry {
         match hit.prim.kind() {
             PrimKind::Sphere => {
                 let sphere = &g.spheres[i];
-                return (leaf.ray.origin - sphere.center).length_squared() >= sphere.radius * sphere.radius;
+                return (leaf.ray.origin - sphere.center).length_squared()
+                    >= sphere.radius * sphere.radius;
             }
             PrimKind::Simple => {
                 if let Some(p) = hit.prim.simple_kind().and_then(|k| g.simple.get(k, i)) {
@@ -183,7 +185,10 @@ impl Geometry {
                 (s, self.polygon_surface[i])
             }
             PrimKind::Polyhedron => (
-                flat(p, self.polyhedra[i].normal(hit.face, &self.polyhedron_planes)),
+                flat(
+                    p,
+                    self.polyhedra[i].normal(hit.face, &self.polyhedron_planes),
+                ),
                 self.polyhedron_surface[i],
             ),
             PrimKind::Simple => {

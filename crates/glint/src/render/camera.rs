@@ -59,6 +59,7 @@ mod tests {
             hither: 1.0,
             width: 101,
             height: 101,
+            ..Camera::default()
         }
     }
 

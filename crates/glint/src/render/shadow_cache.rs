@@ -303,7 +303,7 @@ mod tests {
     use crate::accel::{AccelKind, AccelOptions};
     use crate::geometry::PolygonMode;
     use crate::math::Vec3;
-    use crate::scene::{Material, Object};
+    use crate::scene::{Material, Node};
     use crate::shapes::{Shape, Sphere};
 
     /// Spheres at the given centres (radius 0.4), the listed ones glass.
@@ -316,12 +316,14 @@ mod tests {
                     ..Material::default()
                 },
             ],
-            objects: centres
+            world: centres
                 .iter()
                 .enumerate()
-                .map(|(i, &c)| Object {
-                    shape: Shape::Sphere(Sphere::new(c, 0.4, false)),
-                    material: glass.contains(&i) as u32,
+                .map(|(i, &c)| {
+                    Node::primitive(
+                        Shape::Sphere(Sphere::new(c, 0.4, false)),
+                        glass.contains(&i) as u32,
+                    )
                 })
                 .collect(),
             ..Scene::default()
@@ -330,8 +332,7 @@ mod tests {
 
     struct Fixture {
         scene: Scene,
-        geometry: Geometry,
-        accel: Accel,
+        object: CompiledObject,
     }
 
     fn fixture(scene: Scene, kind: AccelKind) -> Fixture {
@@ -344,8 +345,12 @@ mod tests {
         let accel = Accel::build_with(kind, boxes, &[], &options);
         Fixture {
             scene,
-            geometry,
-            accel,
+            object: CompiledObject {
+                geometry,
+                accel,
+                unbounded: Vec::new(),
+                bounds: crate::math::Aabb::EMPTY,
+            },
         }
     }
 
@@ -363,15 +368,15 @@ mod tests {
         let s = scene(&[Vec3::ZERO], &[]);
         let bvh = fixture(s.clone(), AccelKind::Bvh);
         let grid = fixture(s, AccelKind::Grid);
-        assert!(ShadowCacheMode::Voxel.check(&bvh.accel).is_err());
-        assert!(ShadowCacheMode::Object.check(&bvh.accel).is_ok());
-        assert!(ShadowCacheMode::Voxel.check(&grid.accel).is_ok());
+        assert!(ShadowCacheMode::Voxel.check(&bvh.object.accel).is_err());
+        assert!(ShadowCacheMode::Object.check(&bvh.object.accel).is_ok());
+        assert!(ShadowCacheMode::Voxel.check(&grid.object.accel).is_ok());
     }
 
     #[test]
     fn the_last_blocker_is_tested_first_and_forgotten_when_nothing_blocks() {
         let f = fixture(scene(&[Vec3::new(0.0, 0.0, 5.0)], &[]), AccelKind::Bvh);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Object, 1, 5);
         let mut s = Scratch::new();
         let (blocked, t) = up_from(Vec3::ZERO);
@@ -398,7 +403,7 @@ mod tests {
     #[test]
     fn a_new_scanline_forgets_every_entry() {
         let f = fixture(scene(&[Vec3::new(0.0, 0.0, 5.0)], &[]), AccelKind::Bvh);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Object, 2, 5);
         let mut s = Scratch::new();
         let (ray, t) = up_from(Vec3::ZERO);
@@ -421,7 +426,7 @@ mod tests {
     #[test]
     fn transparent_blockers_are_never_cached() {
         let f = fixture(scene(&[Vec3::new(0.0, 0.0, 5.0)], &[0]), AccelKind::Grid);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Voxel, 1, 5);
         let mut s = Scratch::new();
         let (ray, t) = up_from(Vec3::ZERO);
@@ -441,7 +446,7 @@ mod tests {
             Vec3::new(2.0, 0.0, 5.0),
         ];
         let f = fixture(scene(&centres, &[2]), AccelKind::Grid);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Voxel, 1, 5);
         let mut s = Scratch::new();
         let (under_first, t) = up_from(Vec3::ZERO);
@@ -472,7 +477,7 @@ mod tests {
     fn cached_objects_beyond_the_light_do_not_block() {
         let centres = [Vec3::new(0.0, 0.0, 5.0), Vec3::new(1.0, 0.0, 2.0)];
         let f = fixture(scene(&centres, &[]), AccelKind::Grid);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Voxel, 1, 5);
         let mut s = Scratch::new();
         let (ray, t) = up_from(Vec3::ZERO);
@@ -507,11 +512,17 @@ mod tests {
         // light for the next, and must not count.
         let lights = [Vec3::new(2.0, 3.0, 5.5), Vec3::new(8.0, 6.0, 5.0)];
         for (accel, mode) in [
-            (&grid.accel, ShadowCacheMode::Object),
-            (&grid.accel, ShadowCacheMode::Voxel),
+            (&grid.object.accel, ShadowCacheMode::Object),
+            (&grid.object.accel, ShadowCacheMode::Voxel),
             (&fine, ShadowCacheMode::Voxel),
         ] {
-            let occ = Occluders::new(&grid.scene, &grid.geometry, accel);
+            let object = CompiledObject {
+                geometry: grid.object.geometry.clone(),
+                accel: accel.clone(),
+                unbounded: Vec::new(),
+                bounds: crate::math::Aabb::EMPTY,
+            };
+            let occ = Occluders::new(&grid.scene, &object);
             let mut cache = ShadowCache::new(mode, lights.len(), 5);
             let (mut s, mut plain) = (Scratch::new(), Scratch::new());
             let mut blocked = 0;
@@ -524,7 +535,7 @@ mod tests {
                 for (l, &light) in lights.iter().enumerate() {
                     let ray = Ray::new(p, light - p);
                     let t = (light - p).length();
-                    let want = accel.blocked(&grid.geometry, &ray, t, &mut plain);
+                    let want = accel.blocked(&grid.object.geometry, &ray, t, &mut plain);
                     let got = cache.blocked(l, RayTreeNode::EYE, &ray, t, &occ, &mut s);
                     assert_eq!(want, got, "{mode} point {i} light {l}");
                     blocked += want as u32;
@@ -541,7 +552,7 @@ mod tests {
     #[test]
     fn deep_rays_go_uncached() {
         let f = fixture(scene(&[Vec3::new(0.0, 0.0, 5.0)], &[]), AccelKind::Bvh);
-        let occ = Occluders::new(&f.scene, &f.geometry, &f.accel);
+        let occ = Occluders::new(&f.scene, &f.object);
         let mut cache = ShadowCache::new(ShadowCacheMode::Object, 1, 64);
         let mut node = RayTreeNode::EYE;
         for _ in 1..MAX_CACHED_DEPTH {

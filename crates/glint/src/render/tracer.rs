@@ -106,8 +106,12 @@ impl<'a> Tracer<'a> {
         let i = self.intensity;
 
         let mut color = m.color * (m.kd * i);
-        for (light_index, (light, &position)) in
-            self.scene.lights.iter().zip(&self.light_positions).enumerate()
+        for (light_index, (light, &position)) in self
+            .scene
+            .lights
+            .iter()
+            .zip(&self.light_positions)
+            .enumerate()
         {
             let to_light = position - p;
             let distance = to_light.length();

@@ -15,8 +15,8 @@ pub mod texture;
 pub mod transform;
 
 pub use atmosphere::{Atmosphere, AtmosphereEffect};
-pub use builder::{SceneBuilder, SceneSink, TreeBuilder};
 pub(crate) use builder::white_light;
+pub use builder::{SceneBuilder, SceneSink, TreeBuilder};
 pub use camera::{Camera, Projection};
 pub use light::{Light, LightKind};
 pub use material::Material;
@@ -161,9 +161,9 @@ impl Scene {
     /// (empty for an empty scene; unbounded primitives are left out).
     pub fn bounds(&self) -> Aabb {
         let mut memo = vec![None; self.objects.len()];
-        self.world
-            .iter()
-            .fold(Aabb::EMPTY, |b, n| b.union(&self.node_bounds(n, &mut memo, 0)))
+        self.world.iter().fold(Aabb::EMPTY, |b, n| {
+            b.union(&self.node_bounds(n, &mut memo, 0))
+        })
     }
 
     fn node_bounds(&self, node: &Node, memo: &mut [Option<Aabb>], depth: u32) -> Aabb {
@@ -176,10 +176,9 @@ impl Scene {
                     b
                 }
             }
-            Node::Aggregate(a) => a
-                .children
-                .iter()
-                .fold(Aabb::EMPTY, |b, n| b.union(&self.node_bounds(n, memo, depth))),
+            Node::Aggregate(a) => a.children.iter().fold(Aabb::EMPTY, |b, n| {
+                b.union(&self.node_bounds(n, memo, depth))
+            }),
             Node::Csg(g) => {
                 let a = self.node_bounds(&g.operands[0], memo, depth);
                 let b = self.node_bounds(&g.operands[1], memo, depth);
@@ -210,6 +209,21 @@ impl Scene {
                 transform_box(&inner, &i.transform.matrix)
             }
         }
+    }
+
+    /// The world's primitives in order, aggregates opened (instances and
+    /// CSG operations are not primitives of the world and are left out).
+    pub fn flat_primitives(&self) -> Vec<&PrimitiveNode> {
+        let mut out = Vec::new();
+        let mut stack: Vec<&Node> = self.world.iter().rev().collect();
+        while let Some(node) = stack.pop() {
+            match node {
+                Node::Primitive(p) => out.push(p),
+                Node::Aggregate(a) => stack.extend(a.children.iter().rev()),
+                _ => {}
+            }
+        }
+        out
     }
 
     /// The SPD light and ambient intensity `sqrt(L) / (2 L)` for `L` lights

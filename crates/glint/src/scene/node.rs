@@ -98,6 +98,14 @@ pub struct ObjectDef {
     pub root: Node,
 }
 
+impl PrimitiveNode {
+    /// NFF's material index: the surface, 0 when unset (an NFF reader
+    /// always sets it).
+    pub fn material(&self) -> u32 {
+        self.surface.unwrap_or(0)
+    }
+}
+
 impl Node {
     pub fn primitive(shape: Shape, surface: impl Into<Option<SurfaceId>>) -> Node {
         Node::Primitive(PrimitiveNode {

@@ -19,19 +19,77 @@ pub struct Texture {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum TextureKind {
-    Checker { surface: SurfaceId },
-    Blotch { mix: f64, surface: SurfaceId },
-    Bump { scale: f64 },
-    Marble { colormap: Option<PathBuf> },
-    Fbm { offset: f64, scale: f64, h: f64, lambda: f64, octaves: i32, threshold: f64, colormap: Option<PathBuf> },
-    FbmBump { offset: f64, scale: f64, h: f64, lambda: f64, octaves: i32 },
+    Checker {
+        surface: SurfaceId,
+    },
+    Blotch {
+        mix: f64,
+        surface: SurfaceId,
+    },
+    Bump {
+        scale: f64,
+    },
+    Marble {
+        colormap: Option<PathBuf>,
+    },
+    Fbm {
+        offset: f64,
+        scale: f64,
+        h: f64,
+        lambda: f64,
+        octaves: i32,
+        threshold: f64,
+        colormap: Option<PathBuf>,
+    },
+    FbmBump {
+        offset: f64,
+        scale: f64,
+        h: f64,
+        lambda: f64,
+        octaves: i32,
+    },
     Wood,
-    Gloss { glossiness: f64 },
-    Cloud { scale: f64, h: f64, lambda: f64, octaves: i32, cthresh: f64, lthresh: f64, transcale: f64 },
-    Sky { scale: f64, h: f64, lambda: f64, octaves: i32, cthresh: f64, lthresh: f64 },
-    Stripe { surface: SurfaceId, width: f64, bump: f64, mapping: Mapping },
-    Windy { scale: f64, windscale: f64, chaoscale: f64, bumpscale: f64, octaves: i32, tscale: f64, hscale: f64, offset: f64 },
-    Mount { colormap: PathBuf, turbulence: f64, slope: f64 },
+    Gloss {
+        glossiness: f64,
+    },
+    Cloud {
+        scale: f64,
+        h: f64,
+        lambda: f64,
+        octaves: i32,
+        cthresh: f64,
+        lthresh: f64,
+        transcale: f64,
+    },
+    Sky {
+        scale: f64,
+        h: f64,
+        lambda: f64,
+        octaves: i32,
+        cthresh: f64,
+        lthresh: f64,
+    },
+    Stripe {
+        surface: SurfaceId,
+        width: f64,
+        bump: f64,
+        mapping: Mapping,
+    },
+    Windy {
+        scale: f64,
+        windscale: f64,
+        chaoscale: f64,
+        bumpscale: f64,
+        octaves: i32,
+        tscale: f64,
+        hscale: f64,
+        offset: f64,
+    },
+    Mount {
+        colormap: PathBuf,
+        turbulence: f64,
+        slope: f64,
+    },
     Image(ImageTexture),
 }
 

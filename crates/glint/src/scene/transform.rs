@@ -99,14 +99,19 @@ impl Transform {
 
 /// Checks that a matrix can transform rays: finite and invertible.
 pub fn check(m: &DAffine3) -> Result<(), TransformError> {
-    let finite = m.matrix3.to_cols_array().iter().all(|x| x.is_finite()) && m.translation.is_finite();
+    let finite =
+        m.matrix3.to_cols_array().iter().all(|x| x.is_finite()) && m.translation.is_finite();
     if !finite {
         return Err(TransformError::NotFinite);
     }
     let det = m.matrix3.determinant();
     // Relative to the scale of the matrix, so a uniformly tiny but valid
     // scale is not refused.
-    let scale = m.matrix3.to_cols_array().iter().fold(0f64, |s, x| s.max(x.abs()));
+    let scale = m
+        .matrix3
+        .to_cols_array()
+        .iter()
+        .fold(0f64, |s, x| s.max(x.abs()));
     if det == 0.0 || det.abs() < 1e-12 * scale.powi(3) || !det.is_finite() {
         return Err(TransformError::Singular);
     }
@@ -140,7 +145,11 @@ pub fn rotate(axis: DVec3, degrees: f64) -> DAffine3 {
 pub fn general(rows: [f64; 9], t: DVec3) -> DAffine3 {
     let [a, b, c, d, e, f, g, h, i] = rows;
     DAffine3 {
-        matrix3: DMat3::from_cols(DVec3::new(a, b, c), DVec3::new(d, e, f), DVec3::new(g, h, i)),
+        matrix3: DMat3::from_cols(
+            DVec3::new(a, b, c),
+            DVec3::new(d, e, f),
+            DVec3::new(g, h, i),
+        ),
         translation: t,
     }
 }
@@ -179,9 +188,18 @@ mod tests {
     #[test]
     fn rotations_are_right_handed_as_checked_against_rayshade() {
         let close = |a: DVec3, b: DVec3| (a - b).length() < 1e-12;
-        assert!(close(rotate(DVec3::Z, 90.0).transform_vector3(DVec3::X), DVec3::Y));
-        assert!(close(rotate(DVec3::X, 90.0).transform_vector3(DVec3::Y), DVec3::Z));
-        assert!(close(rotate(DVec3::Y, 90.0).transform_vector3(DVec3::Z), DVec3::X));
+        assert!(close(
+            rotate(DVec3::Z, 90.0).transform_vector3(DVec3::X),
+            DVec3::Y
+        ));
+        assert!(close(
+            rotate(DVec3::X, 90.0).transform_vector3(DVec3::Y),
+            DVec3::Z
+        ));
+        assert!(close(
+            rotate(DVec3::Y, 90.0).transform_vector3(DVec3::Z),
+            DVec3::X
+        ));
         let d = rotate(DVec3::new(1.0, 1.0, 1.0), 120.0).transform_vector3(DVec3::X);
         assert!(close(d, DVec3::Y));
         let d = rotate(DVec3::new(1.0, 1.0, 0.0), 90.0).transform_vector3(DVec3::Z);
@@ -190,7 +208,10 @@ mod tests {
 
     #[test]
     fn general_transform_rows_are_the_images_of_the_axes() {
-        let m = general([0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 2.0], DVec3::new(1.0, 2.0, 3.0));
+        let m = general(
+            [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 2.0],
+            DVec3::new(1.0, 2.0, 3.0),
+        );
         assert_eq!(m.transform_vector3(DVec3::X), DVec3::Y);
         assert_eq!(m.transform_vector3(DVec3::Z), DVec3::new(0.0, 0.0, 2.0));
         assert_eq!(m.transform_point3(DVec3::ZERO), DVec3::new(1.0, 2.0, 3.0));
@@ -198,7 +219,10 @@ mod tests {
 
     #[test]
     fn singular_and_degenerate_transforms_are_refused() {
-        assert_eq!(scale(DVec3::new(1.0, 0.0, 1.0)), Err(TransformError::DegenerateScale));
+        assert_eq!(
+            scale(DVec3::new(1.0, 0.0, 1.0)),
+            Err(TransformError::DegenerateScale)
+        );
         let flat = general([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0], DVec3::ZERO);
         assert_eq!(Transform::from_matrix(flat), Err(TransformError::Singular));
         let tiny = DAffine3::from_scale(DVec3::splat(1e-4));

@@ -41,9 +41,7 @@ pub use infinite_plane::InfinitePlane;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
-pub use primitive::{
-    is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED,
-};
+pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;

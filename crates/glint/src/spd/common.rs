@@ -9,9 +9,9 @@
 
 use glam::{DAffine3, DMat3, DVec3};
 
-use crate::scene::{white_light, SceneSink};
 use super::tessellate::Tessellator;
 use crate::math::Vec3;
+use crate::scene::{white_light, SceneSink};
 use crate::scene::{Camera, Material};
 use crate::shapes::{Cone, Patch, Polygon, Shape, Sphere};
 
@@ -313,8 +313,8 @@ mod tests {
         e.polygon(&[o, x, x + DVec3::splat(1e-9), y, o]);
         e.polygon(&[o, x, x]);
         let s = b.finish();
-        assert_eq!(s.objects.len(), 1);
-        let Shape::Polygon(p) = &s.objects[0].shape else {
+        assert_eq!(s.world.len(), 1);
+        let Shape::Polygon(p) = &s.flat_primitives()[0].shape else {
             panic!("not a polygon")
         };
         // The later of two equal vertices stays, and the wrap-around pair
@@ -333,7 +333,7 @@ mod tests {
         ));
         e.sphere(DVec3::X, 0.5);
         let s = b.finish();
-        let Shape::Sphere(sp) = &s.objects[0].shape else {
+        let Shape::Sphere(sp) = &s.flat_primitives()[0].shape else {
             panic!("not a sphere")
         };
         assert_eq!((sp.center, sp.radius), (Vec3::new(2.0, 0.0, 1.0), 1.0));

@@ -280,7 +280,7 @@ mod tests {
 
     /// The triangles of the polygon field (after the six walls).
     fn triangles(s: &Scene) -> Vec<[Vec3; 3]> {
-        s.objects[WALLS as usize..]
+        s.flat_primitives()[WALLS as usize..]
             .iter()
             .map(|o| match &o.shape {
                 Shape::Polygon(p) => [p.vertices[0], p.vertices[1], p.vertices[2]],
@@ -299,7 +299,7 @@ mod tests {
         let c = s.primitive_counts();
         assert_eq!((c.polygon, c.total), (8 * 27 + 6, 8 * 27 + 6));
         assert_eq!(g.primitive_count(3), c.total);
-        assert!(s.objects[WALLS as usize..]
+        assert!(s.flat_primitives()[WALLS as usize..]
             .iter()
             .all(|o| matches!(&o.shape, Shape::Polygon(p) if p.vertices.len() == 3)));
         assert_eq!(s.lights.len(), 15);
@@ -356,7 +356,7 @@ mod tests {
         for (size, scale) in [(2, 0.2), (5, 1.0), (3, 3.0)] {
             let s = jitter(size, scale, 99);
             let half = room_half_side(size, scale) as f32;
-            let walls = &s.objects[..WALLS as usize];
+            let walls = &s.flat_primitives()[..WALLS as usize];
             let center = Vec3::ZERO;
             for w in walls {
                 let Shape::Polygon(p) = &w.shape else {
@@ -379,8 +379,13 @@ mod tests {
                 })
                 .fold(f32::NEG_INFINITY, f32::max);
             for l in &s.lights {
-                assert!(l.position.x.abs() < half && l.position.y.abs() < half);
-                assert!(l.position.z < half && l.position.z > top, "{l:?}");
+                assert!(
+                    l.position().unwrap().x.abs() < half && l.position().unwrap().y.abs() < half
+                );
+                assert!(
+                    l.position().unwrap().z < half && l.position().unwrap().z > top,
+                    "{l:?}"
+                );
             }
             let eye = s.camera.from;
             assert!(eye.abs().max_element() < half);
@@ -411,17 +416,21 @@ mod tests {
     #[test]
     fn renders_without_reflection_or_refraction_rays() {
         use crate::accel::AccelKind;
-        use crate::render::{render, NoProgress, RenderSettings};
+        use crate::render::{NoProgress, RenderSettings};
         let s = jitter(2, 1.0, DEFAULT_SEED);
         let settings = RenderSettings {
             width: 32,
             height: 24,
             ..RenderSettings::for_scene(&s)
         };
-        let p = crate::pipeline::prepare(&s, AccelKind::Bvh, crate::PolygonMode::Triangulate);
-        let c = render(&s, &p.geometry, &p.accel, &settings, None, &NoProgress)
-            .unwrap()
-            .counters;
+        let p = crate::PreparedScene::new(
+            s,
+            AccelKind::Bvh,
+            crate::PolygonMode::Triangulate,
+            &Default::default(),
+        )
+        .unwrap();
+        let c = p.render(&settings, None, &NoProgress).unwrap().counters;
         // Inside a closed room every eye ray hits something.
         assert_eq!((c.eye, c.eye_hit), (32 * 24, 32 * 24));
         assert_eq!((c.reflect, c.refract), (0, 0));

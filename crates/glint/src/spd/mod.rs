@@ -30,8 +30,8 @@ mod teapot_data;
 mod tetra;
 mod tree;
 
-pub use jitter::DEFAULT_SEED;
 pub use crate::scene::{SceneSink, TreeBuilder};
+pub use jitter::DEFAULT_SEED;
 
 use crate::error::{Error, Result};
 use crate::scene::{PrimitiveCounts, Scene};
@@ -519,7 +519,7 @@ mod tests {
             // Resolution 3: 12·3² triangles per sphere, 8·3 per cone.
             assert_eq!(c.patch, spheres * 108 + cones * 24, "{name}");
             assert_eq!(gen(name).primitive_counts(&o).unwrap(), c);
-            for o in &scene.objects {
+            for o in scene.flat_primitives() {
                 if let Shape::Patch(p) = &o.shape {
                     assert_eq!(p.vertices.len(), 3);
                     assert!(p.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-5));
@@ -533,14 +533,14 @@ mod tests {
         let curves = gen("balls").generate(&options(1, false)).unwrap();
         let tess = gen("balls").generate(&options(1, true)).unwrap();
         let spheres: Vec<_> = curves
-            .objects
-            .iter()
+            .flat_primitives()
+            .into_iter()
             .filter_map(|o| match &o.shape {
                 Shape::Sphere(s) => Some(*s),
                 _ => None,
             })
             .collect();
-        let patches: Vec<_> = tess.objects[1..].iter().collect();
+        let patches: Vec<_> = tess.flat_primitives().into_iter().skip(1).collect();
         for (k, chunk) in patches.chunks(108).enumerate() {
             let s = spheres[k];
             for o in chunk {
@@ -576,11 +576,11 @@ mod tests {
         assert_eq!(scene.materials.len(), 1 + 6 * 5);
         // lattice: one per primitive.
         let scene = gen("lattice").generate(&options(2, false)).unwrap();
-        assert_eq!(scene.materials.len(), scene.objects.len());
+        assert_eq!(scene.materials.len(), scene.world.len());
         assert!(scene
-            .objects
-            .iter()
+            .flat_primitives()
+            .into_iter()
             .enumerate()
-            .all(|(i, o)| o.material as usize == i));
+            .all(|(i, o)| o.material() as usize == i));
     }
 }
