@@ -24,12 +24,12 @@ pub struct TraceOptions {
     /// Follow the SPD testing procedure: (w+1)x(h+1) corner rays averaged into w x h pixels
     #[arg(long)]
     pub spd: bool,
-    /// Maximum ray-tree depth; the eye ray has depth 1, so 1 means eye and shadow rays only
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=64))]
-    pub max_depth: u32,
-    /// Samples per pixel: stratified and jittered, seeded (ignored with --spd)
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub samples: u32,
+    /// Maximum ray-tree depth; the eye ray has depth 1, so 1 means eye and shadow rays only (default 5; Rayshade scenes: their maxdepth + 1, else 6)
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub max_depth: Option<u32>,
+    /// Samples per pixel: stratified and jittered, seeded (ignored with --spd; default 1, Rayshade scenes n² for their `sample n`, else 9)
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: Option<u32>,
     /// Seed of the sample jitter
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -267,8 +267,12 @@ impl TraceOptions {
         s.width = self.width.unwrap_or(s.width);
         s.height = self.height.unwrap_or(s.height);
         s.spd = self.spd;
-        s.max_depth = self.max_depth;
-        s.samples = if self.spd { 1 } else { self.samples };
+        s.max_depth = self.max_depth.unwrap_or(s.max_depth);
+        s.samples = if self.spd {
+            1
+        } else {
+            self.samples.unwrap_or(s.samples)
+        };
         s.seed = self.seed;
         s.two_sided = self.two_sided;
         s.threads = self.threads.unwrap_or(0) as usize;

@@ -138,6 +138,17 @@ pub fn offset_origin(p: Vec3, n: Vec3) -> Vec3 {
     Vec3::new(step(p.x, n.x), step(p.y, n.y), step(p.z, n.z))
 }
 
+/// The origin for a ray leaving a surface point along `dir`: pushed to the
+/// side of the geometric normal that `dir` goes into.
+#[inline]
+pub fn leave(point: Vec3, geometric_normal: Vec3, dir: Vec3) -> Vec3 {
+    if dir.dot(geometric_normal) >= 0.0 {
+        offset_origin(point, geometric_normal)
+    } else {
+        offset_origin(point, -geometric_normal)
+    }
+}
+
 /// Mirror direction of `d` about the unit normal `n`.
 #[inline]
 pub fn reflect(d: Vec3, n: Vec3) -> Vec3 {

@@ -70,7 +70,9 @@ impl SlabRay {
         SlabRay {
             origin: [0, 1, 2].map(|a| Vec4::splat(ray.origin[a])),
             inv_dir: [0, 1, 2].map(|a| Vec4::splat(inv[a])),
-            negative: [0, 1, 2].map(|a| ray.dir[a] < 0.0),
+            // By the sign bit: a −0 component has an inverse of −∞, so its
+            // near plane is the max one too.
+            negative: [0, 1, 2].map(|a| ray.dir[a].is_sign_negative()),
         }
     }
 
@@ -382,6 +384,24 @@ mod tests {
         let average = slots as f32 / bvh.nodes.len() as f32;
         assert!(average > 2.5, "{average}");
         assert_eq!(std::mem::size_of::<super::Node>(), 128);
+    }
+
+    #[test]
+    fn directions_with_negative_zero_components_find_their_boxes() {
+        // −Vec3::X is (−1, −0, −0): the inverses of the zeros are −∞.
+        let scene = Scene {
+            world: vec![Node::primitive(
+                Shape::Sphere(Sphere::new(Vec3::new(-3.0, 0.0, 0.0), 1.0, false)),
+                0,
+            )],
+            ..Scene::default()
+        };
+        let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
+        let bvh = Bvh::build(boxes);
+        let ray = Ray::new(Vec3::ZERO, -Vec3::X);
+        assert!(ray.dir.y.is_sign_negative());
+        let hit = bvh.nearest(&geom, &ray, f32::INFINITY, &mut Scratch::new());
+        assert_eq!(hit.map(|h| h.t), Some(2.0));
     }
 
     #[test]

@@ -1,13 +1,22 @@
-//! Eye rays from the NFF view. The field of view spans the centres of the
-//! top and bottom pixel rows (nff.md), so one pixel subtends
-//! `2 tan(angle/2) / (height − 1)` on the image plane at unit distance, the
-//! same horizontally (square pixels). Image coordinates are continuous:
-//! `(x, y)` with `x` in `[0, width]` to the right and `y` in `[0, height]`
-//! downwards; pixel `(i, j)` has its centre at `(i + ½, j + ½)` and its
-//! corners at integer coordinates.
+//! Eye rays from the view. Image coordinates are continuous: `(x, y)` with
+//! `x` in `[0, width]` to the right and `y` in `[0, height]` downwards;
+//! pixel `(i, j)` has its centre at `(i + ½, j + ½)` and its corners at
+//! integer coordinates.
+//!
+//! NFF (nff.md): the field of view spans the centres of the top and bottom
+//! pixel rows, so one pixel subtends `2 tan(angle/2) / (height − 1)` on the
+//! image plane at unit distance, the same horizontally (square pixels).
+//!
+//! Rayshade (spec 5.2): the image plane lies through the look point, the
+//! horizontal field of view spans `W = 2L tan(hfov/2)` and the vertical
+//! `H = 2L tan(vfov/2)` with vfov = hfov·yres/xres unless given (a ratio of
+//! angles, not tangents), and pixel `(i, j)`, rows counted from the bottom,
+//! is centred on screen point `(i, j)`, the view axis passing through screen
+//! point `(xres/2, yres/2)`: half a pixel off a symmetric frustum, kept so
+//! that pictures compare pixel for pixel with Rayshade's.
 
 use crate::math::{Ray, Vec3};
-use crate::scene::Camera;
+use crate::scene::{Camera, Projection};
 
 #[derive(Clone, Copy, Debug)]
 pub struct EyeRays {
@@ -17,11 +26,18 @@ pub struct EyeRays {
     up: Vec3,
     half_width: f32,
     half_height: f32,
+    /// Added to `(x, y)` before centring: `(−½, −½)` for Rayshade's pixel
+    /// centres on integer screen points, 0 for NFF.
+    shift_x: f32,
+    shift_y: f32,
 }
 
 impl EyeRays {
     /// Eye rays for an image of `width × height` pixels seen by `camera`.
     pub fn new(camera: &Camera, width: u32, height: u32) -> EyeRays {
+        if let Projection::Rayshade { vertical } = camera.projection {
+            return EyeRays::rayshade(camera, vertical, width, height);
+        }
         let forward = (camera.at - camera.from).normalize();
         let right = forward.cross(camera.up).normalize();
         let up = right.cross(forward);
@@ -34,14 +50,45 @@ impl EyeRays {
             up: up * pixel,
             half_width: width as f32 * 0.5,
             half_height: height as f32 * 0.5,
+            shift_x: 0.0,
+            shift_y: 0.0,
+        }
+    }
+
+    /// Rayshade's mapping (5.2), in f64 and rounded once.
+    fn rayshade(camera: &Camera, vertical: Option<f32>, width: u32, height: u32) -> EyeRays {
+        let f = |v: Vec3| glam::DVec3::new(v.x as f64, v.y as f64, v.z as f64);
+        let d = f(camera.at) - f(camera.from);
+        let l = d.length();
+        let dir = d / l;
+        let right = dir.cross(f(camera.up)).normalize();
+        let up = right.cross(dir).normalize();
+        let (w, h) = (width.max(1) as f64, height.max(1) as f64);
+        let hfov = camera.angle as f64;
+        let vfov = vertical.map_or(hfov * h / w, |v| v as f64);
+        let screen_w = 2.0 * l * (hfov.to_radians() * 0.5).tan();
+        let screen_h = 2.0 * l * (vfov.to_radians() * 0.5).tan();
+        let g = |v: glam::DVec3| Vec3::new(v.x as f32, v.y as f32, v.z as f32);
+        EyeRays {
+            origin: camera.from,
+            forward: g(d),
+            right: g(right * (screen_w / w)),
+            up: g(up * (screen_h / h)),
+            half_width: (w * 0.5) as f32,
+            half_height: (h * 0.5) as f32,
+            shift_x: -0.5,
+            shift_y: 0.5,
         }
     }
 
     /// The eye ray through image point `(x, y)`.
     #[inline]
     pub fn ray(&self, x: f32, y: f32) -> Ray {
-        let dir =
-            self.forward + self.right * (x - self.half_width) + self.up * (self.half_height - y);
+        // Rayshade's screen point of image point (x, y) is (x − ½, H − ½ − y)
+        // (rows from the bottom); the shifts are 0 for NFF.
+        let dir = self.forward
+            + self.right * (x + self.shift_x - self.half_width)
+            + self.up * (self.half_height - y - self.shift_y);
         Ray::new(self.origin, dir)
     }
 }

@@ -10,6 +10,7 @@
 
 mod camera;
 mod image;
+mod rayshade_tracer;
 mod sampling;
 pub mod shadow_cache;
 mod trace_state;
@@ -17,6 +18,7 @@ mod tracer;
 
 pub use camera::EyeRays;
 pub use image::{quantize, Image};
+pub use rayshade_tracer::{spot_factor, RayshadeTracer};
 pub use sampling::{random_pair, sample_offset, strata};
 pub use shadow_cache::ShadowCacheMode;
 pub use trace_state::TraceState;
@@ -26,7 +28,7 @@ use rayon::prelude::*;
 
 use crate::geometry::CompiledObject;
 use crate::math::Color;
-use crate::scene::Scene;
+use crate::scene::{Scene, ShadingRules};
 use crate::stats::Counters;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -48,22 +50,41 @@ pub struct RenderSettings {
     pub tile_size: u32,
     /// Shadow cache: off, last object, or last object then its voxel.
     pub shadow_cache: ShadowCacheMode,
+    /// Rayshade scenes: a secondary ray is traced only if its contribution
+    /// exceeds this in some channel (6.4).
+    pub cutoff: Color,
+    /// Rayshade scenes: shadows through transparent surfaces (6.9).
+    pub transparent_shadows: bool,
 }
 
 impl RenderSettings {
-    /// Defaults for a scene: its own resolution, depth 5, one sample.
+    /// Defaults for a scene: its own resolution; for NFF depth 5 and one
+    /// sample; for Rayshade what the file says, else its defaults (depth 5
+    /// counted from 0, so 6 here; 3 × 3 samples; cutoff 0.002).
     pub fn for_scene(scene: &Scene) -> RenderSettings {
+        let o = &scene.options;
+        let rayshade = scene.rules == ShadingRules::Rayshade;
         RenderSettings {
             width: scene.camera.width,
             height: scene.camera.height,
             spd: false,
-            max_depth: 5,
-            samples: 1,
+            max_depth: if rayshade {
+                o.max_depth.unwrap_or(5).saturating_add(1)
+            } else {
+                5
+            },
+            samples: if rayshade {
+                o.samples.unwrap_or(3).pow(2)
+            } else {
+                1
+            },
             two_sided: false,
             seed: 0,
             threads: 0,
             tile_size: 16,
             shadow_cache: ShadowCacheMode::Off,
+            cutoff: o.cutoff.unwrap_or(Color::splat(0.002)),
+            transparent_shadows: o.transparent_shadows(),
         }
     }
 
@@ -152,17 +173,32 @@ pub fn render(
         )));
     }
     settings.shadow_cache.check(&root.accel)?;
+    if scene.rules == ShadingRules::Rayshade && settings.shadow_cache != ShadowCacheMode::Off {
+        return Err(crate::Error::Invalid(
+            "the shadow caches work with NFF scenes (Rayshade's shadows pass through transparent surfaces)"
+                .to_string(),
+        ));
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.thread_count())
         .build()
         .map_err(|e| crate::Error::Invalid(format!("cannot start render threads: {e}")))?;
-    let tracer = Tracer::new(
-        scene,
-        root,
-        settings.max_depth,
-        settings.two_sided,
-        settings.shadow_cache,
-    );
+    let tracer = match scene.rules {
+        ShadingRules::Nff => AnyTracer::Nff(Tracer::new(
+            scene,
+            root,
+            settings.max_depth,
+            settings.two_sided,
+            settings.shadow_cache,
+        )),
+        ShadingRules::Rayshade => AnyTracer::Rayshade(RayshadeTracer::new(
+            scene,
+            root,
+            settings.max_depth,
+            settings.cutoff,
+            settings.transparent_shadows,
+        )),
+    };
     let eye = EyeRays::new(&scene.camera, settings.width, settings.height);
     // In SPD mode the samples are the corners of the window's pixels.
     let grid = if settings.spd {
@@ -219,9 +255,32 @@ pub fn render(
     Ok(RenderOutput { image, counters })
 }
 
+/// The tracer of the scene's shading rules.
+enum AnyTracer<'a> {
+    Nff(Tracer<'a>),
+    Rayshade(RayshadeTracer<'a>),
+}
+
+impl AnyTracer<'_> {
+    fn new_state(&self) -> TraceState {
+        match self {
+            AnyTracer::Nff(t) => t.new_state(),
+            AnyTracer::Rayshade(_) => TraceState::new(ShadowCacheMode::Off, 0, 1),
+        }
+    }
+
+    #[inline]
+    fn trace_eye_ray(&self, ray: &crate::math::Ray, state: &mut TraceState) -> Color {
+        match self {
+            AnyTracer::Nff(t) => t.trace_eye_ray(ray, state),
+            AnyTracer::Rayshade(t) => t.trace_eye_ray(ray, state),
+        }
+    }
+}
+
 /// The average of the pixel's samples (centre, or stratified jittered).
 fn pixel_color(
-    tracer: &Tracer,
+    tracer: &AnyTracer,
     eye: &EyeRays,
     settings: &RenderSettings,
     x: u32,

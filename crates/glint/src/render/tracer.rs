@@ -10,7 +10,7 @@
 use super::shadow_cache::{Occluders, RayTreeNode, ShadowCacheMode};
 use super::trace_state::TraceState;
 use crate::geometry::CompiledObject;
-use crate::math::{offset_origin, reflect, refract, Color, Ray, Vec3};
+use crate::math::{leave, reflect, refract, Color, Ray, Vec3};
 use crate::scene::{Material, Scene};
 
 const DEFAULT_MATERIAL: Material = Material::DEFAULT;
@@ -27,17 +27,6 @@ pub struct Tracer<'a> {
     intensity: f32,
     shadow_cache: ShadowCacheMode,
     occluders: Occluders<'a>,
-}
-
-/// The origin for a ray leaving a surface point along `dir`: pushed to the
-/// side of the geometric normal that `dir` goes into.
-#[inline]
-fn leave(point: Vec3, geometric_normal: Vec3, dir: Vec3) -> Vec3 {
-    if dir.dot(geometric_normal) >= 0.0 {
-        offset_origin(point, geometric_normal)
-    } else {
-        offset_origin(point, -geometric_normal)
-    }
 }
 
 impl<'a> Tracer<'a> {
