@@ -15,6 +15,8 @@ mod axis_frame;
 mod cone;
 mod disc;
 mod extent;
+mod heightfield;
+mod hyperboloid;
 mod infinite_plane;
 mod patch;
 mod polygon;
@@ -33,13 +35,13 @@ pub use axis_frame::{axis_frame, turn_around};
 pub use cone::Cone;
 pub use disc::Disc;
 pub use extent::Extent;
+pub use heightfield::Heightfield;
+pub use hyperboloid::Hyperboloid;
 pub use infinite_plane::InfinitePlane;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
-pub use primitive::{
-    is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED,
-};
+pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use sphere::Sphere;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
@@ -58,6 +60,8 @@ macro_rules! simple_primitives {
             AxisBox(AxisBox) = "box",
             InfinitePlane(InfinitePlane) = "plane",
             Disc(Disc) = "disc",
+            Heightfield(Box<Heightfield>) = "heightfield",
+            Hyperboloid(Hyperboloid) = "hyperboloid",
         }
     };
 }
