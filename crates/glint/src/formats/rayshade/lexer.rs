@@ -54,7 +54,7 @@ keywords! {
     Light = "light", List = "list", Lookp = "lookp", Map = "map", Marble = "marble",
     Maxdepth = "maxdepth", Mist = "mist", Mount = "mount", Name = "name",
     Nojitter = "nojitter", Noshadow = "noshadow", Object = "object", Outfile = "outfile",
-    Planar = "planar", Plane = "plane", Point = "point", Poly = "poly" | "polygon",
+    Planar = "planar", Plane = "plane", Point = "point", Poly = "polygon" | "poly",
     Print = "print", Quiet = "quiet", Range = "range", Reflect = "reflect" | "reflective",
     Report = "report", Rotate = "rotate", Sample = "sample", Scale = "scale",
     Screen = "screen" | "resolution", Shadowtransp = "shadowtransp", Shutter = "shutter",

@@ -31,6 +31,7 @@ use crate::scene::{Scene, TreeBuilder};
 use preprocess_shim as preprocess;
 use preprocess::{PreprocessOptions, Preprocessed};
 
+#[derive(Debug)]
 pub struct RayshadeScene {
     pub scene: Scene,
     /// `FILE:LINE:COLUMN: warning: …` lines, in the order found.

@@ -159,6 +159,7 @@ impl Parser<'_> {
                 self.pos -= 1;
                 attr
             }
+            (Tok::Ident(_), _) => false,
             _ => self.at_surface(),
         };
         let explicit = if has_surface { Some(self.surface_spec("after object")?.id) } else { None };

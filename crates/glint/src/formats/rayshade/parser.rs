@@ -246,7 +246,7 @@ impl<'a> Parser<'a> {
     /// Refuses a glint extension in strict mode.
     pub fn extension(&self, offset: usize, what: &str) -> PResult<()> {
         if self.strict {
-            return Err(self.error_at(offset, format!("{what} is a glint extension, refused in strict mode")));
+            return Err(self.error_at(offset, format!("{what} a glint extension, refused in strict mode")));
         }
         Ok(())
     }

@@ -144,6 +144,9 @@ impl State {
         let mut in_comment = false;
         for (n, raw) in text.split('\n').enumerate() {
             let line = n + 1;
+            if n > 0 {
+                self.out.text.push('\n');
+            }
             let err = |message: String| Error::Parse {
                 file: name.to_string(),
                 line,
@@ -196,6 +199,8 @@ impl State {
                         self.depth += 1;
                         self.file(&inc, &p.display().to_string(), p.clone(), &inc_dir)?;
                         self.depth -= 1;
+                        // The included text ends where this line's text goes.
+                        self.out.text.push('\n');
                     }
                     _ => return Err(err(format!("unsupported directive '#{word}'"))),
                 }
@@ -227,7 +232,6 @@ impl State {
             line,
         });
         self.out.text.push_str(text);
-        self.out.text.push('\n');
     }
 
     fn define(&mut self, rest: &str) -> Result<(), String> {

@@ -17,7 +17,10 @@ use super::lexer::{Kw, Tok};
 use super::parser::{Item, PResult, Parser};
 use crate::math::Vec3;
 use crate::scene::{Node, SurfaceId, EPS};
-use crate::shapes::{uv, AxisBox, Cone, Disc, InfinitePlane, Patch, Polygon, Shape, Sphere};
+use crate::formats::heightfield::read_heightfield;
+use crate::shapes::{
+    uv, AxisBox, Cone, Disc, Heightfield, Hyperboloid, InfinitePlane, Patch, Polygon, Shape, Sphere,
+};
 
 /// What a primitive statement made: a shape, several (capped), or nothing.
 enum Made {
@@ -35,7 +38,7 @@ impl Parser<'_> {
         let name = match k {
             Some(k) => k.name(),
             None => {
-                self.extension(at, "hyperboloid")?;
+                self.extension(at, "hyperboloid is")?;
                 "hyperboloid"
             }
         };
@@ -100,7 +103,27 @@ impl Parser<'_> {
             Some(Kw::Triangle) => self.triangle(at, false)?,
             Some(Kw::Triangleuv) => self.triangle(at, true)?,
             Some(Kw::Poly) => self.polygon()?,
-            Some(Kw::Torus) | Some(Kw::Blob) | Some(Kw::Heightfield) | None => {
+            Some(Kw::Heightfield) => self.heightfield()?,
+            None => {
+                let rb = self.real32("hyperboloid bottom radius")?;
+                let bottom = self.vec3("hyperboloid bottom")?;
+                let rt = self.real32("hyperboloid top radius")?;
+                let top = self.vec3("hyperboloid top")?;
+                let w = self.real32("hyperboloid waist radius")?;
+                let capped = self.capped()?;
+                match Hyperboloid::new(rb, bottom, rt, top, w) {
+                    None => Made::Dropped(format!(
+                        "radii {rb}, {rt} and waist {w} need 0 < waist <= both end radii, and the ends must differ"
+                    )),
+                    Some(h) if capped => {
+                        let mut shapes = vec![Shape::Hyperboloid(h)];
+                        shapes.extend(caps(bottom, rb, top, rt));
+                        Made::Capped(shapes)
+                    }
+                    Some(h) => Made::One(Shape::Hyperboloid(h)),
+                }
+            }
+            Some(Kw::Torus) | Some(Kw::Blob) => {
                 return Err(self.error_at(at, format!("{name} is not supported yet")));
             }
             Some(_) => return Err(self.unexpected("an object")),
@@ -142,10 +165,22 @@ impl Parser<'_> {
         Ok(if is_surface { Some(self.surface_spec("heightfield")?.id) } else { None })
     }
 
+    /// `heightfield [s] file` (15): the file is read now.
+    fn heightfield(&mut self) -> PResult<Made> {
+        let at = self.offset();
+        let path = self.existing_file("heightfield file")?;
+        let samples = read_heightfield(&path)
+            .map_err(|e| self.error_at(at, format!("cannot read heightfield file '{}': {e}", path.display())))?;
+        Ok(match Heightfield::new(samples) {
+            Some(h) => Made::One(Shape::Heightfield(Box::new(h))),
+            None => Made::Dropped("every triangle is a hole".into()),
+        })
+    }
+
     /// Takes the extension word `capped` if it follows.
     fn capped(&mut self) -> PResult<bool> {
         if matches!(self.peek(), Tok::Ident(s) if s == "capped") {
-            self.extension(self.offset(), "capped")?;
+            self.extension(self.offset(), "capped is")?;
             self.bump();
             return Ok(true);
         }

@@ -99,11 +99,21 @@ impl Parser<'_> {
 
     /// A surface specification (8.3); `what` names where it is expected.
     pub fn surface_spec(&mut self, what: &str) -> PResult<SurfRef> {
+        match self.surface_value(what)? {
+            (Some(r), _) => Ok(r),
+            (None, s) => Ok(self.register(s)),
+        }
+    }
+
+    /// A surface specification's value, and the surface it is when it is
+    /// an existing one (a name or `cursurf` without attributes); new
+    /// attribute lists are left for the caller to register.
+    fn surface_value(&mut self, what: &str) -> PResult<(Option<SurfRef>, Surface)> {
         let base = match self.peek().clone() {
             _ if self.at_attribute() => {
                 let mut s = Surface::fresh();
                 self.attributes(&mut s)?;
-                return Ok(self.register(s));
+                return Ok((None, s));
             }
             Tok::Kw(Kw::Cursurf) => {
                 self.bump();
@@ -120,11 +130,12 @@ impl Parser<'_> {
             _ => return Err(self.unexpected(&format!("a surface ({what}: attributes, a surface name or cursurf)"))),
         };
         if !self.at_attribute() {
-            return Ok(base);
+            let s = base.surface.clone();
+            return Ok((Some(base), s));
         }
         let mut s = base.surface;
         self.attributes(&mut s)?;
-        Ok(self.register(s))
+        Ok((None, s))
     }
 
     /// The optional surface after a primitive keyword: absent when the
@@ -148,7 +159,7 @@ impl Parser<'_> {
             Tok::Ident(s) => s != "hyperboloid" || self.surfaces.get(s).is_some(),
             _ => self.at_surface(),
         };
-        let surface = if spec_follows { self.surface_spec("the definition")?.surface } else { Surface::fresh() };
+        let surface = if spec_follows { self.surface_value("the definition")?.1 } else { Surface::fresh() };
         if surface.transp > EPS && surface.index <= 0.0 {
             return Err(self.error_at(at, format!("surface '{name}' is transparent with index {} (it must be positive)", surface.index)));
         }

@@ -18,6 +18,10 @@ impl Parser<'_> {
     pub fn file_name(&mut self, what: &str) -> PResult<String> {
         match self.peek().clone() {
             Tok::Ident(s) | Tok::Path(s) => {
+                let at = self.offset();
+                if self.src.text.as_bytes().get(at) == Some(&b'"') {
+                    self.extension(at, "quoted file names are")?;
+                }
                 self.bump();
                 Ok(s)
             }
