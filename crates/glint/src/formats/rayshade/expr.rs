@@ -15,7 +15,7 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use super::lexer::{Token, Tok};
+use super::lexer::{Tok, Token};
 
 /// Deepest nesting of an expression, through variables too: keeps the
 /// recursive parser and evaluator far from the end of the stack.
@@ -29,7 +29,10 @@ pub struct ExprError {
 }
 
 fn fail<T>(offset: usize, message: impl Into<String>) -> Result<T, ExprError> {
-    Err(ExprError { offset, message: message.into() })
+    Err(ExprError {
+        offset,
+        message: message.into(),
+    })
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -156,7 +159,10 @@ impl Expr {
                         let (i, j) = (x as i64, y as i64);
                         if j == 0 {
                             if check {
-                                return fail(*at, "remainder by zero ('%' with a divisor that truncates to 0)");
+                                return fail(
+                                    *at,
+                                    "remainder by zero ('%' with a divisor that truncates to 0)",
+                                );
                             }
                             0.0
                         } else {
@@ -227,10 +233,16 @@ impl Variables {
     /// their value, others as the expression.
     pub fn define(&mut self, name: &str, expr: Expr, offset: usize) -> Result<(), ExprError> {
         if predefined(name).is_some() || Func::from_name(name).is_some() {
-            return fail(offset, format!("'{name}' is predefined and cannot be redefined"));
+            return fail(
+                offset,
+                format!("'{name}' is predefined and cannot be redefined"),
+            );
         }
         if self.defined.contains_key(name) {
-            return fail(offset, format!("variable '{name}' is already defined (symbol redefined)"));
+            return fail(
+                offset,
+                format!("variable '{name}' is already defined (symbol redefined)"),
+            );
         }
         let stored = if expr.varies() {
             let depth = expr.depth();
@@ -251,11 +263,21 @@ impl Variables {
 /// the matching `)`; `pos` indexes `toks` (at the token after the `(`).
 pub fn parse_paren(toks: &[Token], pos: &mut usize, vars: &Variables) -> Result<Expr, ExprError> {
     let open = toks.get(pos.saturating_sub(1)).map_or(0, |t| t.start);
-    let mut p = ExprParser { toks, pos, vars, nest: 0 };
+    let mut p = ExprParser {
+        toks,
+        pos,
+        vars,
+        nest: 0,
+    };
     let e = p.expr()?;
     p.close()?;
     if e.depth() > MAX_DEPTH {
-        return fail(open, format!("expression nested too deeply (more than {MAX_DEPTH} levels, counting variables)"));
+        return fail(
+            open,
+            format!(
+                "expression nested too deeply (more than {MAX_DEPTH} levels, counting variables)"
+            ),
+        );
     }
     Ok(e)
 }
@@ -273,7 +295,10 @@ impl ExprParser<'_, '_> {
     }
 
     fn offset(&self) -> usize {
-        self.toks.get(*self.pos).or(self.toks.last()).map_or(0, |t| t.start)
+        self.toks
+            .get(*self.pos)
+            .or(self.toks.last())
+            .map_or(0, |t| t.start)
     }
 
     fn unexpected<T>(&self, expected: &str) -> Result<T, ExprError> {
@@ -285,13 +310,19 @@ impl ExprParser<'_, '_> {
             Some(Tok::Ident(s)) | Some(Tok::Path(s)) => format!("'{s}'"),
             Some(t) => format!("'{}'", symbol(t)),
         };
-        fail(self.offset(), format!("expected {expected} in the expression, found {found}"))
+        fail(
+            self.offset(),
+            format!("expected {expected} in the expression, found {found}"),
+        )
     }
 
     fn deeper(&mut self) -> Result<(), ExprError> {
         self.nest += 1;
         if self.nest > MAX_DEPTH {
-            return fail(self.offset(), format!("expression nested too deeply (more than {MAX_DEPTH} levels)"));
+            return fail(
+                self.offset(),
+                format!("expression nested too deeply (more than {MAX_DEPTH} levels)"),
+            );
         }
         Ok(())
     }
@@ -386,7 +417,9 @@ impl ExprParser<'_, '_> {
                         *self.pos += 1;
                         self.call(f, &name, at)
                     }
-                    (Some(_), false) => fail(at, format!("'{name}' is a function: call it as {name}(…)")),
+                    (Some(_), false) => {
+                        fail(at, format!("'{name}' is a function: call it as {name}(…)"))
+                    }
                     (None, true) if self.vars.lookup(&name).is_some() => {
                         fail(at, format!("'{name}' is a variable, not a function"))
                     }
@@ -417,7 +450,10 @@ impl ExprParser<'_, '_> {
         if args.len() != f.arity() {
             let n = f.arity();
             let s = if n == 1 { "" } else { "s" };
-            return fail(at, format!("{name} takes {n} argument{s}, found {}", args.len()));
+            return fail(
+                at,
+                format!("{name} takes {n} argument{s}, found {}", args.len()),
+            );
         }
         Ok(Expr::Call(f, args, at))
     }
@@ -453,7 +489,10 @@ mod tests {
     }
 
     fn value(text: &str) -> f64 {
-        parse(text, &Variables::default()).unwrap().eval_checked(0.0, 0.0).unwrap()
+        parse(text, &Variables::default())
+            .unwrap()
+            .eval_checked(0.0, 0.0)
+            .unwrap()
     }
 
     fn error(text: &str) -> ExprError {
@@ -500,26 +539,59 @@ mod tests {
     #[test]
     fn errors_point_at_their_token() {
         // Offsets are bytes from the start of the text.
-        assert_eq!(error("(1 / 0)"), ExprError { offset: 3, message: "division by zero".into() });
+        assert_eq!(
+            error("(1 / 0)"),
+            ExprError {
+                offset: 3,
+                message: "division by zero".into()
+            }
+        );
         assert_eq!(error("(1 % 0.5)").offset, 3);
         assert_eq!(error("(sqrt(-1))").offset, 1);
         assert_eq!(error("(10^400)").offset, 3);
-        assert_eq!(error("(sin(1, 2))").message, "sin takes 1 argument, found 2");
-        assert_eq!(error("(hypot(1))").message, "hypot takes 2 arguments, found 1");
-        assert_eq!(error("(sin)").message, "'sin' is a function: call it as sin(…)");
-        assert_eq!(error("(pi(2))").message, "'pi' is a variable, not a function");
-        assert_eq!(error("(x + 1)"), ExprError { offset: 1, message: "undefined variable 'x'".into() });
+        assert_eq!(
+            error("(sin(1, 2))").message,
+            "sin takes 1 argument, found 2"
+        );
+        assert_eq!(
+            error("(hypot(1))").message,
+            "hypot takes 2 arguments, found 1"
+        );
+        assert_eq!(
+            error("(sin)").message,
+            "'sin' is a function: call it as sin(…)"
+        );
+        assert_eq!(
+            error("(pi(2))").message,
+            "'pi' is a variable, not a function"
+        );
+        assert_eq!(
+            error("(x + 1)"),
+            ExprError {
+                offset: 1,
+                message: "undefined variable 'x'".into()
+            }
+        );
         assert_eq!(error("(1 + )").offset, 5);
-        assert_eq!(error("(1 2)").message, "expected an operator or ')' in the expression, found the number 2");
-        assert_eq!(error("(a/b)").message, "expected a number, a name or '(' in the expression, found 'a/b'");
+        assert_eq!(
+            error("(1 2)").message,
+            "expected an operator or ')' in the expression, found the number 2"
+        );
+        assert_eq!(
+            error("(a/b)").message,
+            "expected a number, a name or '(' in the expression, found 'a/b'"
+        );
     }
 
     #[test]
     fn time_varying_expressions_are_detected_through_variables() {
         let mut vars = Variables::default();
-        vars.define("speed", parse("(2 * 3)", &vars).unwrap(), 0).unwrap();
-        vars.define("x", parse("(speed * time)", &vars).unwrap(), 0).unwrap();
-        vars.define("y", parse("(linear(0, 1, 2, 3))", &vars).unwrap(), 0).unwrap();
+        vars.define("speed", parse("(2 * 3)", &vars).unwrap(), 0)
+            .unwrap();
+        vars.define("x", parse("(speed * time)", &vars).unwrap(), 0)
+            .unwrap();
+        vars.define("y", parse("(linear(0, 1, 2, 3))", &vars).unwrap(), 0)
+            .unwrap();
         let speed = parse("(speed + 1)", &vars).unwrap();
         assert!(!speed.varies());
         assert_eq!(speed.eval(5.0, 0.0), 7.0);
@@ -529,7 +601,11 @@ mod tests {
         let y = parse("(y)", &vars).unwrap();
         assert!(y.varies());
         assert_eq!([-1.0, 1.0, 5.0].map(|t| y.eval(t, 0.0)), [1.0, 2.0, 3.0]);
-        assert!(vars.define("x", Expr::Num(1.0), 7).unwrap_err().message.contains("already defined"));
+        assert!(vars
+            .define("x", Expr::Num(1.0), 7)
+            .unwrap_err()
+            .message
+            .contains("already defined"));
         assert!(vars.define("pi", Expr::Num(1.0), 7).is_err());
         assert!(vars.define("sin", Expr::Num(1.0), 7).is_err());
     }
@@ -541,7 +617,8 @@ mod tests {
         let signs = format!("({}1)", "-".repeat(10_000));
         assert!(error(&signs).message.contains("nested too deeply"));
         let mut vars = Variables::default();
-        vars.define("v0", parse("(time)", &vars).unwrap(), 0).unwrap();
+        vars.define("v0", parse("(time)", &vars).unwrap(), 0)
+            .unwrap();
         let mut refused = false;
         for i in 1..1000 {
             match parse(&format!("(v{} + 1)", i - 1), &vars) {

@@ -117,7 +117,11 @@ pub fn tokenize(text: &str) -> Vec<Token> {
             b'#' if line_start => {
                 let end = line_end(b, i);
                 if !is_line_marker(&text[i + 1..end]) {
-                    out.push(error(i, i + 1, "unexpected preprocessor directive (a line starting with '#')"));
+                    out.push(error(
+                        i,
+                        i + 1,
+                        "unexpected preprocessor directive (a line starting with '#')",
+                    ));
                 }
                 i = end;
                 continue;
@@ -126,7 +130,11 @@ pub fn tokenize(text: &str) -> Vec<Token> {
                 match text[i + 2..].find("*/") {
                     Some(k) => i += k + 4,
                     None => {
-                        out.push(error(i, i + 2, "unterminated comment (a '/*' without '*/')"));
+                        out.push(error(
+                            i,
+                            i + 2,
+                            "unterminated comment (a '/*' without '*/')",
+                        ));
                         i = b.len();
                     }
                 }
@@ -152,7 +160,11 @@ pub fn tokenize(text: &str) -> Vec<Token> {
             _ => None,
         };
         if let Some(tok) = single {
-            out.push(Token { tok, start, end: i + 1 });
+            out.push(Token {
+                tok,
+                start,
+                end: i + 1,
+            });
             i += 1;
             continue;
         }
@@ -160,29 +172,53 @@ pub fn tokenize(text: &str) -> Vec<Token> {
             let end = b[i + 1..].iter().position(|&x| x == b'"' || x == b'\n');
             match end.map(|k| i + 1 + k) {
                 Some(k) if b[k] == b'"' => {
-                    out.push(Token { tok: Tok::Path(text[i + 1..k].to_string()), start, end: k + 1 });
+                    out.push(Token {
+                        tok: Tok::Path(text[i + 1..k].to_string()),
+                        start,
+                        end: k + 1,
+                    });
                     i = k + 1;
                 }
                 _ => {
-                    out.push(error(i, i + 1, "unterminated file name (a '\"' without its closing '\"')"));
+                    out.push(error(
+                        i,
+                        i + 1,
+                        "unterminated file name (a '\"' without its closing '\"')",
+                    ));
                     i = line_end(b, i);
                 }
             }
             continue;
         }
-        let word = if c.is_ascii_alphabetic() { ident_len(b, i) } else { 0 };
+        let word = if c.is_ascii_alphabetic() {
+            ident_len(b, i)
+        } else {
+            0
+        };
         let number = number_len(b, i);
         let path = path_len(b, i);
         let longest = word.max(number).max(path);
         if longest == 0 && c == b'/' {
-            out.push(Token { tok: Tok::Slash, start, end: i + 1 });
+            out.push(Token {
+                tok: Tok::Slash,
+                start,
+                end: i + 1,
+            });
             i += 1;
             continue;
         }
         if longest == 0 {
             let ch = text[i..].chars().next().unwrap_or('?');
-            let shown = if ch.is_ascii_graphic() { format!("'{ch}'") } else { format!("{:?}", ch) };
-            out.push(error(i, i + ch.len_utf8(), &format!("illegal character {shown}")));
+            let shown = if ch.is_ascii_graphic() {
+                format!("'{ch}'")
+            } else {
+                format!("{:?}", ch)
+            };
+            out.push(error(
+                i,
+                i + ch.len_utf8(),
+                &format!("illegal character {shown}"),
+            ));
             i += ch.len_utf8();
             continue;
         }
@@ -197,19 +233,34 @@ pub fn tokenize(text: &str) -> Vec<Token> {
         } else {
             Tok::Path(s.to_string())
         };
-        out.push(Token { tok, start, end: i + longest });
+        out.push(Token {
+            tok,
+            start,
+            end: i + longest,
+        });
         i += longest;
     }
-    out.push(Token { tok: Tok::Eof, start: b.len(), end: b.len() });
+    out.push(Token {
+        tok: Tok::Eof,
+        start: b.len(),
+        end: b.len(),
+    });
     out
 }
 
 fn error(start: usize, end: usize, message: &str) -> Token {
-    Token { tok: Tok::Error(message.to_string()), start, end }
+    Token {
+        tok: Tok::Error(message.to_string()),
+        start,
+        end,
+    }
 }
 
 fn line_end(b: &[u8], i: usize) -> usize {
-    b[i..].iter().position(|&x| x == b'\n').map_or(b.len(), |k| i + k)
+    b[i..]
+        .iter()
+        .position(|&x| x == b'\n')
+        .map_or(b.len(), |k| i + k)
 }
 
 /// `# 12 "file" 1 2`, `# 12` or `#line 12 "file"` (after the `#`).
@@ -232,7 +283,10 @@ fn ident_len(b: &[u8], i: usize) -> usize {
 }
 
 fn digits(b: &[u8], i: usize) -> usize {
-    b[i.min(b.len())..].iter().take_while(|c| c.is_ascii_digit()).count()
+    b[i.min(b.len())..]
+        .iter()
+        .take_while(|c| c.is_ascii_digit())
+        .count()
 }
 
 /// `42`, `42.`, `4.2`, `.5`, each with an optional exponent; `1e5`.
@@ -296,7 +350,11 @@ mod tests {
     use super::*;
 
     fn toks(text: &str) -> Vec<Tok> {
-        tokenize(text).into_iter().map(|t| t.tok).filter(|t| *t != Tok::Eof).collect()
+        tokenize(text)
+            .into_iter()
+            .map(|t| t.tok)
+            .filter(|t| *t != Tok::Eof)
+            .collect()
     }
 
     fn id(s: &str) -> Tok {
@@ -310,15 +368,27 @@ mod tests {
     #[test]
     fn identifiers_take_dots_dashes_and_underscores() {
         assert_eq!(toks("(x-1)"), vec![Tok::LParen, id("x-1"), Tok::RParen]);
-        assert_eq!(toks("(x - 1)"), vec![Tok::LParen, id("x"), Tok::Minus, Tok::Num(1.0), Tok::RParen]);
-        assert_eq!(toks("planet.map my-surf tile_3"), vec![id("planet.map"), id("my-surf"), id("tile_3")]);
-        assert_eq!(toks("spheres sphere1 box.x Sphere"), vec![id("spheres"), id("sphere1"), id("box.x"), id("Sphere")]);
+        assert_eq!(
+            toks("(x - 1)"),
+            vec![Tok::LParen, id("x"), Tok::Minus, Tok::Num(1.0), Tok::RParen]
+        );
+        assert_eq!(
+            toks("planet.map my-surf tile_3"),
+            vec![id("planet.map"), id("my-surf"), id("tile_3")]
+        );
+        assert_eq!(
+            toks("spheres sphere1 box.x Sphere"),
+            vec![id("spheres"), id("sphere1"), id("box.x"), id("Sphere")]
+        );
     }
 
     #[test]
     fn numbers_stop_where_their_form_ends() {
         assert_eq!(toks("1x"), vec![Tok::Num(1.0), id("x")]);
-        assert_eq!(toks("42. 4.2 4.2e3 .5 .5E-2 1e5"), [42.0, 4.2, 4200.0, 0.5, 0.005, 1e5].map(Tok::Num).to_vec());
+        assert_eq!(
+            toks("42. 4.2 4.2e3 .5 .5E-2 1e5"),
+            [42.0, 4.2, 4200.0, 0.5, 0.005, 1e5].map(Tok::Num).to_vec()
+        );
         assert_eq!(toks("1e"), vec![Tok::Num(1.0), id("e")]);
         assert_eq!(toks("2e-x"), vec![Tok::Num(2.0), id("e-x")]);
         assert_eq!(toks("-.5"), vec![Tok::Minus, Tok::Num(0.5)]);
@@ -328,25 +398,61 @@ mod tests {
     #[test]
     fn keywords_are_whole_words_and_synonyms_merge() {
         assert_eq!(toks("sphere"), vec![Tok::Kw(Kw::Sphere)]);
-        assert_eq!(toks("polygon poly"), vec![Tok::Kw(Kw::Poly), Tok::Kw(Kw::Poly)]);
-        assert_eq!(toks("reflective resolution translucency transparent"), [Kw::Reflect, Kw::Screen, Kw::Translu, Kw::Transp].map(Tok::Kw).to_vec());
-        assert_eq!(toks("samples rotd time"), vec![id("samples"), id("rotd"), id("time")]);
+        assert_eq!(
+            toks("polygon poly"),
+            vec![Tok::Kw(Kw::Poly), Tok::Kw(Kw::Poly)]
+        );
+        assert_eq!(
+            toks("reflective resolution translucency transparent"),
+            [Kw::Reflect, Kw::Screen, Kw::Translu, Kw::Transp]
+                .map(Tok::Kw)
+                .to_vec()
+        );
+        assert_eq!(
+            toks("samples rotd time"),
+            vec![id("samples"), id("rotd"), id("time")]
+        );
     }
 
     #[test]
     fn path_names_need_a_slash_and_end_in_an_identifier() {
-        assert_eq!(toks("/usr/u/utah/img/mandrill.rle"), vec![path("/usr/u/utah/img/mandrill.rle")]);
-        assert_eq!(toks("../maps/wood.map ./x.rle maps/x.map"), vec![path("../maps/wood.map"), path("./x.rle"), path("maps/x.map")]);
+        assert_eq!(
+            toks("/usr/u/utah/img/mandrill.rle"),
+            vec![path("/usr/u/utah/img/mandrill.rle")]
+        );
+        assert_eq!(
+            toks("../maps/wood.map ./x.rle maps/x.map"),
+            vec![
+                path("../maps/wood.map"),
+                path("./x.rle"),
+                path("maps/x.map")
+            ]
+        );
         assert_eq!(toks("(a/b)"), vec![Tok::LParen, path("a/b"), Tok::RParen]);
-        assert_eq!(toks("(pi/2)"), vec![Tok::LParen, id("pi"), Tok::Slash, Tok::Num(2.0), Tok::RParen]);
+        assert_eq!(
+            toks("(pi/2)"),
+            vec![
+                Tok::LParen,
+                id("pi"),
+                Tok::Slash,
+                Tok::Num(2.0),
+                Tok::RParen
+            ]
+        );
         assert_eq!(toks("a/ b"), vec![id("a"), Tok::Slash, id("b")]);
         assert_eq!(toks("\"my file.png\""), vec![path("my file.png")]);
     }
 
     #[test]
     fn comments_whitespace_and_line_markers_are_skipped() {
-        assert_eq!(toks("a /* b\n c */ d // e f\r\n\x0cg"), vec![id("a"), id("d"), id("g")]);
-        assert_eq!(toks("# 12 \"x.ray\"\n#line 3\nsphere"), vec![Tok::Kw(Kw::Sphere)]);
+        assert_eq!(
+            toks("a /* b\n c */ d // e f\r\n\x0cg"),
+            vec![id("a"), id("d"), id("g")]
+        );
+        assert_eq!(
+            toks("# 12 \"x.ray\"\n#line 3\nsphere"),
+            vec![Tok::Kw(Kw::Sphere)]
+        );
         assert!(matches!(toks("#define X 1")[0], Tok::Error(_)));
         assert!(matches!(toks("a # b")[1], Tok::Error(_)));
         assert!(matches!(toks("/* open")[0], Tok::Error(_)));

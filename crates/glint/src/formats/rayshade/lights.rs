@@ -20,7 +20,8 @@ impl Parser<'_> {
         let color = self.intensity("light intensity")?;
         let at = self.offset();
         let Some(k) = self.peek_kw() else {
-            return Err(self.unexpected("a light kind (ambient, point, directional, extended, spot or area)"));
+            return Err(self
+                .unexpected("a light kind (ambient, point, directional, extended, spot or area)"));
         };
         self.bump();
         let mut kinds = Vec::new();
@@ -30,11 +31,15 @@ impl Parser<'_> {
                 self.b.ambient(color);
                 return Ok(());
             }
-            Kw::Point => kinds.push(LightKind::Point { position: self.vec3("light position")? }),
+            Kw::Point => kinds.push(LightKind::Point {
+                position: self.vec3("light position")?,
+            }),
             Kw::Directional => {
                 let d = self.vec3("light direction")?;
                 let Some(direction) = d.try_normalize() else {
-                    return Err(self.error_at(at, "the direction of a directional light must not be zero"));
+                    return Err(
+                        self.error_at(at, "the direction of a directional light must not be zero")
+                    );
                 };
                 kinds.push(LightKind::Directional { direction });
             }
@@ -58,9 +63,18 @@ impl Parser<'_> {
                     }
                 }
                 if (target - position).length() == 0.0 {
-                    return Err(self.error_at(at, "a spotlight must point somewhere: its target equals its position"));
+                    return Err(self.error_at(
+                        at,
+                        "a spotlight must point somewhere: its target equals its position",
+                    ));
                 }
-                kinds.push(LightKind::Spot { position, at: target, alpha, inner, outer });
+                kinds.push(LightKind::Spot {
+                    position,
+                    at: target,
+                    alpha,
+                    inner,
+                    outer,
+                });
             }
             Kw::Area => {
                 let p1 = self.vec3("area light corner")?;
@@ -72,7 +86,10 @@ impl Parser<'_> {
                 let nv = self.int("area light cells along v")?;
                 for (n, o) in [(nu, nu_at), (nv, nv_at)] {
                     if n < 1 {
-                        return Err(self.error_at(o, format!("an area light needs at least 1 cell along each edge, not {n}")));
+                        return Err(self.error_at(
+                            o,
+                            format!("an area light needs at least 1 cell along each edge, not {n}"),
+                        ));
                     }
                 }
                 if nu.saturating_mul(nv) > MAX_AREA_CELLS {
@@ -80,25 +97,38 @@ impl Parser<'_> {
                 }
                 let (u, v) = (p2 - p1, p3 - p1);
                 if u.cross(v).length() == 0.0 {
-                    return Err(self.error_at(at, "the area light is degenerate (its edges are zero or parallel)"));
+                    return Err(self.error_at(
+                        at,
+                        "the area light is degenerate (its edges are zero or parallel)",
+                    ));
                 }
                 self.warn_once("area", at, "area lights are parsed but rendered as the centres of their cells (no soft shadows yet)");
                 let (cu, cv) = (u / nu as f32, v / nv as f32);
                 for j in 0..nv {
                     for i in 0..nu {
                         let corner = p1 + cu * i as f32 + cv * j as f32;
-                        kinds.push(LightKind::AreaCell { corner, u: cu, v: cv });
+                        kinds.push(LightKind::AreaCell {
+                            corner,
+                            u: cu,
+                            v: cv,
+                        });
                     }
                 }
                 cell_color = color / (nu * nv) as f32;
             }
             _ => {
                 self.pos -= 1;
-                return Err(self.unexpected("a light kind (ambient, point, directional, extended, spot or area)"));
+                return Err(self.unexpected(
+                    "a light kind (ambient, point, directional, extended, spot or area)",
+                ));
             }
         }
         let casts_shadows = !self.eat(Kw::Noshadow);
-        self.lights.extend(kinds.into_iter().map(|kind| Light { kind, color: cell_color, casts_shadows }));
+        self.lights.extend(kinds.into_iter().map(|kind| Light {
+            kind,
+            color: cell_color,
+            casts_shadows,
+        }));
         Ok(())
     }
 }

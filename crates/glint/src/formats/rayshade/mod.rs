@@ -28,8 +28,8 @@ use std::path::Path;
 
 use super::load::LoadOptions;
 use crate::scene::{Scene, TreeBuilder};
-use preprocess_shim as preprocess;
 use preprocess::{PreprocessOptions, Preprocessed};
+use preprocess_shim as preprocess;
 
 #[derive(Debug)]
 pub struct RayshadeScene {
@@ -57,7 +57,12 @@ pub fn read_path(path: &Path, options: &LoadOptions) -> crate::Result<RayshadeSc
 
 /// Reads Rayshade `text` named `name` (in messages and as the scene name),
 /// as if it were a file in `dir` (for `#include` and the files it names).
-pub fn read_text(text: &str, name: &str, dir: &Path, options: &LoadOptions) -> crate::Result<RayshadeScene> {
+pub fn read_text(
+    text: &str,
+    name: &str,
+    dir: &Path,
+    options: &LoadOptions,
+) -> crate::Result<RayshadeScene> {
     let pre = preprocess::preprocess_text(text, name, dir, &preprocess_options(options))?;
     parse(&pre, name, options)
 }

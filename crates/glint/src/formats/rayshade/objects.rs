@@ -21,7 +21,11 @@ pub const MAX_GRID_CELLS: i64 = 1 << 24;
 /// An object before its transformations and textures.
 enum Spec {
     Node(Item),
-    Reference { object: crate::scene::ObjectId, surface: Option<SurfaceId>, depth: u32 },
+    Reference {
+        object: crate::scene::ObjectId,
+        surface: Option<SurfaceId>,
+        depth: u32,
+    },
 }
 
 impl Parser<'_> {
@@ -37,8 +41,17 @@ impl Parser<'_> {
         }
         let item = match spec {
             None => return Ok(None),
-            Some(Spec::Reference { object, surface, depth }) => Item {
-                node: Node::Instance(Instance { object, transform, surface, textures }),
+            Some(Spec::Reference {
+                object,
+                surface,
+                depth,
+            }) => Item {
+                node: Node::Instance(Instance {
+                    object,
+                    transform,
+                    surface,
+                    textures,
+                }),
                 depth: depth + 1,
                 open: false,
             },
@@ -48,7 +61,12 @@ impl Parser<'_> {
                 item.node.set_surface(None);
                 let object = self.b.define(None, item.node);
                 Item {
-                    node: Node::Instance(Instance { object, transform, surface, textures }),
+                    node: Node::Instance(Instance {
+                        object,
+                        transform,
+                        surface,
+                        textures,
+                    }),
                     depth: item.depth + 1,
                     open: item.open,
                 }
@@ -69,7 +87,9 @@ impl Parser<'_> {
         match k {
             Kw::Object => self.reference().map(Some),
             Kw::List | Kw::Grid => self.aggregate(k, at).map(|a| a.map(Spec::Node)),
-            Kw::Union | Kw::Intersect | Kw::Difference => self.csg(k, at).map(|c| c.map(Spec::Node)),
+            Kw::Union | Kw::Intersect | Kw::Difference => {
+                self.csg(k, at).map(|c| c.map(Spec::Node))
+            }
             _ => self.primitive(Some(k)).map(|p| p.map(Spec::Node)),
         }
     }
@@ -79,7 +99,11 @@ impl Parser<'_> {
         if self.blocks.len() > MAX_NESTING as usize {
             return Err(self.error_at(at, format!("blocks nested more than {MAX_NESTING} deep")));
         }
-        self.blocks.push(Block { kind, children: Vec::new(), current: None });
+        self.blocks.push(Block {
+            kind,
+            children: Vec::new(),
+            current: None,
+        });
         loop {
             match self.peek() {
                 Tok::Kw(Kw::End) => break,
@@ -101,12 +125,20 @@ impl Parser<'_> {
                 let o = self.offset();
                 n[i] = self.int(what)?;
                 if n[i] < 1 {
-                    return Err(self.error_at(o, format!("{what} must be at least 1, not {}", n[i])));
+                    return Err(
+                        self.error_at(o, format!("{what} must be at least 1, not {}", n[i]))
+                    );
                 }
             }
             let cells = n[0].saturating_mul(n[1]).saturating_mul(n[2]);
             if cells > MAX_GRID_CELLS {
-                return Err(self.error_at(at, format!("a grid of {} x {} x {} voxels is more than {MAX_GRID_CELLS}", n[0], n[1], n[2])));
+                return Err(self.error_at(
+                    at,
+                    format!(
+                        "a grid of {} x {} x {} voxels is more than {MAX_GRID_CELLS}",
+                        n[0], n[1], n[2]
+                    ),
+                ));
             }
             AggregateKind::Grid(n.map(|x| x as u32))
         } else {
@@ -114,7 +146,10 @@ impl Parser<'_> {
         };
         let (children, _) = self.block(BlockKind::Aggregate, at)?;
         if children.is_empty() {
-            self.warn_at(at, format!("null object defined: an empty {} is dropped", k.name()));
+            self.warn_at(
+                at,
+                format!("null object defined: an empty {} is dropped", k.name()),
+            );
             return Ok(None);
         }
         let depth = 1 + children.iter().map(|c| c.depth).max().unwrap_or(0);
@@ -123,7 +158,11 @@ impl Parser<'_> {
             children: children.into_iter().map(|c| c.node).collect(),
             surface: self.current_surface(),
         });
-        Ok(Some(Item { node, depth, open: false }))
+        Ok(Some(Item {
+            node,
+            depth,
+            open: false,
+        }))
     }
 
     fn csg(&mut self, k: Kw, at: usize) -> PResult<Option<Item>> {
@@ -138,14 +177,28 @@ impl Parser<'_> {
         let mut operands = children.into_iter();
         let (Some(a), Some(b), None) = (operands.next(), operands.next(), operands.next()) else {
             let s = if n == 1 { "" } else { "s" };
-            return Err(self.error_at(end, format!("{} needs exactly two objects, found {n} object{s}", k.name())));
+            return Err(self.error_at(
+                end,
+                format!(
+                    "{} needs exactly two objects, found {n} object{s}",
+                    k.name()
+                ),
+            ));
         };
         if a.open || b.open {
             self.advise_once("csg-open", at, format!("{} with an open primitive as an operand (plane, disc, cylinder, cone, triangle, polygon or heightfield): the result may be wrong", k.name()));
         }
         let depth = 1 + a.depth.max(b.depth);
-        let node = Node::Csg(Box::new(Csg { op, operands: [a.node, b.node], surface: self.current_surface() }));
-        Ok(Some(Item { node, depth, open: false }))
+        let node = Node::Csg(Box::new(Csg {
+            op,
+            operands: [a.node, b.node],
+            surface: self.current_surface(),
+        }));
+        Ok(Some(Item {
+            node,
+            depth,
+            open: false,
+        }))
     }
 
     /// `object [surface] Name` (11.5, first-token rule of 8.7).
@@ -162,7 +215,11 @@ impl Parser<'_> {
             (Tok::Ident(_), _) => false,
             _ => self.at_surface(),
         };
-        let explicit = if has_surface { Some(self.surface_spec("after object")?.id) } else { None };
+        let explicit = if has_surface {
+            Some(self.surface_spec("after object")?.id)
+        } else {
+            None
+        };
         let at = self.offset();
         let Tok::Ident(name) = self.peek().clone() else {
             return Err(self.unexpected("an object name"));
@@ -172,7 +229,11 @@ impl Parser<'_> {
             return Err(self.error_at(at, format!("undefined object '{name}'")));
         };
         let surface = explicit.or_else(|| self.current_surface());
-        Ok(Spec::Reference { object, surface, depth })
+        Ok(Spec::Reference {
+            object,
+            surface,
+            depth,
+        })
     }
 
     /// `name Name instance` (11.5).

@@ -107,7 +107,11 @@ impl<'a> Parser<'a> {
             messages: Vec::new(),
             surfaces: SurfaceTable::default(),
             objects: HashMap::new(),
-            blocks: vec![Block { kind: BlockKind::World, children: Vec::new(), current: None }],
+            blocks: vec![Block {
+                kind: BlockKind::World,
+                children: Vec::new(),
+                current: None,
+            }],
             lights: Vec::new(),
             view: View::default(),
             atmosphere: None,
@@ -152,7 +156,10 @@ impl<'a> Parser<'a> {
 
     /// The offset of the current token (the end of the text at the end).
     pub fn offset(&self) -> usize {
-        self.toks.get(self.pos).or(self.toks.last()).map_or(0, |t| t.start)
+        self.toks
+            .get(self.pos)
+            .or(self.toks.last())
+            .map_or(0, |t| t.start)
     }
 
     pub fn bump(&mut self) {
@@ -180,14 +187,22 @@ impl<'a> Parser<'a> {
 
     /// Whether a Real starts here: a number, a sign or `(` (8.7).
     pub fn at_real(&self) -> bool {
-        matches!(self.peek(), Tok::Num(_) | Tok::Plus | Tok::Minus | Tok::LParen)
+        matches!(
+            self.peek(),
+            Tok::Num(_) | Tok::Plus | Tok::Minus | Tok::LParen
+        )
     }
 
     // ---- messages ----
 
     pub fn error_at(&self, offset: usize, message: impl Into<String>) -> Error {
         let l = self.src.locate(offset);
-        Error::Parse { file: l.file, line: l.line, column: l.column, message: message.into() }
+        Error::Parse {
+            file: l.file,
+            line: l.line,
+            column: l.column,
+            message: message.into(),
+        }
     }
 
     fn found(&self) -> String {
@@ -211,13 +226,22 @@ impl<'a> Parser<'a> {
     pub fn unexpected(&self, expected: &str) -> Error {
         match self.peek() {
             Tok::Error(m) => self.error_at(self.offset(), m.clone()),
-            _ => self.error_at(self.offset(), format!("expected {expected}, found {}", self.found())),
+            _ => self.error_at(
+                self.offset(),
+                format!("expected {expected}, found {}", self.found()),
+            ),
         }
     }
 
     pub fn warn_at(&mut self, offset: usize, message: impl AsRef<str>) {
         let l = self.src.locate(offset);
-        let w = format!("{}:{}:{}: warning: {}", l.file, l.line, l.column, message.as_ref());
+        let w = format!(
+            "{}:{}:{}: warning: {}",
+            l.file,
+            l.line,
+            l.column,
+            message.as_ref()
+        );
         self.warnings.push((w, false));
     }
 
@@ -246,7 +270,10 @@ impl<'a> Parser<'a> {
     /// Refuses a glint extension in strict mode.
     pub fn extension(&self, offset: usize, what: &str) -> PResult<()> {
         if self.strict {
-            return Err(self.error_at(offset, format!("{what} a glint extension, refused in strict mode")));
+            return Err(self.error_at(
+                offset,
+                format!("{what} a glint extension, refused in strict mode"),
+            ));
         }
         Ok(())
     }
@@ -294,7 +321,8 @@ impl<'a> Parser<'a> {
                 format!("illegal expression use: {what} cannot vary with time (only transformations and define can)"),
             ));
         }
-        e.eval_checked(self.time0, 0.0).map_err(|e| self.error_at(e.offset, e.message))
+        e.eval_checked(self.time0, 0.0)
+            .map_err(|e| self.error_at(e.offset, e.message))
     }
 
     /// A Real that must also fit the single precision of the scene model.
@@ -356,11 +384,29 @@ impl<'a> Parser<'a> {
             return Err(self.unexpected("a statement"));
         };
         match k {
-            Kw::Eyep | Kw::Lookp | Kw::Up | Kw::Fov | Kw::Aperture | Kw::Focaldist
-            | Kw::Eyesep | Kw::Screen | Kw::Window | Kw::Crop => self.view_statement(k),
-            Kw::Sample | Kw::Filter | Kw::Contrast | Kw::Cutoff | Kw::Maxdepth
-            | Kw::Background | Kw::Outfile | Kw::Report | Kw::Shadowtransp | Kw::Frames
-            | Kw::Starttime | Kw::Framelength | Kw::Shutter => self.option_statement(k),
+            Kw::Eyep
+            | Kw::Lookp
+            | Kw::Up
+            | Kw::Fov
+            | Kw::Aperture
+            | Kw::Focaldist
+            | Kw::Eyesep
+            | Kw::Screen
+            | Kw::Window
+            | Kw::Crop => self.view_statement(k),
+            Kw::Sample
+            | Kw::Filter
+            | Kw::Contrast
+            | Kw::Cutoff
+            | Kw::Maxdepth
+            | Kw::Background
+            | Kw::Outfile
+            | Kw::Report
+            | Kw::Shadowtransp
+            | Kw::Frames
+            | Kw::Starttime
+            | Kw::Framelength
+            | Kw::Shutter => self.option_statement(k),
             Kw::Print => self.print_statement(),
             Kw::Define => self.define_statement(),
             Kw::Light => self.light_statement(),
@@ -405,10 +451,24 @@ impl<'a> Parser<'a> {
         match self.peek() {
             Tok::Kw(k) => matches!(
                 k,
-                Kw::Sphere | Kw::Box | Kw::Plane | Kw::Disc | Kw::Cylinder | Kw::Cone
-                    | Kw::Torus | Kw::Poly | Kw::Triangle | Kw::Triangleuv | Kw::Blob
-                    | Kw::Heightfield | Kw::List | Kw::Grid | Kw::Union | Kw::Intersect
-                    | Kw::Difference | Kw::Object
+                Kw::Sphere
+                    | Kw::Box
+                    | Kw::Plane
+                    | Kw::Disc
+                    | Kw::Cylinder
+                    | Kw::Cone
+                    | Kw::Torus
+                    | Kw::Poly
+                    | Kw::Triangle
+                    | Kw::Triangleuv
+                    | Kw::Blob
+                    | Kw::Heightfield
+                    | Kw::List
+                    | Kw::Grid
+                    | Kw::Union
+                    | Kw::Intersect
+                    | Kw::Difference
+                    | Kw::Object
             ),
             Tok::Ident(s) => s == "hyperboloid",
             _ => false,

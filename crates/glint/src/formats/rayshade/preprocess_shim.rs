@@ -43,7 +43,10 @@ pub struct Preprocessed {
 
 impl Preprocessed {
     pub fn locate(&self, offset: usize) -> Location {
-        let i = self.lines.partition_point(|l| l.offset <= offset).saturating_sub(1);
+        let i = self
+            .lines
+            .partition_point(|l| l.offset <= offset)
+            .saturating_sub(1);
         match self.lines.get(i) {
             Some(l) => Location {
                 file: self.files[l.file].0.clone(),
@@ -59,7 +62,10 @@ impl Preprocessed {
     }
 
     pub fn file_of(&self, offset: usize) -> &Path {
-        let i = self.lines.partition_point(|l| l.offset <= offset).saturating_sub(1);
+        let i = self
+            .lines
+            .partition_point(|l| l.offset <= offset)
+            .saturating_sub(1);
         let f = self.lines.get(i).map_or(0, |l| l.file);
         self.files.get(f).map_or(Path::new(""), |f| f.1.as_path())
     }
@@ -118,7 +124,13 @@ fn run(
         depth: 0,
     };
     for (k, v) in &options.defines {
-        s.macros.insert(k.clone(), Macro { params: None, body: v.clone() });
+        s.macros.insert(
+            k.clone(),
+            Macro {
+                params: None,
+                body: v.clone(),
+            },
+        );
     }
     for k in &options.undefines {
         s.macros.remove(k);
@@ -242,7 +254,10 @@ impl State {
         }
         let name = rest[..end].to_string();
         let (params, body) = if b.get(end) == Some(&b'(') {
-            let close = rest[end..].find(')').ok_or("unterminated macro parameters")? + end;
+            let close = rest[end..]
+                .find(')')
+                .ok_or("unterminated macro parameters")?
+                + end;
             let params = rest[end + 1..close]
                 .split(',')
                 .map(|p| p.trim().to_string())
@@ -252,7 +267,13 @@ impl State {
         } else {
             (None, rest[end..].trim())
         };
-        self.macros.insert(name, Macro { params, body: body.to_string() });
+        self.macros.insert(
+            name,
+            Macro {
+                params,
+                body: body.to_string(),
+            },
+        );
         Ok(())
     }
 
@@ -329,7 +350,9 @@ impl State {
                 '(' => {
                     level += 1;
                     if level > 1 {
-                        args.last_mut().map(|a| a.push(ch));
+                        if let Some(a) = args.last_mut() {
+                            a.push(ch);
+                        }
                     }
                 }
                 ')' => {
@@ -355,11 +378,15 @@ impl State {
                         }
                         return (out, open + k + 1);
                     }
-                    args.last_mut().map(|a| a.push(ch));
+                    if let Some(a) = args.last_mut() {
+                        a.push(ch);
+                    }
                 }
                 ',' if level == 1 => args.push(String::new()),
                 _ => {
-                    args.last_mut().map(|a| a.push(ch));
+                    if let Some(a) = args.last_mut() {
+                        a.push(ch);
+                    }
                 }
             }
         }

@@ -15,9 +15,9 @@ use glam::Vec2;
 
 use super::lexer::{Kw, Tok};
 use super::parser::{Item, PResult, Parser};
+use crate::formats::heightfield::read_heightfield;
 use crate::math::Vec3;
 use crate::scene::{Node, SurfaceId, EPS};
-use crate::formats::heightfield::read_heightfield;
 use crate::shapes::{
     uv, AxisBox, Cone, Disc, Heightfield, Hyperboloid, InfinitePlane, Patch, Polygon, Shape, Sphere,
 };
@@ -138,14 +138,29 @@ impl Parser<'_> {
                 self.advise_at(at, format!("degenerate {name} dropped: {why}"));
                 return Ok(None);
             }
-            Made::One(shape) => return Ok(Some(Item { node: Node::primitive(shape, surface), depth: 1, open })),
+            Made::One(shape) => {
+                return Ok(Some(Item {
+                    node: Node::primitive(shape, surface),
+                    depth: 1,
+                    open,
+                }))
+            }
             Made::Capped(shapes) => {
-                let mut list = Node::list(shapes.into_iter().map(|s| Node::primitive(s, None::<SurfaceId>)).collect());
+                let mut list = Node::list(
+                    shapes
+                        .into_iter()
+                        .map(|s| Node::primitive(s, None::<SurfaceId>))
+                        .collect(),
+                );
                 list.set_surface(surface);
                 list
             }
         };
-        Ok(Some(Item { node, depth: 2, open: false }))
+        Ok(Some(Item {
+            node,
+            depth: 2,
+            open: false,
+        }))
     }
 
     /// `heightfield`'s optional surface: a first identifier is a surface
@@ -162,15 +177,23 @@ impl Parser<'_> {
             (Tok::Path(_), _) => false,
             _ => self.at_surface(),
         };
-        Ok(if is_surface { Some(self.surface_spec("heightfield")?.id) } else { None })
+        Ok(if is_surface {
+            Some(self.surface_spec("heightfield")?.id)
+        } else {
+            None
+        })
     }
 
     /// `heightfield [s] file` (15): the file is read now.
     fn heightfield(&mut self) -> PResult<Made> {
         let at = self.offset();
         let path = self.existing_file("heightfield file")?;
-        let samples = read_heightfield(&path)
-            .map_err(|e| self.error_at(at, format!("cannot read heightfield file '{}': {e}", path.display())))?;
+        let samples = read_heightfield(&path).map_err(|e| {
+            self.error_at(
+                at,
+                format!("cannot read heightfield file '{}': {e}", path.display()),
+            )
+        })?;
         Ok(match Heightfield::new(samples) {
             Some(h) => Made::One(Shape::Heightfield(Box::new(h))),
             None => Made::Dropped("every triangle is a hole".into()),
@@ -265,7 +288,10 @@ impl Parser<'_> {
         if n[0].dot(geometric) < 0.0 {
             // Trust the vertex normals: reverse the order, so that the
             // geometric normal (from the order) agrees with them.
-            self.advise_at(at, "triangle's vertex normals disagree with its vertex order: the order is reversed");
+            self.advise_at(
+                at,
+                "triangle's vertex normals disagree with its vertex order: the order is reversed",
+            );
             order = [0, 2, 1];
             if !with_uv {
                 // Keep the as-written uv at the vertices (11.2: p1 (0, 0),
@@ -290,13 +316,20 @@ impl Parser<'_> {
             v.push(Vec3::new(x, y, z));
         }
         if v.len() < 3 {
-            return Ok(Made::Dropped(format!("{} vertices (it needs at least 3)", v.len())));
+            return Ok(Made::Dropped(format!(
+                "{} vertices (it needs at least 3)",
+                v.len()
+            )));
         }
         // Newell's normal: zero for a polygon without area.
         let mut normal = Vec3::ZERO;
         for (i, a) in v.iter().enumerate() {
             let b = v[(i + 1) % v.len()];
-            normal += Vec3::new((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+            normal += Vec3::new(
+                (a.y - b.y) * (a.z + b.z),
+                (a.z - b.z) * (a.x + b.x),
+                (a.x - b.x) * (a.y + b.y),
+            );
         }
         if !(normal.length() > 0.0 && normal.is_finite()) {
             return Ok(Made::Dropped("it has no area".into()));

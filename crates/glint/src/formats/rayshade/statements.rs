@@ -43,7 +43,10 @@ impl Parser<'_> {
                 if self.at_transform() {
                     // The grammar allows them; Rayshade ignores them (5.1).
                     self.transforms()?;
-                    self.warn_at(t_at, "transformations after eyep are ignored (as in Rayshade)");
+                    self.warn_at(
+                        t_at,
+                        "transformations after eyep are ignored (as in Rayshade)",
+                    );
                 }
             }
             Kw::Lookp => self.view.lookp = Some((self.vec3("lookp")?, at)),
@@ -52,7 +55,10 @@ impl Parser<'_> {
                 let h_at = self.offset();
                 let h = self.real32("horizontal field of view")?;
                 if !(h > 0.0 && h < 180.0) {
-                    return Err(self.error_at(h_at, format!("the field of view must be between 0 and 180 degrees, not {h}")));
+                    return Err(self.error_at(
+                        h_at,
+                        format!("the field of view must be between 0 and 180 degrees, not {h}"),
+                    ));
                 }
                 let mut v = None;
                 if self.at_real() {
@@ -70,7 +76,9 @@ impl Parser<'_> {
             Kw::Aperture => {
                 let a = self.real32("aperture")?;
                 if a < 0.0 {
-                    return Err(self.error_at(at, format!("the aperture must not be negative, not {a}")));
+                    return Err(
+                        self.error_at(at, format!("the aperture must not be negative, not {a}"))
+                    );
                 }
                 self.view.aperture = Some(a);
             }
@@ -79,7 +87,10 @@ impl Parser<'_> {
                 self.view.focaldist = match f {
                     -1.0 => None,
                     f if f > 0.0 => Some(f),
-                    _ => return Err(self.error_at(at, format!("the focal distance must be positive, not {f}"))),
+                    _ => {
+                        return Err(self
+                            .error_at(at, format!("the focal distance must be positive, not {f}")))
+                    }
                 };
             }
             Kw::Eyesep => {
@@ -93,7 +104,10 @@ impl Parser<'_> {
                 let y = self.int("screen height")?;
                 for (v, o, what) in [(x, x_at, "width"), (y, y_at, "height")] {
                     if v != -1 && !(1..=MAX_SCREEN).contains(&v) {
-                        return Err(self.error_at(o, format!("the screen {what} must be 1 to {MAX_SCREEN} pixels, not {v}")));
+                        return Err(self.error_at(
+                            o,
+                            format!("the screen {what} must be 1 to {MAX_SCREEN} pixels, not {v}"),
+                        ));
                     }
                 }
                 if x != -1 && y != -1 {
@@ -102,22 +116,36 @@ impl Parser<'_> {
             }
             Kw::Window => {
                 let mut w = [0; 4];
-                for (i, what) in ["window xmin", "window xmax", "window ymin", "window ymax"].iter().enumerate() {
+                for (i, what) in ["window xmin", "window xmax", "window ymin", "window ymax"]
+                    .iter()
+                    .enumerate()
+                {
                     w[i] = self.int(what)?;
                 }
                 if w.iter().any(|&v| v < 0) || w[0] > w[1] || w[2] > w[3] {
-                    return Err(self.error_at(at, "the window must have 0 <= xmin <= xmax and 0 <= ymin <= ymax"));
+                    return Err(self.error_at(
+                        at,
+                        "the window must have 0 <= xmin <= xmax and 0 <= ymin <= ymax",
+                    ));
                 }
                 // Only the first window counts (5.1).
                 self.view.window.get_or_insert((w, at));
             }
             Kw::Crop => {
                 let mut c = [0.0; 4];
-                for (i, what) in ["crop left", "crop right", "crop bottom", "crop top"].iter().enumerate() {
+                for (i, what) in ["crop left", "crop right", "crop bottom", "crop top"]
+                    .iter()
+                    .enumerate()
+                {
                     c[i] = self.real(what)?.clamp(0.0, 1.0);
                 }
                 // Sorted and clamped as Rayshade does (5.5).
-                let c = [c[0].min(c[1]), c[0].max(c[1]), c[2].min(c[3]), c[2].max(c[3])];
+                let c = [
+                    c[0].min(c[1]),
+                    c[0].max(c[1]),
+                    c[2].min(c[3]),
+                    c[2].max(c[3]),
+                ];
                 self.b.options().crop = Some(c);
             }
             _ => {}
@@ -156,8 +184,11 @@ impl Parser<'_> {
                     let w_at = self.offset();
                     let w = self.real("filter width")?;
                     if w != -1.0 {
-                        if !(w > 0.0) {
-                            return Err(self.error_at(w_at, format!("the filter width must be positive, not {w}")));
+                        if w.is_nan() || w <= 0.0 {
+                            return Err(self.error_at(
+                                w_at,
+                                format!("the filter width must be positive, not {w}"),
+                            ));
                         }
                         width = Some(w);
                     }
@@ -185,7 +216,12 @@ impl Parser<'_> {
                 let f_at = self.offset();
                 let name = self.file_name("output file name")?;
                 if self.b.options().outfile.is_some() {
-                    self.warn_at(f_at, format!("outfile '{name}' ignored: an earlier outfile already set the name"));
+                    self.warn_at(
+                        f_at,
+                        format!(
+                            "outfile '{name}' ignored: an earlier outfile already set the name"
+                        ),
+                    );
                 } else {
                     self.b.options().outfile = Some(name.into());
                 }
@@ -245,7 +281,9 @@ impl Parser<'_> {
         };
         self.bump();
         let (e, _) = self.areal(&format!("the value of {name}"))?;
-        self.vars.define(&name, e, at).map_err(|e| self.error_at(e.offset, e.message))
+        self.vars
+            .define(&name, e, at)
+            .map_err(|e| self.error_at(e.offset, e.message))
     }
 
     pub(super) fn atmosphere_statement(&mut self) -> PResult<()> {
@@ -255,8 +293,11 @@ impl Parser<'_> {
         if self.at_real() {
             let i_at = self.offset();
             index = self.real("atmosphere index")?;
-            if !(index > 0.0) {
-                return Err(self.error_at(i_at, format!("the atmosphere index must be positive, not {index}")));
+            if index.is_nan() || index <= 0.0 {
+                return Err(self.error_at(
+                    i_at,
+                    format!("the atmosphere index must be positive, not {index}"),
+                ));
             }
             if index.fract() != 0.0 {
                 self.warn_at(i_at, format!("Rayshade reads the atmosphere index as an integer ({}); glint uses {index}", index.trunc()));
@@ -267,7 +308,10 @@ impl Parser<'_> {
             let effect = match self.peek_kw() {
                 Some(Kw::Fog) => {
                     self.bump();
-                    AtmosphereEffect::Fog { color: self.colour("fog colour")?, thinness: self.colour("fog thinness")? }
+                    AtmosphereEffect::Fog {
+                        color: self.colour("fog colour")?,
+                        thinness: self.colour("fog thinness")?,
+                    }
                 }
                 Some(Kw::Mist) => {
                     self.bump();
@@ -285,7 +329,10 @@ impl Parser<'_> {
                         offset: self.real("fogdeck offset")?,
                         scale: self.dvec("fogdeck scale")?.to_array(),
                         chaoscale: self.real("fogdeck chaoscale")?,
-                        octaves: self.int("fogdeck octaves")?.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+                        octaves: self
+                            .int("fogdeck octaves")?
+                            .clamp(i32::MIN as i64, i32::MAX as i64)
+                            as i32,
                         color: self.colour("fogdeck colour")?,
                         thinness: self.colour("fogdeck thinness")?,
                     }
@@ -295,7 +342,11 @@ impl Parser<'_> {
             effects.push(effect);
         }
         if !effects.is_empty() || index != 1.0 {
-            self.warn_once("atmosphere", at, "atmosphere (index and fog, mist, fogdeck) is parsed but not rendered yet");
+            self.warn_once(
+                "atmosphere",
+                at,
+                "atmosphere (index and fog, mist, fogdeck) is parsed but not rendered yet",
+            );
         }
         self.atmosphere = Some(Atmosphere { index, effects });
         Ok(())
@@ -333,12 +384,23 @@ impl Parser<'_> {
             return Err(self.error_at(o, "eyep and lookp are the same point"));
         }
         if d.normalize().cross(camera.up).length() < 1e-5 {
-            let o = at_of(v.up).or(at_of(v.eyep).max(at_of(v.lookp))).unwrap_or(end);
-            return Err(self.error_at(o, "the up vector is zero or parallel to the viewing direction"));
+            let o = at_of(v.up)
+                .or(at_of(v.eyep).max(at_of(v.lookp)))
+                .unwrap_or(end);
+            return Err(self.error_at(
+                o,
+                "the up vector is zero or parallel to the viewing direction",
+            ));
         }
         if let Some((w, o)) = v.window {
             if w[1] >= camera.width as i64 || w[3] >= camera.height as i64 {
-                return Err(self.error_at(o, format!("the window lies outside the {} x {} screen", camera.width, camera.height)));
+                return Err(self.error_at(
+                    o,
+                    format!(
+                        "the window lies outside the {} x {} screen",
+                        camera.width, camera.height
+                    ),
+                ));
             }
             self.b.options().window = Some(w.map(|x| x as u32));
         }
@@ -347,10 +409,18 @@ impl Parser<'_> {
             self.warn_once("aperture", o, "aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used");
         }
         if let Some((n, o)) = v.frames.filter(|f| f.0 > 1) {
-            self.warn_once("animation", o, format!("animation ({n} frames) is parsed but not rendered yet"));
+            self.warn_once(
+                "animation",
+                o,
+                format!("animation ({n} frames) is parsed but not rendered yet"),
+            );
         }
         if let Some((s, o)) = v.shutter.filter(|s| s.0 > 0.0) {
-            self.warn_once("animation", o, format!("animation (shutter {s}, motion blur) is parsed but not rendered yet"));
+            self.warn_once(
+                "animation",
+                o,
+                format!("animation (shutter {s}, motion blur) is parsed but not rendered yet"),
+            );
         }
         let background = v.background.unwrap_or(Color::ZERO);
         self.b.view(&camera);
@@ -358,7 +428,9 @@ impl Parser<'_> {
         if self.lights.is_empty() {
             // 7.8: the ambient light does not count.
             self.lights.push(Light {
-                kind: LightKind::Directional { direction: Vec3::new(1.0, -1.0, 1.0).normalize() },
+                kind: LightKind::Directional {
+                    direction: Vec3::new(1.0, -1.0, 1.0).normalize(),
+                },
                 color: Color::ONE,
                 casts_shadows: true,
             });

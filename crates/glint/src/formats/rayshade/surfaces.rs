@@ -35,8 +35,17 @@ impl SurfaceTable {
 fn is_attribute(k: Kw) -> bool {
     matches!(
         k,
-        Kw::Ambient | Kw::Diffuse | Kw::Specular | Kw::Specpow | Kw::Body | Kw::Extinct
-            | Kw::Reflect | Kw::Transp | Kw::Index | Kw::Translu | Kw::Noshadow
+        Kw::Ambient
+            | Kw::Diffuse
+            | Kw::Specular
+            | Kw::Specpow
+            | Kw::Body
+            | Kw::Extinct
+            | Kw::Reflect
+            | Kw::Transp
+            | Kw::Index
+            | Kw::Translu
+            | Kw::Noshadow
     )
 }
 
@@ -47,7 +56,9 @@ impl Parser<'_> {
 
     /// Whether a surface specification starts here (8.3).
     pub fn at_surface(&self) -> bool {
-        self.at_attribute() || self.peek_kw() == Some(Kw::Cursurf) || matches!(self.peek(), Tok::Ident(_))
+        self.at_attribute()
+            || self.peek_kw() == Some(Kw::Cursurf)
+            || matches!(self.peek(), Tok::Ident(_))
     }
 
     /// Attributes into `s`, as long as they come.
@@ -76,7 +87,10 @@ impl Parser<'_> {
     }
 
     fn register(&mut self, surface: Surface) -> SurfRef {
-        SurfRef { id: self.b.surface(surface.clone()), surface }
+        SurfRef {
+            id: self.b.surface(surface.clone()),
+            surface,
+        }
     }
 
     /// The current surface of the innermost block, else the default
@@ -127,7 +141,11 @@ impl Parser<'_> {
                     None => return Err(self.error_at(at, format!("undefined surface '{name}'"))),
                 }
             }
-            _ => return Err(self.unexpected(&format!("a surface ({what}: attributes, a surface name or cursurf)"))),
+            _ => {
+                return Err(self.unexpected(&format!(
+                    "a surface ({what}: attributes, a surface name or cursurf)"
+                )))
+            }
         };
         if !self.at_attribute() {
             let s = base.surface.clone();
@@ -159,9 +177,19 @@ impl Parser<'_> {
             Tok::Ident(s) => s != "hyperboloid" || self.surfaces.get(s).is_some(),
             _ => self.at_surface(),
         };
-        let surface = if spec_follows { self.surface_value("the definition")?.1 } else { Surface::fresh() };
+        let surface = if spec_follows {
+            self.surface_value("the definition")?.1
+        } else {
+            Surface::fresh()
+        };
         if surface.transp > EPS && surface.index <= 0.0 {
-            return Err(self.error_at(at, format!("surface '{name}' is transparent with index {} (it must be positive)", surface.index)));
+            return Err(self.error_at(
+                at,
+                format!(
+                    "surface '{name}' is transparent with index {} (it must be positive)",
+                    surface.index
+                ),
+            ));
         }
         if self.surfaces.get(&name).is_some() {
             self.warn_at(at, format!("surface '{name}' redefined"));
@@ -183,6 +211,9 @@ impl Parser<'_> {
 
     /// The surface an object without its own gets: its block's current one.
     pub fn current_surface(&self) -> Option<SurfaceId> {
-        self.blocks.last().and_then(|b| b.current.as_ref()).map(|s| s.id)
+        self.blocks
+            .last()
+            .and_then(|b| b.current.as_ref())
+            .map(|s| s.id)
     }
 }

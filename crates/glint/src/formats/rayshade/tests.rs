@@ -26,7 +26,9 @@ fn scene(text: &str) -> Scene {
 }
 
 fn warnings(text: &str) -> Vec<String> {
-    read(text).unwrap_or_else(|e| panic!("{text}: {e}")).warnings
+    read(text)
+        .unwrap_or_else(|e| panic!("{text}: {e}"))
+        .warnings
 }
 
 /// The error message, with its position.
@@ -38,7 +40,10 @@ fn error(text: &str) -> String {
 }
 
 fn strict_error(text: &str) -> String {
-    let options = LoadOptions { strict: true, ..LoadOptions::default() };
+    let options = LoadOptions {
+        strict: true,
+        ..LoadOptions::default()
+    };
     match read_text(text, "t.ray", Path::new("."), &options) {
         Ok(_) => panic!("{text}: no error"),
         Err(e) => e.to_string(),
@@ -66,31 +71,70 @@ fn instance(n: &Node) -> &crate::scene::Instance {
 
 #[test]
 fn syntax_errors_name_the_position_and_what_was_expected() {
-    assert_eq!(error("sphere 1 0 0\n"), "t.ray:2:1: expected a number (sphere centre z), found end of input");
-    assert_eq!(error("\n  sphere 1 0 0 x"), "t.ray:2:16: expected a number (sphere centre z), found 'x'");
+    assert_eq!(
+        error("sphere 1 0 0\n"),
+        "t.ray:2:1: expected a number (sphere centre z), found end of input"
+    );
+    assert_eq!(
+        error("\n  sphere 1 0 0 x"),
+        "t.ray:2:16: expected a number (sphere centre z), found 'x'"
+    );
     assert_eq!(error("fov 40 @"), "t.ray:1:8: illegal character '@'");
-    assert_eq!(error("samples 3"), "t.ray:1:1: expected a statement, found 'samples'");
+    assert_eq!(
+        error("samples 3"),
+        "t.ray:1:1: expected a statement, found 'samples'"
+    );
     assert_eq!(error("end"), "t.ray:1:1: 'end' without a block to end");
-    assert_eq!(error("list sphere 1 0 0 0"), "t.ray:1:20: expected 'end' to close the block, found end of input");
+    assert_eq!(
+        error("list sphere 1 0 0 0"),
+        "t.ray:1:20: expected 'end' to close the block, found end of input"
+    );
     assert_eq!(error("list light 1 point 0 0 0 end"), "t.ray:1:6: expected an object, 'surface', 'applysurf', 'name' or 'end' (only these are allowed inside a block), found keyword 'light'");
-    assert_eq!(error("sphere - x 0 0 0"), "t.ray:1:10: expected a number after the sign (sphere radius), found 'x'");
-    assert_eq!(error("/* open\n"), "t.ray:1:1: unterminated comment (a '/*' without '*/')");
+    assert_eq!(
+        error("sphere - x 0 0 0"),
+        "t.ray:1:10: expected a number after the sign (sphere radius), found 'x'"
+    );
+    assert_eq!(
+        error("/* open\n"),
+        "t.ray:1:1: unterminated comment (a '/*' without '*/')"
+    );
 }
 
 #[test]
 fn undefined_names_are_errors_at_the_name() {
-    assert_eq!(error("sphere red 1 0 0 0"), "t.ray:1:8: undefined surface 'red'");
+    assert_eq!(
+        error("sphere red 1 0 0 0"),
+        "t.ray:1:8: undefined surface 'red'"
+    );
     assert_eq!(error("object ball"), "t.ray:1:8: undefined object 'ball'");
-    assert_eq!(error("sphere (r) 0 0 0"), "t.ray:1:9: undefined variable 'r'");
-    assert_eq!(error("define a 1\ndefine a 2"), "t.ray:2:8: variable 'a' is already defined (symbol redefined)");
-    assert_eq!(error("define pi 3"), "t.ray:1:8: 'pi' is predefined and cannot be redefined");
+    assert_eq!(
+        error("sphere (r) 0 0 0"),
+        "t.ray:1:9: undefined variable 'r'"
+    );
+    assert_eq!(
+        error("define a 1\ndefine a 2"),
+        "t.ray:2:8: variable 'a' is already defined (symbol redefined)"
+    );
+    assert_eq!(
+        error("define pi 3"),
+        "t.ray:1:8: 'pi' is predefined and cannot be redefined"
+    );
 }
 
 #[test]
 fn expression_errors_point_at_the_operator() {
-    assert_eq!(error("sphere (1 / 0) 0 0 0"), "t.ray:1:11: division by zero");
-    assert_eq!(error("sphere (5 % 0.3) 0 0 0"), "t.ray:1:11: remainder by zero ('%' with a divisor that truncates to 0)");
-    assert_eq!(error("sphere (sqrt(-1)) 0 0 0"), "t.ray:1:9: the result is not a finite number");
+    assert_eq!(
+        error("sphere (1 / 0) 0 0 0"),
+        "t.ray:1:11: division by zero"
+    );
+    assert_eq!(
+        error("sphere (5 % 0.3) 0 0 0"),
+        "t.ray:1:11: remainder by zero ('%' with a divisor that truncates to 0)"
+    );
+    assert_eq!(
+        error("sphere (sqrt(-1)) 0 0 0"),
+        "t.ray:1:9: the result is not a finite number"
+    );
     assert_eq!(
         error("sphere (time) 0 0 0"),
         "t.ray:1:8: illegal expression use: sphere radius cannot vary with time (only transformations and define can)"
@@ -100,7 +144,10 @@ fn expression_errors_point_at_the_operator() {
         "t.ray:2:7: illegal expression use: light intensity cannot vary with time (only transformations and define can)"
     );
     // `(x-1)` is one identifier.
-    assert_eq!(error("define x 2\nsphere (x-1) 0 0 0"), "t.ray:2:9: undefined variable 'x-1'");
+    assert_eq!(
+        error("define x 2\nsphere (x-1) 0 0 0"),
+        "t.ray:2:9: undefined variable 'x-1'"
+    );
     let s = scene("define x 2\nsphere (x - 1) 0 0 0\nsphere (-2^2 + 5) 1 0 0");
     match (&s.world[0], &s.world[1]) {
         (Node::Primitive(a), Node::Primitive(b)) => match (&a.shape, &b.shape) {
@@ -116,31 +163,56 @@ fn expression_errors_point_at_the_operator() {
 
 #[test]
 fn transform_errors_are_at_their_keyword() {
-    assert_eq!(error("sphere 1 0 0 0\n scale 1 0 1"), "t.ray:2:2: a scale factor of zero (within 1e-5) is not allowed");
+    assert_eq!(
+        error("sphere 1 0 0 0\n scale 1 0 1"),
+        "t.ray:2:2: a scale factor of zero (within 1e-5) is not allowed"
+    );
     assert_eq!(
         error("sphere 1 0 0 0 transform 1 0 0 0 1 0 1 1 0"),
         "t.ray:1:16: transform is not allowed: a singular transform (it has no inverse)"
     );
-    assert!(warnings("sphere 1 0 0 0 rotate 0 0 0 30")[0].starts_with("t.ray:1:16: warning: rotation about a zero axis"));
+    assert!(warnings("sphere 1 0 0 0 rotate 0 0 0 30")[0]
+        .starts_with("t.ray:1:16: warning: rotation about a zero axis"));
 }
 
 #[test]
 fn absurd_sizes_are_refused() {
-    assert_eq!(error("grid 1024 1024 17 sphere 1 0 0 0 end"), "t.ray:1:1: a grid of 1024 x 1024 x 17 voxels is more than 16777216");
-    assert_eq!(error("grid 2 0 2 sphere 1 0 0 0 end"), "t.ray:1:8: grid ny must be at least 1, not 0");
-    assert_eq!(error("screen 0 10"), "t.ray:1:8: the screen width must be 1 to 65536 pixels, not 0");
-    assert_eq!(error("screen 10 65537"), "t.ray:1:11: the screen height must be 1 to 65536 pixels, not 65537");
+    assert_eq!(
+        error("grid 1024 1024 17 sphere 1 0 0 0 end"),
+        "t.ray:1:1: a grid of 1024 x 1024 x 17 voxels is more than 16777216"
+    );
+    assert_eq!(
+        error("grid 2 0 2 sphere 1 0 0 0 end"),
+        "t.ray:1:8: grid ny must be at least 1, not 0"
+    );
+    assert_eq!(
+        error("screen 0 10"),
+        "t.ray:1:8: the screen width must be 1 to 65536 pixels, not 0"
+    );
+    assert_eq!(
+        error("screen 10 65537"),
+        "t.ray:1:11: the screen height must be 1 to 65536 pixels, not 65537"
+    );
     assert_eq!(error("sample 9"), "t.ray:1:1: sample must be 1 to 8, not 9");
     assert_eq!(error("sample 0"), "t.ray:1:1: sample must be 1 to 8, not 0");
-    assert_eq!(error("light 1 area 0 0 0 1 0 0 1000 0 1 0 1000"), "t.ray:1:26: an area light of 1000 x 1000 cells is more than 65536 lights");
+    assert_eq!(
+        error("light 1 area 0 0 0 1 0 0 1000 0 1 0 1000"),
+        "t.ray:1:26: an area light of 1000 x 1000 cells is more than 65536 lights"
+    );
     // -1 means "not set" (5.1).
     let s = scene("screen -1 -1 sample -1 sphere 1 0 0 0");
-    assert_eq!((s.camera.width, s.camera.height, s.options.samples), (512, 512, None));
+    assert_eq!(
+        (s.camera.width, s.camera.height, s.options.samples),
+        (512, 512, None)
+    );
 }
 
 #[test]
 fn csg_needs_exactly_two_objects() {
-    assert_eq!(error("union sphere 1 0 0 0 end"), "t.ray:1:22: union needs exactly two objects, found 1 object");
+    assert_eq!(
+        error("union sphere 1 0 0 0 end"),
+        "t.ray:1:22: union needs exactly two objects, found 1 object"
+    );
     assert_eq!(
         error("difference\n sphere 1 0 0 0\n sphere 1 1 0 0\n sphere 1 2 0 0\nend"),
         "t.ray:5:1: difference needs exactly two objects, found 3 objects"
@@ -150,15 +222,26 @@ fn csg_needs_exactly_two_objects() {
     match &s.world[0] {
         Node::Csg(c) => {
             assert_eq!(c.op, CsgOp::Intersection);
-            assert!(matches!(&c.operands[1], Node::Primitive(p) if matches!(p.shape, Shape::AxisBox(_))));
+            assert!(
+                matches!(&c.operands[1], Node::Primitive(p) if matches!(p.shape, Shape::AxisBox(_)))
+            );
         }
         n => panic!("{n:?}"),
     }
-    assert_eq!(error("union sphere 1 0 0 0 sphere 0 0 0 0 end"), "t.ray:1:37: union needs exactly two objects, found 1 object");
+    assert_eq!(
+        error("union sphere 1 0 0 0 sphere 0 0 0 0 end"),
+        "t.ray:1:37: union needs exactly two objects, found 1 object"
+    );
     // One advisory per read for open operands.
-    let w = warnings("union plane 0 0 0 0 0 1 sphere 1 0 0 0 end union disc 1 0 0 0 0 0 1 sphere 1 0 0 0 end");
+    let w = warnings(
+        "union plane 0 0 0 0 0 1 sphere 1 0 0 0 end union disc 1 0 0 0 0 0 1 sphere 1 0 0 0 end",
+    );
     assert_eq!(w.len(), 1);
-    assert!(w[0].starts_with("t.ray:1:1: warning: union with an open primitive"), "{}", w[0]);
+    assert!(
+        w[0].starts_with("t.ray:1:1: warning: union with an open primitive"),
+        "{}",
+        w[0]
+    );
     assert!(warnings("report quiet union plane 0 0 0 0 0 1 sphere 1 0 0 0 end").is_empty());
 }
 
@@ -185,7 +268,10 @@ fn degenerate_primitives_are_dropped_with_a_warning() {
     }
     // Advisories only (degenerate triangles) go with `report quiet`.
     assert!(warnings("report quiet triangle 0 0 0 1 1 1 2 2 2").is_empty());
-    assert_eq!(error("poly 0 0 0 1 0 0 1 1"), "t.ray:1:21: expected a number (polygon vertex 3 z), found end of input");
+    assert_eq!(
+        error("poly 0 0 0 1 0 0 1 1"),
+        "t.ray:1:21: expected a number (polygon vertex 3 z), found end of input"
+    );
 }
 
 #[test]
@@ -200,7 +286,10 @@ fn surfaces_bind_as_in_8_6() {
          list sphere cursurf 1 0 0 0 end\n\
          sphere red ambient 0 0 1 1 0 0 0\n",
     );
-    let red = Surface { diffuse: Color::X, ..Surface::fresh() };
+    let red = Surface {
+        diffuse: Color::X,
+        ..Surface::fresh()
+    };
     assert_eq!(surface_of(&s, &s.world[0]), Some(red.clone()));
     // The list takes the enclosing current surface at its end; inside, the
     // first sphere has none, the second the list's applysurf, and the
@@ -209,16 +298,38 @@ fn surfaces_bind_as_in_8_6() {
     assert_eq!(surface_of(&s, list), Some(red.clone()));
     let inner = children(list);
     assert_eq!(inner[0].surface(), None);
-    assert_eq!(surface_of(&s, &inner[1]), Some(Surface { diffuse: Color::Y, ..Surface::fresh() }));
+    assert_eq!(
+        surface_of(&s, &inner[1]),
+        Some(Surface {
+            diffuse: Color::Y,
+            ..Surface::fresh()
+        })
+    );
     assert_eq!(inner[2].surface(), inner[1].surface());
     assert_eq!(children(&inner[2])[0].surface(), None);
     assert_eq!(surface_of(&s, &s.world[2]), Some(red.clone()));
-    assert_eq!(surface_of(&s, &s.world[3]), Some(Surface { specpow: 3.0, ..red.clone() }));
+    assert_eq!(
+        surface_of(&s, &s.world[3]),
+        Some(Surface {
+            specpow: 3.0,
+            ..red.clone()
+        })
+    );
     // cursurf does not look into enclosing blocks: the default surface.
-    assert_eq!(surface_of(&s, &children(&s.world[4])[0]), Some(Surface::default_surface()));
-    assert_eq!(surface_of(&s, &s.world[5]), Some(Surface { ambient: Color::Z, ..red }));
+    assert_eq!(
+        surface_of(&s, &children(&s.world[4])[0]),
+        Some(Surface::default_surface())
+    );
+    assert_eq!(
+        surface_of(&s, &s.world[5]),
+        Some(Surface {
+            ambient: Color::Z,
+            ..red
+        })
+    );
     // Named copies are copies: redefining keeps what was bound.
-    let s = scene("surface a diffuse 1 1 1 sphere a 1 0 0 0 surface a diffuse 0 0 0 sphere a 1 0 0 0");
+    let s =
+        scene("surface a diffuse 1 1 1 sphere a 1 0 0 0 surface a diffuse 0 0 0 sphere a 1 0 0 0");
     assert_ne!(s.world[0].surface(), s.world[1].surface());
 }
 
@@ -241,20 +352,39 @@ fn objects_and_heightfields_take_surfaces_by_the_first_token_rules() {
         heightfield glass hf.bin\n";
     let r = read_text(text, "t.ray", dir.path(), &LoadOptions::default()).unwrap();
     let s = r.scene;
-    let glass = Surface { transp: 1.0, index: 1.5, ..Surface::fresh() };
-    let red = Surface { diffuse: Color::X, ..Surface::fresh() };
+    let glass = Surface {
+        transp: 1.0,
+        index: 1.5,
+        ..Surface::fresh()
+    };
+    let red = Surface {
+        diffuse: Color::X,
+        ..Surface::fresh()
+    };
     // The named sphere picked up nothing (no applysurf yet).
     assert_eq!(s.objects[0].root.surface(), None);
     assert_eq!(surface_of(&s, &s.world[0]), Some(glass.clone()));
     assert_eq!(surface_of(&s, &s.world[1]), Some(red.clone()));
-    assert_eq!(surface_of(&s, &s.world[2]), Some(Surface { diffuse: Color::Y, ..red }));
+    assert_eq!(
+        surface_of(&s, &s.world[2]),
+        Some(Surface {
+            diffuse: Color::Y,
+            ..red
+        })
+    );
     // The heightfield quirk: no applysurf.
     assert_eq!(s.world[3].surface(), None);
     assert_eq!(surface_of(&s, &s.world[4]), Some(glass));
     assert!(matches!(&s.world[4], Node::Primitive(p) if matches!(p.shape, Shape::Heightfield(_))));
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
-    assert_eq!(error("surface g transp 1 index 0"), "t.ray:1:9: surface 'g' is transparent with index 0 (it must be positive)");
-    assert_eq!(warnings("surface a surface a")[0], "t.ray:1:19: warning: surface 'a' redefined");
+    assert_eq!(
+        error("surface g transp 1 index 0"),
+        "t.ray:1:9: surface 'g' is transparent with index 0 (it must be positive)"
+    );
+    assert_eq!(
+        warnings("surface a surface a")[0],
+        "t.ray:1:19: warning: surface 'a' redefined"
+    );
 }
 
 #[test]
@@ -263,7 +393,10 @@ fn transforms_compose_in_the_order_written() {
     let i = instance(&s.world[0]);
     let p = i.transform.matrix.transform_point3(DVec3::X);
     assert!((p - DVec3::new(0.0, 3.0, 0.0)).length() < 1e-12, "{p}");
-    let p = instance(&s.world[1]).transform.matrix.transform_point3(DVec3::X);
+    let p = instance(&s.world[1])
+        .transform
+        .matrix
+        .transform_point3(DVec3::X);
     assert!((p - DVec3::new(1.0, 1.0, 0.0)).length() < 1e-12, "{p}");
     // The primitive is defined once, untransformed, and its surface moves
     // to the instance.
@@ -283,23 +416,41 @@ fn transforms_compose_in_the_order_written() {
     // eyep's transforms are parsed and ignored.
     let r = read("eyep 0 -5 0 translate 1 0 0").unwrap();
     assert_eq!(r.scene.camera.from, Vec3::new(0.0, -5.0, 0.0));
-    assert_eq!(r.warnings, vec!["t.ray:1:13: warning: transformations after eyep are ignored (as in Rayshade)"]);
+    assert_eq!(
+        r.warnings,
+        vec!["t.ray:1:13: warning: transformations after eyep are ignored (as in Rayshade)"]
+    );
 }
 
 #[test]
 fn time_varying_transforms_are_animated() {
-    let r = read("starttime 0.5 define x (2 * time)\nsphere 1 0 0 0 translate (x) 0 (frame) scale 2 2 2").unwrap();
+    let r = read(
+        "starttime 0.5 define x (2 * time)\nsphere 1 0 0 0 translate (x) 0 (frame) scale 2 2 2",
+    )
+    .unwrap();
     let t = &instance(&r.scene.world[0]).transform;
     let a = t.animated.as_ref().expect("animated");
-    assert_eq!(t.matrix.transform_point3(DVec3::ZERO), DVec3::new(2.0, 0.0, 0.0));
-    assert_eq!(a.at(3.0, 2).transform_point3(DVec3::ZERO), DVec3::new(12.0, 0.0, 4.0));
+    assert_eq!(
+        t.matrix.transform_point3(DVec3::ZERO),
+        DVec3::new(2.0, 0.0, 0.0)
+    );
+    assert_eq!(
+        a.at(3.0, 2).transform_point3(DVec3::ZERO),
+        DVec3::new(12.0, 0.0, 4.0)
+    );
     assert_eq!(r.warnings.len(), 1);
     assert!(r.warnings[0].starts_with("t.ray:2:16: warning: time-varying transformations"));
     // The stored matrix is at the start time, even when it comes later.
     let s = scene("sphere 1 0 0 0 translate (linear(0, 0, 10, 10)) 0 0\nstarttime 4");
-    assert_eq!(instance(&s.world[0]).transform.matrix.translation, DVec3::new(4.0, 0.0, 0.0));
+    assert_eq!(
+        instance(&s.world[0]).transform.matrix.translation,
+        DVec3::new(4.0, 0.0, 0.0)
+    );
     let w = warnings("frames 3 shutter 0.5 frames 2");
-    assert_eq!(w, vec!["t.ray:1:22: warning: animation (2 frames) is parsed but not rendered yet"]);
+    assert_eq!(
+        w,
+        vec!["t.ray:1:22: warning: animation (2 frames) is parsed but not rendered yet"]
+    );
 }
 
 #[test]
@@ -318,26 +469,58 @@ fn lights_area_split_spot_defaults_and_the_default_light() {
     assert_eq!(s.ambient, Color::splat(0.5));
     assert_eq!(s.lights.len(), 4);
     // Reversed: the area light's last cell first, the point light last.
-    assert_eq!(s.lights[3].kind, LightKind::Point { position: Vec3::new(0.0, 0.0, 5.0) });
+    assert_eq!(
+        s.lights[3].kind,
+        LightKind::Point {
+            position: Vec3::new(0.0, 0.0, 5.0)
+        }
+    );
     assert_eq!(
         s.lights[2].kind,
-        LightKind::Spot { position: Vec3::new(0.0, 0.0, 5.0), at: Vec3::ZERO, alpha: 2.0, inner: 180.0, outer: 180.0 }
+        LightKind::Spot {
+            position: Vec3::new(0.0, 0.0, 5.0),
+            at: Vec3::ZERO,
+            alpha: 2.0,
+            inner: 180.0,
+            outer: 180.0
+        }
     );
     assert_eq!(s.lights[2].color, Color::X);
     for (k, l) in s.lights[..2].iter().enumerate() {
         assert_eq!(l.color, Color::splat(0.4));
         assert!(!l.casts_shadows);
         let corner = Vec3::new(1.0 - k as f32, 0.0, 0.0);
-        assert_eq!(l.kind, LightKind::AreaCell { corner, u: Vec3::X, v: Vec3::Y });
+        assert_eq!(
+            l.kind,
+            LightKind::AreaCell {
+                corner,
+                u: Vec3::X,
+                v: Vec3::Y
+            }
+        );
     }
     // Only an ambient light: the default directional light is added.
     let s = scene("light 0.3 ambient sphere 1 0 0 0");
     assert_eq!(s.lights.len(), 1);
-    assert_eq!(s.lights[0].kind, LightKind::Directional { direction: Vec3::new(1.0, -1.0, 1.0).normalize() });
+    assert_eq!(
+        s.lights[0].kind,
+        LightKind::Directional {
+            direction: Vec3::new(1.0, -1.0, 1.0).normalize()
+        }
+    );
     assert_eq!(s.lights[0].color, Color::ONE);
-    assert_eq!(error("light 1 spot 0 0 5 0 0 0 2 30 10"), "t.ray:1:28: the spotlight's inner angle 30 exceeds its outer angle 10");
-    assert_eq!(error("light 1 directional 0 0 0"), "t.ray:1:9: the direction of a directional light must not be zero");
-    assert_eq!(error("light 1 area 0 0 0 1 0 0 0 0 1 0 1"), "t.ray:1:26: an area light needs at least 1 cell along each edge, not 0");
+    assert_eq!(
+        error("light 1 spot 0 0 5 0 0 0 2 30 10"),
+        "t.ray:1:28: the spotlight's inner angle 30 exceeds its outer angle 10"
+    );
+    assert_eq!(
+        error("light 1 directional 0 0 0"),
+        "t.ray:1:9: the direction of a directional light must not be zero"
+    );
+    assert_eq!(
+        error("light 1 area 0 0 0 1 0 0 0 0 1 0 1"),
+        "t.ray:1:26: an area light needs at least 1 cell along each edge, not 0"
+    );
     assert_eq!(error("light 1 glow"), "t.ray:1:9: expected a light kind (ambient, point, directional, extended, spot or area), found 'glow'");
 }
 
@@ -345,31 +528,45 @@ fn lights_area_split_spot_defaults_and_the_default_light() {
 fn phong_triangles_trust_their_vertex_normals() {
     // Counter-clockwise seen from +z with normals +z: kept as written.
     let s = scene("triangle 0 0 0 0 0 1  1 0 0 0 0 1  0 1 0 0 0 1\ntriangle 0 0 0 0 0 -1  1 0 0 0 0 -1  0 1 0 0 0 -1");
-    let Node::Primitive(p) = &s.world[0] else { panic!() };
+    let Node::Primitive(p) = &s.world[0] else {
+        panic!()
+    };
     let Shape::Patch(a) = &p.shape else { panic!() };
     assert_eq!(a.vertices, vec![Vec3::ZERO, Vec3::X, Vec3::Y]);
     assert_eq!(a.uvs, None);
     // Normals −z: the order is reversed so that the geometric normal
     // agrees, and uv stays as written at the vertices.
-    let Node::Primitive(p) = &s.world[1] else { panic!() };
+    let Node::Primitive(p) = &s.world[1] else {
+        panic!()
+    };
     let Shape::Patch(b) = &p.shape else { panic!() };
     assert_eq!(b.vertices, vec![Vec3::ZERO, Vec3::Y, Vec3::X]);
-    assert_eq!(b.uvs, Some(vec![glam::Vec2::ZERO, glam::Vec2::Y, glam::Vec2::X]));
-    let r = read("triangleuv 0 0 0 0 0 -1 0.1 0.2  1 0 0 0 0 -1 0.3 0.4  0 1 0 0 0 -1 0.5 0.6").unwrap();
+    assert_eq!(
+        b.uvs,
+        Some(vec![glam::Vec2::ZERO, glam::Vec2::Y, glam::Vec2::X])
+    );
+    let r = read("triangleuv 0 0 0 0 0 -1 0.1 0.2  1 0 0 0 0 -1 0.3 0.4  0 1 0 0 0 -1 0.5 0.6")
+        .unwrap();
     assert_eq!(r.warnings, vec!["t.ray:1:1: warning: triangle's vertex normals disagree with its vertex order: the order is reversed"]);
-    let Node::Primitive(p) = &r.scene.world[0] else { panic!() };
+    let Node::Primitive(p) = &r.scene.world[0] else {
+        panic!()
+    };
     let Shape::Patch(c) = &p.shape else { panic!() };
     let uv = |u, v| glam::Vec2::new(u, v);
     assert_eq!(c.uvs, Some(vec![uv(0.1, 0.2), uv(0.5, 0.6), uv(0.3, 0.4)]));
     // Nine numbers: a flat triangle.
     let s = scene("triangle 0 0 0 1 0 0 0 1 0");
-    assert!(matches!(&s.world[0], Node::Primitive(p) if matches!(&p.shape, Shape::Polygon(q) if q.vertices.len() == 3)));
+    assert!(
+        matches!(&s.world[0], Node::Primitive(p) if matches!(&p.shape, Shape::Polygon(q) if q.vertices.len() == 3))
+    );
 }
 
 #[test]
 fn polygons_read_threes_until_the_next_statement() {
     let s = scene("poly 0 0 0 1 0 0 1 1 0 0 1 0 sphere 1 0 0 0");
-    assert!(matches!(&s.world[0], Node::Primitive(p) if matches!(&p.shape, Shape::Polygon(q) if q.vertices.len() == 4)));
+    assert!(
+        matches!(&s.world[0], Node::Primitive(p) if matches!(&p.shape, Shape::Polygon(q) if q.vertices.len() == 4))
+    );
     assert_eq!(s.world.len(), 2);
 }
 
@@ -383,22 +580,72 @@ fn view_and_options_are_kept() {
     )
     .unwrap();
     let s = &r.scene;
-    assert_eq!((s.camera.from, s.camera.at, s.camera.up), (Vec3::new(1.0, 2.0, 3.0), Vec3::Z, Vec3::Y));
-    assert_eq!((s.camera.angle, s.camera.projection), (50.0, Projection::Rayshade { vertical: Some(30.0) }));
-    assert_eq!((s.camera.width, s.camera.height, s.camera.aperture, s.camera.focal_distance), (320, 200, 0.5, Some(3.0)));
+    assert_eq!(
+        (s.camera.from, s.camera.at, s.camera.up),
+        (Vec3::new(1.0, 2.0, 3.0), Vec3::Z, Vec3::Y)
+    );
+    assert_eq!(
+        (s.camera.angle, s.camera.projection),
+        (
+            50.0,
+            Projection::Rayshade {
+                vertical: Some(30.0)
+            }
+        )
+    );
+    assert_eq!(
+        (
+            s.camera.width,
+            s.camera.height,
+            s.camera.aperture,
+            s.camera.focal_distance
+        ),
+        (320, 200, 0.5, Some(3.0))
+    );
     let o = &s.options;
-    assert_eq!((o.samples, o.jitter, o.max_depth, o.window), (Some(4), Some(false), Some(0), Some([0, 100, 0, 50])));
-    assert_eq!((o.cutoff, o.filter), (Some(Color::splat(0.1)), Some((crate::scene::Filter::Gauss, None))));
-    assert_eq!((o.outfile.as_deref(), o.transparent_shadows(), o.report_verbose), (Some(Path::new("a.png")), false, true));
+    assert_eq!(
+        (o.samples, o.jitter, o.max_depth, o.window),
+        (Some(4), Some(false), Some(0), Some([0, 100, 0, 50]))
+    );
+    assert_eq!(
+        (o.cutoff, o.filter),
+        (
+            Some(Color::splat(0.1)),
+            Some((crate::scene::Filter::Gauss, None))
+        )
+    );
+    assert_eq!(
+        (
+            o.outfile.as_deref(),
+            o.transparent_shadows(),
+            o.report_verbose
+        ),
+        (Some(Path::new("a.png")), false, true)
+    );
     assert_eq!(s.background, Color::new(0.1, 0.2, 0.3));
     assert_eq!(s.atmosphere.index, 1.5);
     assert_eq!(r.messages, vec!["6.283185"]);
     assert_eq!(r.warnings.len(), 4, "{:?}", r.warnings);
-    assert_eq!(r.warnings[0], "t.ray:3:46: warning: outfile 'b.png' ignored: an earlier outfile already set the name");
-    assert_eq!(error("eyep 0 0 0 lookp 0 0 0"), "t.ray:1:12: eyep and lookp are the same point");
-    assert_eq!(error("up 0 1 0"), "t.ray:1:1: the up vector is zero or parallel to the viewing direction");
-    assert_eq!(error("fov 180"), "t.ray:1:5: the field of view must be between 0 and 180 degrees, not 180");
-    assert_eq!(error("screen 100 100 window 0 100 0 10"), "t.ray:1:16: the window lies outside the 100 x 100 screen");
+    assert_eq!(
+        r.warnings[0],
+        "t.ray:3:46: warning: outfile 'b.png' ignored: an earlier outfile already set the name"
+    );
+    assert_eq!(
+        error("eyep 0 0 0 lookp 0 0 0"),
+        "t.ray:1:12: eyep and lookp are the same point"
+    );
+    assert_eq!(
+        error("up 0 1 0"),
+        "t.ray:1:1: the up vector is zero or parallel to the viewing direction"
+    );
+    assert_eq!(
+        error("fov 180"),
+        "t.ray:1:5: the field of view must be between 0 and 180 degrees, not 180"
+    );
+    assert_eq!(
+        error("screen 100 100 window 0 100 0 10"),
+        "t.ray:1:16: the window lies outside the 100 x 100 screen"
+    );
 }
 
 #[test]
@@ -413,19 +660,48 @@ fn textures_and_mappings_are_parsed_into_the_model() {
     let r = read_text(text, "t.ray", dir.path(), &LoadOptions::default()).unwrap();
     let t = &instance(&r.scene.world[0]).textures;
     assert_eq!(t.len(), 5);
-    assert_eq!(t[0].kind, TextureKind::Marble { colormap: Some(dir.path().join("c.map")) });
-    assert_eq!(t[0].transform.matrix.transform_point3(DVec3::ONE), DVec3::splat(2.0));
+    assert_eq!(
+        t[0].kind,
+        TextureKind::Marble {
+            colormap: Some(dir.path().join("c.map"))
+        }
+    );
+    assert_eq!(
+        t[0].transform.matrix.transform_point3(DVec3::ONE),
+        DVec3::splat(2.0)
+    );
     assert_eq!(t[2].kind, TextureKind::Checker { surface: 0 });
-    let TextureKind::Image(im) = &t[3].kind else { panic!() };
-    assert_eq!((im.range, im.smooth, im.tile, im.textsurf), ((2.0, 1.0), true, (2.0, -1.0), Some(0)));
-    assert_eq!(im.mapping, Mapping::Cylindrical(Some([DVec3::ZERO, DVec3::Z, DVec3::X])));
-    assert!(matches!(&t[4].kind, TextureKind::Stripe { width, mapping: Mapping::Planar(None), .. } if *width == 0.1));
+    let TextureKind::Image(im) = &t[3].kind else {
+        panic!()
+    };
+    assert_eq!(
+        (im.range, im.smooth, im.tile, im.textsurf),
+        ((2.0, 1.0), true, (2.0, -1.0), Some(0))
+    );
+    assert_eq!(
+        im.mapping,
+        Mapping::Cylindrical(Some([DVec3::ZERO, DVec3::Z, DVec3::X]))
+    );
+    assert!(
+        matches!(&t[4].kind, TextureKind::Stripe { width, mapping: Mapping::Planar(None), .. } if *width == 0.1)
+    );
     // One warning per kind.
     assert_eq!(r.warnings.len(), 4, "{:?}", r.warnings);
-    assert_eq!(r.warnings[0], "t.ray:2:24: warning: texture 'marble' is parsed but not rendered yet");
-    let e = read_text("sphere 1 0 0 0 texture image no.png", "t.ray", dir.path(), &LoadOptions::default());
+    assert_eq!(
+        r.warnings[0],
+        "t.ray:2:24: warning: texture 'marble' is parsed but not rendered yet"
+    );
+    let e = read_text(
+        "sphere 1 0 0 0 texture image no.png",
+        "t.ray",
+        dir.path(),
+        &LoadOptions::default(),
+    );
     let e = e.err().unwrap().to_string();
-    assert!(e.starts_with("t.ray:1:30: cannot open image file 'no.png': not found"), "{e}");
+    assert!(
+        e.starts_with("t.ray:1:30: cannot open image file 'no.png': not found"),
+        "{e}"
+    );
     assert_eq!(
         error("sphere 1 0 0 0 texture image x.png map spherical 0 0 0 0 0 1 0 0 2"),
         "t.ray:1:30: cannot open image file 'x.png': not found (looked in the working directory and in .)"
@@ -435,12 +711,24 @@ fn textures_and_mappings_are_parsed_into_the_model() {
 #[test]
 fn an_error_in_an_included_file_names_that_file() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("inc.ray"), "sphere 1 0 0 0\n\nbox 0 0 0 1 1 x\n").unwrap();
-    let e = read_text("#include \"inc.ray\"\nsphere 1 0 0 0", "t.ray", dir.path(), &LoadOptions::default());
+    std::fs::write(
+        dir.path().join("inc.ray"),
+        "sphere 1 0 0 0\n\nbox 0 0 0 1 1 x\n",
+    )
+    .unwrap();
+    let e = read_text(
+        "#include \"inc.ray\"\nsphere 1 0 0 0",
+        "t.ray",
+        dir.path(),
+        &LoadOptions::default(),
+    );
     let inc = dir.path().join("inc.ray");
     assert_eq!(
         e.err().unwrap().to_string(),
-        format!("{}:3:15: expected a number (box opposite corner z), found 'x'", inc.display())
+        format!(
+            "{}:3:15: expected a number (box opposite corner z), found 'x'",
+            inc.display()
+        )
     );
 }
 
@@ -459,13 +747,40 @@ fn extensions_capped_hyperboloid_and_quoted_names() {
             _ => None,
         })
         .collect();
-    assert_eq!(discs, vec![(Vec3::ZERO, -Vec3::Z), (Vec3::new(0.0, 0.0, 2.0), Vec3::Z)]);
-    assert!(matches!(&children(&s.world[2])[0], Node::Primitive(p) if matches!(p.shape, Shape::Hyperboloid(_))));
+    assert_eq!(
+        discs,
+        vec![(Vec3::ZERO, -Vec3::Z), (Vec3::new(0.0, 0.0, 2.0), Vec3::Z)]
+    );
+    assert!(
+        matches!(&children(&s.world[2])[0], Node::Primitive(p) if matches!(p.shape, Shape::Hyperboloid(_)))
+    );
     assert!(matches!(&s.world[0], Node::Aggregate(a) if a.kind == AggregateKind::List));
     // A capped object is closed: no CSG advisory.
     assert!(warnings("difference cylinder 1 0 0 0 0 0 2 capped sphere 1 0 0 0 end").is_empty());
-    assert_eq!(strict_error("hyperboloid 1 0 0 0 1 0 0 2 0.5"), "t.ray:1:1: hyperboloid is a glint extension, refused in strict mode");
-    assert_eq!(strict_error("cylinder 1 0 0 0 0 0 2 capped"), "t.ray:1:24: capped is a glint extension, refused in strict mode");
-    assert_eq!(strict_error("outfile \"a b.png\""), "t.ray:1:9: quoted file names are a glint extension, refused in strict mode");
+    assert_eq!(
+        strict_error("hyperboloid 1 0 0 0 1 0 0 2 0.5"),
+        "t.ray:1:1: hyperboloid is a glint extension, refused in strict mode"
+    );
+    assert_eq!(
+        strict_error("cylinder 1 0 0 0 0 0 2 capped"),
+        "t.ray:1:24: capped is a glint extension, refused in strict mode"
+    );
+    assert_eq!(
+        strict_error("outfile \"a b.png\""),
+        "t.ray:1:9: quoted file names are a glint extension, refused in strict mode"
+    );
     assert_eq!(warnings("hyperboloid 1 0 0 0 1 0 0 2 2")[0], "t.ray:1:1: warning: degenerate hyperboloid dropped: radii 1, 1 and waist 2 need 0 < waist <= both end radii, and the ends must differ");
+}
+
+#[test]
+fn deep_nesting_is_an_error_not_a_stack_overflow() {
+    let deep = format!("{}sphere 1 0 0 0{}", "list ".repeat(10_000), " end".repeat(10_000));
+    assert!(error(&deep).contains("nested more than 64 deep"), "{}", error(&deep));
+    let mut chain = String::from("name o0 sphere 1 0 0 0\n");
+    for i in 1..200 {
+        chain.push_str(&format!("name o{i} object o{}\n", i - 1));
+    }
+    assert!(error(&chain).contains("objects nested more than 64 deep"));
+    let parens = format!("sphere {}1{} 0 0 0", "(".repeat(100_000), ")".repeat(100_000));
+    assert!(error(&parens).contains("nested too deeply"));
 }

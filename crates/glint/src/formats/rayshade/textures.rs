@@ -47,13 +47,21 @@ impl Parser<'_> {
         if given.is_file() {
             return Ok(given);
         }
-        let dir = self.src.file_of(at).parent().unwrap_or(Path::new("")).to_path_buf();
+        let dir = self
+            .src
+            .file_of(at)
+            .parent()
+            .unwrap_or(Path::new(""))
+            .to_path_buf();
         let beside = dir.join(&name);
         if given.is_relative() && beside.is_file() {
             return Ok(beside);
         }
         let tried = if given.is_relative() && dir != Path::new("") {
-            format!(" (looked in the working directory and in {})", dir.display())
+            format!(
+                " (looked in the working directory and in {})",
+                dir.display()
+            )
         } else {
             String::new()
         };
@@ -80,10 +88,19 @@ impl Parser<'_> {
         };
         self.bump();
         let kind = match k {
-            Kw::Checker => TextureKind::Checker { surface: self.surface_spec("checker")?.id },
-            Kw::Blotch => TextureKind::Blotch { mix: self.real("blotch mix")?, surface: self.surface_spec("blotch")?.id },
-            Kw::Bump => TextureKind::Bump { scale: self.real("bump scale")? },
-            Kw::Marble => TextureKind::Marble { colormap: self.optional_colormap()? },
+            Kw::Checker => TextureKind::Checker {
+                surface: self.surface_spec("checker")?.id,
+            },
+            Kw::Blotch => TextureKind::Blotch {
+                mix: self.real("blotch mix")?,
+                surface: self.surface_spec("blotch")?.id,
+            },
+            Kw::Bump => TextureKind::Bump {
+                scale: self.real("bump scale")?,
+            },
+            Kw::Marble => TextureKind::Marble {
+                colormap: self.optional_colormap()?,
+            },
             Kw::Fbm => TextureKind::Fbm {
                 offset: self.real("fbm offset")?,
                 scale: self.real("fbm scale")?,
@@ -101,7 +118,9 @@ impl Parser<'_> {
                 octaves: self.octaves("fbmbump octaves")?,
             },
             Kw::Wood => TextureKind::Wood,
-            Kw::Gloss => TextureKind::Gloss { glossiness: self.real("glossiness")? },
+            Kw::Gloss => TextureKind::Gloss {
+                glossiness: self.real("glossiness")?,
+            },
             Kw::Cloud => TextureKind::Cloud {
                 scale: self.real("cloud scale")?,
                 h: self.real("cloud H")?,
@@ -123,8 +142,17 @@ impl Parser<'_> {
                 let surface = self.surface_spec("stripe")?.id;
                 let width = self.real("stripe width")?;
                 let bump = self.real("stripe bump")?;
-                let mapping = if self.peek_kw() == Some(Kw::Map) { self.mapping()? } else { Mapping::Uv };
-                TextureKind::Stripe { surface, width, bump, mapping }
+                let mapping = if self.peek_kw() == Some(Kw::Map) {
+                    self.mapping()?
+                } else {
+                    Mapping::Uv
+                };
+                TextureKind::Stripe {
+                    surface,
+                    width,
+                    bump,
+                    mapping,
+                }
             }
             Kw::Windy => TextureKind::Windy {
                 scale: self.real("windy scale")?,
@@ -148,7 +176,11 @@ impl Parser<'_> {
             }
         };
         let name = kind.name();
-        self.warn_once(name, at, format!("texture '{name}' is parsed but not rendered yet"));
+        self.warn_once(
+            name,
+            at,
+            format!("texture '{name}' is parsed but not rendered yet"),
+        );
         let transform = self.transforms()?;
         Ok(Texture { kind, transform })
     }
@@ -223,11 +255,18 @@ impl Parser<'_> {
         self.bump();
         let axes = if self.at_real() {
             let origin = self.dvec(&format!("{what} mapping origin"))?;
-            let second = if k == Some(Kw::Planar) { "v axis" } else { "axis" };
+            let second = if k == Some(Kw::Planar) {
+                "v axis"
+            } else {
+                "axis"
+            };
             let axis = self.dvec(&format!("{what} mapping {second}"))?;
             let uaxis = self.dvec(&format!("{what} mapping u axis"))?;
             if axis.cross(uaxis).length() == 0.0 {
-                return Err(self.error_at(at, format!("the {what} mapping's axes must not be zero or parallel")));
+                return Err(self.error_at(
+                    at,
+                    format!("the {what} mapping's axes must not be zero or parallel"),
+                ));
             }
             Some([origin, axis, uaxis])
         } else {

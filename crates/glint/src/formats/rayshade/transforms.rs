@@ -44,7 +44,9 @@ impl Step {
                 Ok(e.eval(t, f))
             }
         };
-        let v3 = |e: &[Expr]| -> Result<DVec3, StepError> { Ok(DVec3::new(ev(&e[0])?, ev(&e[1])?, ev(&e[2])?)) };
+        let v3 = |e: &[Expr]| -> Result<DVec3, StepError> {
+            Ok(DVec3::new(ev(&e[0])?, ev(&e[1])?, ev(&e[2])?))
+        };
         let m = match self {
             Step::Fixed(m) => *m,
             Step::Translate(d) => transform::translate(v3(d)?),
@@ -90,7 +92,10 @@ impl Animated for Steps {
 
 impl Parser<'_> {
     pub fn at_transform(&self) -> bool {
-        matches!(self.peek_kw(), Some(Kw::Translate | Kw::Scale | Kw::Rotate | Kw::Transform))
+        matches!(
+            self.peek_kw(),
+            Some(Kw::Translate | Kw::Scale | Kw::Rotate | Kw::Transform)
+        )
     }
 
     fn areals<const N: usize>(&mut self, what: &str, parts: [&str; N]) -> PResult<[Expr; N]> {
@@ -113,10 +118,14 @@ impl Parser<'_> {
             let step = match k {
                 Kw::Translate => Step::Translate(self.areals("translate", ["x", "y", "z"])?),
                 Kw::Scale => Step::Scale(self.areals("scale", ["x", "y", "z"])?),
-                Kw::Rotate => Step::Rotate(self.areals("rotate", ["axis x", "axis y", "axis z", "angle"])?),
+                Kw::Rotate => {
+                    Step::Rotate(self.areals("rotate", ["axis x", "axis y", "axis z", "angle"])?)
+                }
                 _ => {
                     let mut g: [Expr; 12] = std::array::from_fn(|_| Expr::Num(0.0));
-                    let names = ["a", "b", "c", "d", "e", "f", "g", "h", "i", "tx", "ty", "tz"];
+                    let names = [
+                        "a", "b", "c", "d", "e", "f", "g", "h", "i", "tx", "ty", "tz",
+                    ];
                     for (n, name) in names.iter().enumerate() {
                         if n == 9 && !self.at_real() {
                             break;
@@ -137,10 +146,16 @@ impl Parser<'_> {
                 StepError::Matrix(TransformError::DegenerateScale) => {
                     self.error_at(at, "a scale factor of zero (within 1e-5) is not allowed")
                 }
-                StepError::Matrix(e) => self.error_at(at, format!("{} is not allowed: {e}", k.name())),
+                StepError::Matrix(e) => {
+                    self.error_at(at, format!("{} is not allowed: {e}", k.name()))
+                }
             })?;
             if let (Kw::Rotate, Step::Rotate(r)) = (k, &step) {
-                let axis = DVec3::new(r[0].eval(self.time0, 0.0), r[1].eval(self.time0, 0.0), r[2].eval(self.time0, 0.0));
+                let axis = DVec3::new(
+                    r[0].eval(self.time0, 0.0),
+                    r[1].eval(self.time0, 0.0),
+                    r[2].eval(self.time0, 0.0),
+                );
                 if !step_varies && axis.length() == 0.0 {
                     self.warn_at(at, "rotation about a zero axis is ignored");
                 }
@@ -159,11 +174,20 @@ impl Parser<'_> {
             return Err(self.error_at(first, format!("these transformations compose to {e}")));
         }
         if !varies {
-            return Ok(Transform { matrix: total, animated: None });
+            return Ok(Transform {
+                matrix: total,
+                animated: None,
+            });
         }
         self.animated = true;
         self.warn_once("animation", first, "time-varying transformations are parsed but not rendered yet (their value at the start time is used)");
-        Ok(Transform { matrix: total, animated: Some(Arc::new(Steps { steps, start: total }) as Arc<dyn Animated>) })
+        Ok(Transform {
+            matrix: total,
+            animated: Some(Arc::new(Steps {
+                steps,
+                start: total,
+            }) as Arc<dyn Animated>),
+        })
     }
 }
 
@@ -183,8 +207,14 @@ mod tests {
         let p = steps.at(3.0, 2).transform_point3(DVec3::X);
         assert_eq!(p, DVec3::new(5.0, 0.0, 2.0));
         // A zero scale at some time falls back to the start value.
-        let zero = Steps { steps: vec![Step::Scale([Expr::Time, Expr::Num(1.0), Expr::Num(1.0)])], start: DAffine3::IDENTITY };
+        let zero = Steps {
+            steps: vec![Step::Scale([Expr::Time, Expr::Num(1.0), Expr::Num(1.0)])],
+            start: DAffine3::IDENTITY,
+        };
         assert_eq!(zero.at(0.0, 0), DAffine3::IDENTITY);
-        assert_eq!(zero.at(2.0, 0).transform_point3(DVec3::X), DVec3::new(2.0, 0.0, 0.0));
+        assert_eq!(
+            zero.at(2.0, 0).transform_point3(DVec3::X),
+            DVec3::new(2.0, 0.0, 0.0)
+        );
     }
 }
