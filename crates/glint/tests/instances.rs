@@ -21,12 +21,12 @@ fn sphere(c: Vec3, r: f32) -> Shape {
 }
 
 fn instance(object: ObjectId, m: DAffine3, surface: Option<u32>) -> Node {
-    Node::Instance(Instance {
+    Node::Instance(Box::new(Instance {
         object,
         transform: Transform::from_matrix(m).unwrap(),
         surface,
         textures: Vec::new(),
-    })
+    }))
 }
 
 /// A small cloud of spheres and triangles.

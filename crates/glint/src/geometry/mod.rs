@@ -23,6 +23,8 @@ mod options;
 mod prim_id;
 mod simple;
 mod surface;
+#[cfg(test)]
+mod tests;
 
 pub use compile::{compile_scene, CompiledScene};
 pub use csg::CsgPrim;

@@ -25,7 +25,7 @@ pub enum Node {
     Primitive(PrimitiveNode),
     Aggregate(Aggregate),
     Csg(Box<Csg>),
-    Instance(Instance),
+    Instance(Box<Instance>),
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -61,7 +61,7 @@ macro_rules! simple_primitives {
             InfinitePlane(InfinitePlane) = "plane",
             Disc(Disc) = "disc",
             Heightfield(Box<Heightfield>) = "heightfield",
-            Hyperboloid(Hyperboloid) = "hyperboloid",
+            Hyperboloid(Box<Hyperboloid>) = "hyperboloid",
         }
     };
 }

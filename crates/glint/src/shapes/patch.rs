@@ -13,7 +13,7 @@ pub struct Patch {
     pub normals: Vec<Vec3>,
     /// Texture coordinates per vertex (Rayshade's `triangleuv`); NFF
     /// patches have none.
-    pub uvs: Option<Vec<glam::Vec2>>,
+    pub uvs: Option<Box<Vec<glam::Vec2>>>,
 }
 
 impl Patch {
