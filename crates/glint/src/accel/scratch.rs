@@ -48,13 +48,14 @@ impl Scratch {
     /// A traversal stack, empty, for the duration of one query.
     #[inline]
     pub fn take_stack(&mut self) -> Vec<(u32, u8, f32)> {
-        let mut stack = self.stacks.pop().unwrap_or_default();
-        stack.clear();
-        stack
+        // Stacks come back empty (traversals end by popping them dry or
+        // clear them), so none needs clearing here.
+        self.stacks.pop().unwrap_or_default()
     }
 
     #[inline]
-    pub fn give_stack(&mut self, stack: Vec<(u32, u8, f32)>) {
+    pub fn give_stack(&mut self, mut stack: Vec<(u32, u8, f32)>) {
+        stack.clear();
         self.stacks.push(stack);
     }
 

@@ -22,7 +22,7 @@ pub struct CompiledObject {
 
 impl CompiledObject {
     /// The nearest hit with `0 < t < t_max`.
-    #[inline]
+    #[inline(always)]
     pub fn nearest(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let mut best = self.accel.nearest(&self.geometry, ray, t_max, s);
         if !self.unbounded.is_empty() {
@@ -38,7 +38,7 @@ impl CompiledObject {
     }
 
     /// Something hit with `0 < t < t_max`, if any.
-    #[inline]
+    #[inline(always)]
     pub fn blocker(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
         for &id in &self.unbounded {
             if self.geometry.intersect(id, ray, t_max, s).is_some() {

@@ -16,7 +16,68 @@ impl Geometry {
     /// Point, normals and surface of a hit found along `ray` (in the space
     /// of this geometry), without texture coordinates.
     pub fn surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+        if hit.path.is_empty() {
+            return self.flat_surface(hit, ray);
+        }
         self.surface_at(hit, ray, false)
+    }
+
+    /// `surface` for a hit on a primitive of this geometry itself, the
+    /// case of every NFF scene: its point, normals and surface only.
+    #[inline]
+    fn flat_surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+        let i = hit.prim.index();
+        let p = ray.at(hit.t);
+        let (point, geometric_normal, shading_normal, surface) = match hit.prim.kind() {
+            PrimKind::Sphere => {
+                let (q, n) = self.spheres[i].surface(p);
+                (q, n, n, self.sphere_surface[i])
+            }
+            PrimKind::Triangle => {
+                let n = self.triangles[i].normal();
+                (p, n, n, self.triangle_surface[i])
+            }
+            PrimKind::MollerTriangle => {
+                let n = self.moller_triangles[i].normal();
+                (p, n, n, self.triangle_surface[i])
+            }
+            PrimKind::SnyderBarrTriangle => {
+                let n = self.snyder_barr_triangles[i].normal();
+                (p, n, n, self.triangle_surface[i])
+            }
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                let n = match hit.prim.kind() {
+                    PrimKind::MollerPatch => self.moller_patches[i].normal(),
+                    PrimKind::SnyderBarrPatch => self.snyder_barr_patches[i].normal(),
+                    _ => self.patches[i].normal(),
+                };
+                let s = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
+                let s = if s == Vec3::ZERO { n } else { s };
+                (p, n, s, self.patch_surface[i])
+            }
+            PrimKind::Cone => {
+                let n = self.cones[i].normal(p);
+                (p, n, n, self.cone_surface[i])
+            }
+            PrimKind::Polygon => {
+                let n = self.polygons[i].normal;
+                (p, n, n, self.polygon_surface[i])
+            }
+            PrimKind::Polyhedron => {
+                let n = self.polyhedra[i].normal(hit.face, &self.polyhedron_planes);
+                (p, n, n, self.polyhedron_surface[i])
+            }
+            _ => return self.surface_at(hit, ray, false),
+        };
+        let s = SurfaceInteraction {
+            point,
+            geometric_normal,
+            shading_normal,
+            uv: glam::Vec2::ZERO,
+            dpdu: Vec3::ZERO,
+            dpdv: Vec3::ZERO,
+        };
+        point_of(s, point, bound_surface(surface), hit.csg_entering)
     }
 
     /// As `surface`, with the primitive's uv and its directions.
