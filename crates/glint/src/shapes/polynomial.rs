@@ -32,6 +32,9 @@ const SAME_ROOT: f64 = 1e-9;
 /// slow).
 const POLISH_STEPS: usize = 8;
 
+/// A Newton step this small (relative) ends the polishing.
+const CONVERGED: f64 = 1e-12;
+
 /// Up to four real roots, ascending, held inline so that solving allocates
 /// nothing.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -238,24 +241,15 @@ fn raw_quartic(b: f64, c: f64, d: f64, e: f64) -> Roots {
     let m = resolvent.iter().fold(0.0f64, f64::max);
     let h = 0.5 * p + m;
     let root2m = (2.0 * m).sqrt();
-    // g = q / (2·sqrt(2m)), with g² = h² − r. Dividing by a tiny sqrt(2m)
-    // magnifies the error in m, so near m = 0 (where the quartic is nearly
-    // biquadratic) g comes from h² − r instead.
-    let scale = p.abs() + r.abs().sqrt();
-    let g = if m > 1e-6 * scale && root2m > 0.0 {
+    // g = q / (2·sqrt(2m)); g² = h² − r (with the sign of q) stands in
+    // where m = 0, which needs q = 0 up to rounding: the quartic is then
+    // biquadratic in y.
+    let g = if root2m > 0.0 {
         q / (2.0 * root2m)
     } else {
         (h * h - r).max(0.0).sqrt().copysign(q)
     };
-    // The two constant terms h ± g multiply to r: take the one where h and
-    // g add from the sum and the other, whose terms would cancel, from r.
-    let big = h + g.copysign(h);
-    let small = if big != 0.0 { r / big } else { 0.0 };
-    let (c_minus, c_plus) = if g.is_sign_negative() == h.is_sign_negative() {
-        (big, small)
-    } else {
-        (small, big)
-    };
+    let (c_minus, c_plus) = (h + g, h - g);
     let mut roots = Roots::default();
     // (y² − sqrt(2m)·y + h + g)(y² + sqrt(2m)·y + h − g)
     for y in raw_quadratic(1.0, -root2m, c_minus)
@@ -295,9 +289,15 @@ fn polish(coeffs: &[f64], x: f64) -> f64 {
         if fn_next.abs() >= f.abs() {
             break;
         }
+        let step = next - x;
         x = next;
         f = fn_next;
         df = df_next;
+        // Newton squares the error: after a step this small the next would
+        // be below rounding.
+        if step.abs() <= CONVERGED * x.abs() {
+            break;
+        }
     }
     x
 }
