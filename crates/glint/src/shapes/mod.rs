@@ -14,6 +14,7 @@ mod polyhedron;
 mod polynomial;
 mod primitive;
 mod sphere;
+mod torus;
 mod triangle;
 #[cfg(test)]
 mod triangle_cases;
@@ -29,6 +30,7 @@ pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInterac
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
 pub use polynomial::{cubic_roots, quadratic_roots, quartic_roots, Roots};
 pub use sphere::Sphere;
+pub use torus::Torus;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
 pub use triangle_snyder_barr::SnyderBarrTriangle;
