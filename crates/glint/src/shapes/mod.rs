@@ -6,6 +6,7 @@
 //! sets).
 
 mod axis_frame;
+mod blob;
 mod cone;
 mod extent;
 mod patch;
@@ -22,6 +23,7 @@ mod triangle_moller;
 mod triangle_snyder_barr;
 
 pub use axis_frame::{axis_frame, turn_around};
+pub use blob::{Blob, Metaball};
 pub use cone::Cone;
 pub use extent::Extent;
 pub use patch::{interpolate_normal, Patch};
