@@ -12,6 +12,7 @@
 
 mod axis_box;
 mod axis_frame;
+mod blob;
 mod cone;
 mod disc;
 mod extent;
@@ -21,8 +22,10 @@ mod infinite_plane;
 mod patch;
 mod polygon;
 mod polyhedron;
+mod polynomial;
 mod primitive;
 mod sphere;
+mod torus;
 mod triangle;
 #[cfg(test)]
 mod triangle_cases;
@@ -32,6 +35,7 @@ pub mod uv;
 
 pub use axis_box::AxisBox;
 pub use axis_frame::{axis_frame, turn_around};
+pub use blob::{Blob, Metaball};
 pub use cone::Cone;
 pub use disc::Disc;
 pub use extent::Extent;
@@ -41,8 +45,10 @@ pub use infinite_plane::InfinitePlane;
 pub use patch::{interpolate_normal, Patch};
 pub use polygon::{FlatPolygon, Polygon};
 pub use polyhedron::{intersect_planes, Plane, PlaneSet, Polyhedron, PolyhedronError};
+pub use polynomial::{cubic_roots, quadratic_roots, quartic_roots, Roots};
 pub use primitive::{is_unbounded, InsideTest, PrimHit, Primitive, SurfaceInteraction, UNBOUNDED};
 pub use sphere::Sphere;
+pub use torus::Torus;
 pub use triangle::{triangle_bounds, Triangle};
 pub use triangle_moller::MollerTriangle;
 pub use triangle_snyder_barr::SnyderBarrTriangle;
@@ -62,6 +68,8 @@ macro_rules! simple_primitives {
             Disc(Disc) = "disc",
             Heightfield(Box<Heightfield>) = "heightfield",
             Hyperboloid(Box<Hyperboloid>) = "hyperboloid",
+            Torus(Box<Torus>) = "torus",
+            Blob(Box<Blob>) = "blob",
         }
     };
 }
