@@ -37,8 +37,21 @@ struct Counts {
 fn counts(s: &Scene) -> Counts {
     let t = s.tree_counts();
     let p = &t.primitives;
-    let mut kinds = vec![("sphere", p.sphere), ("polygon", p.polygon), ("patch", p.patch), ("cone", p.cone)];
-    for k in ["box", "plane", "disc", "torus", "blob", "heightfield", "hyperboloid"] {
+    let mut kinds = vec![
+        ("sphere", p.sphere),
+        ("polygon", p.polygon),
+        ("patch", p.patch),
+        ("cone", p.cone),
+    ];
+    for k in [
+        "box",
+        "plane",
+        "disc",
+        "torus",
+        "blob",
+        "heightfield",
+        "hyperboloid",
+    ] {
         kinds.push((k, p.others.get(k).copied().unwrap_or(0)));
     }
     kinds.retain(|k| k.1 > 0);
@@ -55,7 +68,14 @@ fn counts(s: &Scene) -> Counts {
 
 fn camera(s: &Scene) -> (Vec3, Vec3, Vec3, f32, Projection, (u32, u32)) {
     let c = &s.camera;
-    (c.from, c.at, c.up, c.angle, c.projection, (c.width, c.height))
+    (
+        c.from,
+        c.at,
+        c.up,
+        c.angle,
+        c.projection,
+        (c.width, c.height),
+    )
 }
 
 const RS: Projection = Projection::Rayshade { vertical: None };
@@ -76,7 +96,7 @@ fn balls() {
                 ("sphere", 10), // 1 textured (in its definition) + 9 plain
                 ("plane", 1),   // plane s1
             ],
-            instances: 1,   // the bump-textured sphere
+            instances: 1, // the bump-textured sphere
             csg: 0,
             aggregates: 0,
             definitions: 1, // the textured sphere, anonymous
@@ -84,7 +104,17 @@ fn balls() {
             surfaces: 2,    // s1, s2
         }
     );
-    assert_eq!(camera(s), (Vec3::new(2.1, 1.3, 1.7), Vec3::ZERO, Z, 45.0, RS, (256, 256)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(2.1, 1.3, 1.7),
+            Vec3::ZERO,
+            Z,
+            45.0,
+            RS,
+            (256, 256)
+        )
+    );
     assert_eq!(s.options.max_depth, Some(3));
     assert_eq!(s.background, Color::new(0.078, 0.361, 0.753));
     let s2 = &s.surfaces[1];
@@ -92,7 +122,12 @@ fn balls() {
     assert_eq!(s2.ambient, Color::new(0.035, 0.0325, 0.025));
     assert_eq!(s.lights[0].color, grey(0.288675));
     // Reversed: the last light written comes first.
-    assert_eq!(s.lights[0].kind, LightKind::Point { position: Vec3::new(-3.0, 1.0, 5.0) });
+    assert_eq!(
+        s.lights[0].kind,
+        LightKind::Point {
+            position: Vec3::new(-3.0, 1.0, 5.0)
+        }
+    );
     assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings); // texture bump
 }
 
@@ -116,14 +151,36 @@ fn boxball() {
             surfaces: 1,    // the grid's applysurf list
         }
     );
-    assert_eq!(camera(s), (Vec3::new(4.0, 3.0, 5.0), Vec3::ZERO, Z, 15.0, RS, (320, 256)));
-    assert_eq!((s.options.samples, s.options.report_verbose), (Some(1), true));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(4.0, 3.0, 5.0),
+            Vec3::ZERO,
+            Z,
+            15.0,
+            RS,
+            (320, 256)
+        )
+    );
+    assert_eq!(
+        (s.options.samples, s.options.report_verbose),
+        (Some(1), true)
+    );
     let box_surface = &s.surfaces[0];
-    assert_eq!((box_surface.diffuse, box_surface.specpow), (Color::new(0.8, 0.1, 0.05), 20.0));
+    assert_eq!(
+        (box_surface.diffuse, box_surface.specpow),
+        (Color::new(0.8, 0.1, 0.05), 20.0)
+    );
     // Every box of the grid carries the applysurf surface.
-    let Node::Csg(c) = &s.world[1] else { panic!("{:?}", s.world[1]) };
-    let Node::Instance(grid) = &c.operands[1] else { panic!() };
-    let Node::Aggregate(g) = &s.objects[grid.object.0 as usize].root else { panic!() };
+    let Node::Csg(c) = &s.world[1] else {
+        panic!("{:?}", s.world[1])
+    };
+    let Node::Instance(grid) = &c.operands[1] else {
+        panic!()
+    };
+    let Node::Aggregate(g) = &s.objects[grid.object.0 as usize].root else {
+        panic!()
+    };
     assert!(g.children.iter().all(|b| b.surface() == Some(0)));
     assert_eq!(g.children.len(), 27);
 }
@@ -155,12 +212,30 @@ fn csg() {
             surfaces: 3,    // white, s1, lgreen
         }
     );
-    assert_eq!(camera(s), (Vec3::new(10.0, -13.0, 8.0), Vec3::new(0.0, 0.0, -0.3), Z, 20.0, RS, (512, 512)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(10.0, -13.0, 8.0),
+            Vec3::new(0.0, 0.0, -0.3),
+            Z,
+            20.0,
+            RS,
+            (512, 512)
+        )
+    );
     // `object s1 csg`: the surface s1 on the object csg.
-    let Node::Instance(i) = &s.world[3] else { panic!() };
+    let Node::Instance(i) = &s.world[3] else {
+        panic!()
+    };
     assert_eq!(s.objects[i.object.0 as usize].name.as_deref(), Some("csg"));
-    assert_eq!(s.surfaces[i.surface.unwrap() as usize].ambient, Color::new(0.5, 0.4, 0.3));
-    assert_eq!(s.lights[0].kind, LightKind::Directional { direction: Vec3::X });
+    assert_eq!(
+        s.surfaces[i.surface.unwrap() as usize].ambient,
+        Color::new(0.5, 0.4, 0.3)
+    );
+    assert_eq!(
+        s.lights[0].kind,
+        LightKind::Directional { direction: Vec3::X }
+    );
     assert_eq!(s.lights[0].color, grey(0.6));
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
 }
@@ -188,19 +263,44 @@ fn mtv() {
             surfaces: 10, // 9 named + the checker's attribute list
         }
     );
-    assert_eq!(camera(s), (Vec3::new(0.0, 20.0, 8.0), Vec3::new(0.0, 0.0, 3.5), Z, 30.0, RS, (100, 100)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(0.0, 20.0, 8.0),
+            Vec3::new(0.0, 0.0, 3.5),
+            Z,
+            30.0,
+            RS,
+            (100, 100)
+        )
+    );
     assert_eq!(s.options.max_depth, Some(10));
     let m = &s.surfaces[7]; // m_surf
-    assert_eq!((m.specpow, m.specular, m.transp, m.reflect, m.index), (20.0, grey(1.0), 0.8, 0.1, 1.4));
+    assert_eq!(
+        (m.specpow, m.specular, m.transp, m.reflect, m.index),
+        (20.0, grey(1.0), 0.8, 0.1, 1.4)
+    );
     let glass = &s.surfaces[4];
-    assert_eq!((glass.specpow, glass.transp, glass.index), (200.0, 1.0, 1.5));
+    assert_eq!(
+        (glass.specpow, glass.transp, glass.index),
+        (200.0, 1.0, 1.5)
+    );
     // (-4.5^0.5): ^ binds tighter than the minus.
-    let shapes: Vec<_> = s.objects.iter().filter_map(|o| match &o.root {
-        Node::Primitive(p) => Some(p.shape.bounds()),
-        _ => None,
-    }).collect();
+    let shapes: Vec<_> = s
+        .objects
+        .iter()
+        .filter_map(|o| match &o.root {
+            Node::Primitive(p) => Some(p.shape.bounds()),
+            _ => None,
+        })
+        .collect();
     let h = 4.5f32.sqrt();
-    assert!(shapes.iter().any(|b| (b.min - Vec3::new(-h, -1.0, -h)).length() < 1e-6), "{shapes:?}");
+    assert!(
+        shapes
+            .iter()
+            .any(|b| (b.min - Vec3::new(-h, -1.0, -h)).length() < 1e-6),
+        "{shapes:?}"
+    );
 }
 
 #[test]
@@ -218,16 +318,44 @@ fn planet() {
             ..Counts::default()
         }
     );
-    assert_eq!(camera(s), (Vec3::new(0.0, -4.0, 0.0), Vec3::ZERO, Z, 45.0, RS, (256, 256)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(0.0, -4.0, 0.0),
+            Vec3::ZERO,
+            Z,
+            45.0,
+            RS,
+            (256, 256)
+        )
+    );
     assert_eq!(s.lights[0].color, Color::new(1.0, 0.9, 0.8));
     let sphere = &s.surfaces[0];
-    assert_eq!(*sphere, Surface { ambient: Color::new(0.06, 0.05, 0.04), diffuse: Color::new(0.9, 0.85, 0.8), ..Surface::fresh() });
-    let Node::Instance(i) = &s.world[0] else { panic!() };
+    assert_eq!(
+        *sphere,
+        Surface {
+            ambient: Color::new(0.06, 0.05, 0.04),
+            diffuse: Color::new(0.9, 0.85, 0.8),
+            ..Surface::fresh()
+        }
+    );
+    let Node::Instance(i) = &s.world[0] else {
+        panic!()
+    };
     let t = &i.textures[0];
     match &t.kind {
-        glint::scene::texture::TextureKind::Fbm { lambda, octaves, threshold, colormap, .. } => {
+        glint::scene::texture::TextureKind::Fbm {
+            lambda,
+            octaves,
+            threshold,
+            colormap,
+            ..
+        } => {
             assert_eq!((*lambda, *octaves, *threshold), (2.0, 6, -0.2));
-            assert_eq!(colormap.as_deref(), Some(data().join("planet.map").as_path()));
+            assert_eq!(
+                colormap.as_deref(),
+                Some(data().join("planet.map").as_path())
+            );
         }
         k => panic!("{k:?}"),
     }
@@ -238,7 +366,11 @@ fn planet() {
 /// Writes a small PPM image for ashtray's IMAGEFILE.
 fn image_file(dir: &Path) -> PathBuf {
     let path = dir.join("stand-in.ppm");
-    std::fs::write(&path, b"P3\n2 2\n255\n255 0 0 0 255 0 0 0 255 255 255 255\n").unwrap();
+    std::fs::write(
+        &path,
+        b"P3\n2 2\n255\n255 0 0 0 255 0 0 0 255 255 255 255\n",
+    )
+    .unwrap();
     path
 }
 
@@ -262,24 +394,44 @@ fn ashtray_needs_its_image_file() {
                 ("disc", 6),  // two caps per cylinder
                 ("torus", 1), // the ashtray's hollow
             ],
-            instances: 6,   // rests: 4 x indent_proto; ashtray: rests; the world: ashtray
-            csg: 2,         // two differences
-            aggregates: 2,  // the grids indent_proto and rests
+            instances: 6,  // rests: 4 x indent_proto; ashtray: rests; the world: ashtray
+            csg: 2,        // two differences
+            aggregates: 2, // the grids indent_proto and rests
             definitions: 3, // indent_proto, rests, ashtray
             lights: 1,
             surfaces: 1, // white
         }
     );
-    assert_eq!(camera(s), (Vec3::new(5.0, -15.0, 13.0), Vec3::ZERO, Z, 45.0, RS, (256, 256)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(5.0, -15.0, 13.0),
+            Vec3::ZERO,
+            Z,
+            45.0,
+            RS,
+            (256, 256)
+        )
+    );
     assert_eq!(s.surfaces[0].specular, grey(0.4));
-    let Node::Instance(i) = &s.world[1] else { panic!() };
-    let glint::scene::texture::TextureKind::Image(im) = &i.textures[0].kind else { panic!() };
+    let Node::Instance(i) = &s.world[1] else {
+        panic!()
+    };
+    let glint::scene::texture::TextureKind::Image(im) = &i.textures[0].kind else {
+        panic!()
+    };
     assert_eq!(im.file, image);
     assert_eq!(im.mapping, glint::scene::texture::Mapping::Planar(None));
 
     // Without IMAGEFILE the default names an RLE file that is not there.
-    let e = read_path(&data().join("ashtray.ray"), &LoadOptions::default()).err().unwrap().to_string();
-    let at = format!("{}:15:16: cannot open image file '/usr/u/utah/img/mandrill.rle': not found", data().join("ashtray.ray").display());
+    let e = read_path(&data().join("ashtray.ray"), &LoadOptions::default())
+        .err()
+        .unwrap()
+        .to_string();
+    let at = format!(
+        "{}:17:16: cannot open image file '/usr/u/utah/img/mandrill.rle': not found",
+        data().join("ashtray.ray").display()
+    );
     assert_eq!(e, at);
 }
 
@@ -298,8 +450,20 @@ fn blob() {
             ..Counts::default()
         }
     );
-    let vertical = Projection::Rayshade { vertical: Some(45.0) };
-    assert_eq!(camera(s), (Vec3::new(0.0, -6.0, 1.0), Vec3::ZERO, Z, 45.0, vertical, (240, 240)));
+    let vertical = Projection::Rayshade {
+        vertical: Some(45.0),
+    };
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(0.0, -6.0, 1.0),
+            Vec3::ZERO,
+            Z,
+            45.0,
+            vertical,
+            (240, 240)
+        )
+    );
     assert_eq!(s.surfaces[0].specpow, 32.0);
 }
 
@@ -324,9 +488,22 @@ fn glass() {
             surfaces: 4, // glass, white, red, the plane's attribute list
         }
     );
-    assert_eq!(camera(s), (Vec3::new(0.0, -10.0, 7.0), Vec3::ZERO, Z, 30.0, RS, (512, 512)));
+    assert_eq!(
+        camera(s),
+        (
+            Vec3::new(0.0, -10.0, 7.0),
+            Vec3::ZERO,
+            Z,
+            30.0,
+            RS,
+            (512, 512)
+        )
+    );
     let glass = &s.surfaces[0];
-    assert_eq!((glass.reflect, glass.transp, glass.body, glass.index), (1.0, 1.0, grey(0.8), 1.3));
+    assert_eq!(
+        (glass.reflect, glass.transp, glass.body, glass.index),
+        (1.0, 1.0, grey(0.8), 1.3)
+    );
 }
 
 /// A small seeded generator (xorshift).
@@ -346,9 +523,41 @@ impl Rng {
 }
 
 const PIECES: &[&[u8]] = &[
-    b"0", b"-", b"(", b")", b"^", b"%", b"/", b"1e308", b"-1e-300", b" ", b"\n", b"#", b"end", b"list", b"grid 9999 9999 9999",
-    b"(1/0)", b"(time)", b"object", b"name", b"surface", b"\"", b"/*", b"//", b"\xff", b"capped", b"texture", b"sphere",
-    b"area", b"transform 0 0 0 0 0 0 0 0 0", b"scale 0 1 1", b"define", b"union", b"poly", b"((((((((", b"x-1",
+    b"0",
+    b"-",
+    b"(",
+    b")",
+    b"^",
+    b"%",
+    b"/",
+    b"1e308",
+    b"-1e-300",
+    b" ",
+    b"\n",
+    b"#",
+    b"end",
+    b"list",
+    b"grid 9999 9999 9999",
+    b"(1/0)",
+    b"(time)",
+    b"object",
+    b"name",
+    b"surface",
+    b"\"",
+    b"/*",
+    b"//",
+    b"\xff",
+    b"capped",
+    b"texture",
+    b"sphere",
+    b"area",
+    b"transform 0 0 0 0 0 0 0 0 0",
+    b"scale 0 1 1",
+    b"define",
+    b"union",
+    b"poly",
+    b"((((((((",
+    b"x-1",
 ];
 
 #[test]

@@ -46,12 +46,12 @@ impl Parser<'_> {
                 surface,
                 depth,
             }) => Item {
-                node: Node::Instance(Instance {
+                node: Node::Instance(Box::new(Instance {
                     object,
                     transform,
                     surface,
                     textures,
-                }),
+                })),
                 depth: depth + 1,
                 open: false,
             },
@@ -61,12 +61,12 @@ impl Parser<'_> {
                 item.node.set_surface(None);
                 let object = self.b.define(None, item.node);
                 Item {
-                    node: Node::Instance(Instance {
+                    node: Node::Instance(Box::new(Instance {
                         object,
                         transform,
                         surface,
                         textures,
-                    }),
+                    })),
                     depth: item.depth + 1,
                     open: item.open,
                 }

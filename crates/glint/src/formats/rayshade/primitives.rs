@@ -19,7 +19,8 @@ use crate::formats::heightfield::read_heightfield;
 use crate::math::Vec3;
 use crate::scene::{Node, SurfaceId, EPS};
 use crate::shapes::{
-    uv, AxisBox, Cone, Disc, Heightfield, Hyperboloid, InfinitePlane, Patch, Polygon, Shape, Sphere,
+    uv, AxisBox, Blob, Cone, Disc, Heightfield, Hyperboloid, InfinitePlane, Metaball, Patch,
+    Polygon, Shape, Sphere, Torus,
 };
 
 /// What a primitive statement made: a shape, several (capped), or nothing.
@@ -116,16 +117,26 @@ impl Parser<'_> {
                         "radii {rb}, {rt} and waist {w} need 0 < waist <= both end radii, and the ends must differ"
                     )),
                     Some(h) if capped => {
-                        let mut shapes = vec![Shape::Hyperboloid(h)];
+                        let mut shapes = vec![Shape::Hyperboloid(Box::new(h))];
                         shapes.extend(caps(bottom, rb, top, rt));
                         Made::Capped(shapes)
                     }
-                    Some(h) => Made::One(Shape::Hyperboloid(h)),
+                    Some(h) => Made::One(Shape::Hyperboloid(Box::new(h))),
                 }
             }
-            Some(Kw::Torus) | Some(Kw::Blob) => {
-                return Err(self.error_at(at, format!("{name} is not supported yet")));
+            Some(Kw::Torus) => {
+                let swept = self.real32("torus swept radius")?;
+                let tube = self.real32("torus tube radius")?;
+                let centre = self.vec3("torus centre")?;
+                let axis = self.vec3("torus axis")?;
+                match Torus::new(centre, axis, swept, tube) {
+                    Some(t) => Made::One(Shape::Torus(Box::new(t))),
+                    None => Made::Dropped(format!(
+                        "radii {swept} and {tube} must be at least 1e-5 and the axis not zero"
+                    )),
+                }
             }
+            Some(Kw::Blob) => self.blob()?,
             Some(_) => return Err(self.unexpected("an object")),
         };
         let open = !matches!(k, Some(Kw::Sphere | Kw::Box | Kw::Torus | Kw::Blob));
@@ -181,6 +192,31 @@ impl Parser<'_> {
             Some(self.surface_spec("heightfield")?.id)
         } else {
             None
+        })
+    }
+
+    /// `blob [s] threshold {strength radius centre}` (11.2): groups of five
+    /// numbers until the next statement.
+    fn blob(&mut self) -> PResult<Made> {
+        let threshold = self.real32("blob threshold")?;
+        let mut balls = Vec::new();
+        while self.at_real() {
+            let k = balls.len() + 1;
+            let strength = self.real32(&format!("blob metaball {k} strength"))?;
+            let radius = self.real32(&format!("blob metaball {k} radius"))?;
+            let centre = self.vec3(&format!("blob metaball {k} centre"))?;
+            balls.push(Metaball {
+                strength,
+                radius,
+                centre,
+            });
+        }
+        if balls.is_empty() {
+            return Ok(Made::Dropped("it has no metaballs".into()));
+        }
+        Ok(match Blob::new(threshold, balls) {
+            Some(b) => Made::One(Shape::Blob(Box::new(b))),
+            None => Made::Dropped("a metaball's strength or radius is below 1e-5".into()),
         })
     }
 
@@ -301,7 +337,7 @@ impl Parser<'_> {
         }
         let mut patch = Patch::new(order.map(|i| p[i]).to_vec(), order.map(|i| n[i]).to_vec());
         if with_uv || order != [0, 1, 2] {
-            patch.uvs = Some(order.map(|i| uvs[i]).to_vec());
+            patch.uvs = Some(Box::new(order.map(|i| uvs[i]).to_vec()));
         }
         Ok(Made::One(Shape::Patch(patch)))
     }

@@ -260,6 +260,10 @@ fn degenerate_primitives_are_dropped_with_a_warning() {
         ("triangle 0 0 0 1 1 1 2 2 2", "t.ray:1:1: warning: degenerate triangle dropped: it has zero area"),
         ("triangle 0 0 0 0 0 1 1 0 0 0 0 0 0 1 0 0 0 1", "t.ray:1:1: warning: degenerate triangle dropped: a vertex normal is zero"),
         ("list end", "t.ray:1:1: warning: null object defined: an empty list is dropped"),
+        ("torus 1 0 0 0 0 0 0 1", "t.ray:1:1: warning: degenerate torus dropped: radii 1 and 0 must be at least 1e-5 and the axis not zero"),
+        ("torus 1 0.5 0 0 0 0 0 0", "t.ray:1:1: warning: degenerate torus dropped: radii 1 and 0.5 must be at least 1e-5 and the axis not zero"),
+        ("blob 0.5", "t.ray:1:1: warning: degenerate blob dropped: it has no metaballs"),
+        ("blob 0.5 1 1 0 0 0 0 1 0 0 0", "t.ray:1:1: warning: degenerate blob dropped: a metaball's strength or radius is below 1e-5"),
     ];
     for (text, warning) in cases {
         let r = read(text).unwrap();
@@ -543,7 +547,11 @@ fn phong_triangles_trust_their_vertex_normals() {
     assert_eq!(b.vertices, vec![Vec3::ZERO, Vec3::Y, Vec3::X]);
     assert_eq!(
         b.uvs,
-        Some(vec![glam::Vec2::ZERO, glam::Vec2::Y, glam::Vec2::X])
+        Some(Box::new(vec![
+            glam::Vec2::ZERO,
+            glam::Vec2::Y,
+            glam::Vec2::X
+        ]))
     );
     let r = read("triangleuv 0 0 0 0 0 -1 0.1 0.2  1 0 0 0 0 -1 0.3 0.4  0 1 0 0 0 -1 0.5 0.6")
         .unwrap();
@@ -553,7 +561,10 @@ fn phong_triangles_trust_their_vertex_normals() {
     };
     let Shape::Patch(c) = &p.shape else { panic!() };
     let uv = |u, v| glam::Vec2::new(u, v);
-    assert_eq!(c.uvs, Some(vec![uv(0.1, 0.2), uv(0.5, 0.6), uv(0.3, 0.4)]));
+    assert_eq!(
+        c.uvs,
+        Some(Box::new(vec![uv(0.1, 0.2), uv(0.5, 0.6), uv(0.3, 0.4)]))
+    );
     // Nine numbers: a flat triangle.
     let s = scene("triangle 0 0 0 1 0 0 0 1 0");
     assert!(
@@ -774,13 +785,25 @@ fn extensions_capped_hyperboloid_and_quoted_names() {
 
 #[test]
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
-    let deep = format!("{}sphere 1 0 0 0{}", "list ".repeat(10_000), " end".repeat(10_000));
-    assert!(error(&deep).contains("nested more than 64 deep"), "{}", error(&deep));
+    let deep = format!(
+        "{}sphere 1 0 0 0{}",
+        "list ".repeat(10_000),
+        " end".repeat(10_000)
+    );
+    assert!(
+        error(&deep).contains("nested more than 64 deep"),
+        "{}",
+        error(&deep)
+    );
     let mut chain = String::from("name o0 sphere 1 0 0 0\n");
     for i in 1..200 {
         chain.push_str(&format!("name o{i} object o{}\n", i - 1));
     }
     assert!(error(&chain).contains("objects nested more than 64 deep"));
-    let parens = format!("sphere {}1{} 0 0 0", "(".repeat(100_000), ")".repeat(100_000));
+    let parens = format!(
+        "sphere {}1{} 0 0 0",
+        "(".repeat(100_000),
+        ")".repeat(100_000)
+    );
     assert!(error(&parens).contains("nested too deeply"));
 }
