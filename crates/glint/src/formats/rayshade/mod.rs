@@ -23,6 +23,8 @@ mod transforms;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_diagnostics;
 
 use std::path::Path;
 

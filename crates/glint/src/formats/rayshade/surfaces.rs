@@ -162,6 +162,9 @@ impl Parser<'_> {
         if self.at_real() {
             return Ok(None);
         }
+        if !self.at_surface() {
+            return Err(self.unexpected(&format!("the {what}'s numbers or its surface")));
+        }
         self.surface_spec(what).map(Some)
     }
 
