@@ -236,7 +236,7 @@ impl Parser<'_> {
                 if self.at_real() {
                     self.int("report frequency")?;
                 }
-                if matches!(self.peek(), Tok::Ident(_) | Tok::Path(_)) {
+                if self.at_file_name() {
                     // The statistics file: glint's reports go elsewhere.
                     self.file_name("statistics file name")?;
                 }

@@ -31,7 +31,7 @@ impl Parser<'_> {
 
     /// Whether an optional file name follows (an identifier or path; the
     /// extension primitive's word is left to the next statement).
-    fn at_file_name(&self) -> bool {
+    pub fn at_file_name(&self) -> bool {
         match self.peek() {
             Tok::Ident(s) => s != "hyperboloid",
             Tok::Path(_) => true,
