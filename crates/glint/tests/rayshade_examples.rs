@@ -506,6 +506,44 @@ fn glass() {
     );
 }
 
+/// Every example's tree is one the renderer takes: prepared and drawn
+/// small, something other than the background shows.
+#[test]
+fn examples_render() {
+    let dir = tempfile::tempdir().unwrap();
+    let image = image_file(dir.path());
+    let options = LoadOptions {
+        defines: vec![("IMAGEFILE".into(), format!("\"{}\"", image.display()))],
+        ..LoadOptions::default()
+    };
+    for name in [
+        "ashtray", "balls", "blob", "boxball", "csg", "glass", "mtv", "planet",
+    ] {
+        let mut scene = read(&format!("{name}.ray"), &options).scene;
+        scene.camera.width = 24;
+        scene.camera.height = 24;
+        let mut settings = glint::RenderSettings::for_scene(&scene);
+        settings.samples = 1;
+        settings.threads = 1;
+        let background = scene.background;
+        let prepared =
+            glint::PreparedScene::with_defaults(scene).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let out = prepared
+            .render(&settings, None, &glint::render::NoProgress)
+            .unwrap();
+        let shown = out
+            .image
+            .pixels
+            .iter()
+            .filter(|p| (**p - background).abs().max_element() > 1e-3)
+            .count();
+        assert!(
+            shown > 24,
+            "{name}: {shown} pixels differ from the background"
+        );
+    }
+}
+
 /// A small seeded generator (xorshift).
 struct Rng(u64);
 
