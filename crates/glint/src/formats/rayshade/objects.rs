@@ -205,7 +205,8 @@ impl Parser<'_> {
     fn reference(&mut self) -> PResult<Spec> {
         self.bump();
         let has_surface = match (self.peek(), self.peek_at(1)) {
-            (Tok::Ident(_), Tok::Ident(_)) => true,
+            // The extension word starts the next statement, not a name.
+            (Tok::Ident(_), Tok::Ident(n)) => n != "hyperboloid",
             (Tok::Ident(_), Tok::Kw(_)) => {
                 self.pos += 1;
                 let attr = self.at_attribute();

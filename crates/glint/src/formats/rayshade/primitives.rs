@@ -178,7 +178,8 @@ impl Parser<'_> {
     /// exactly when an attribute, identifier or path name follows (8.7).
     fn heightfield_surface(&mut self) -> PResult<Option<SurfaceId>> {
         let is_surface = match (self.peek(), self.peek_at(1)) {
-            (Tok::Ident(_), Tok::Ident(_) | Tok::Path(_)) => true,
+            (Tok::Ident(_), Tok::Ident(n)) => n != "hyperboloid",
+            (Tok::Ident(_), Tok::Path(_)) => true,
             (Tok::Ident(_), _) => {
                 self.pos += 1;
                 let attr = self.at_attribute();

@@ -558,6 +558,8 @@ fn extensions_capped_hyperboloid_and_quoted_names() {
         matches!(&children(&s.world[2])[0], Node::Primitive(p) if matches!(p.shape, Shape::Hyperboloid(_)))
     );
     assert!(matches!(&s.world[0], Node::Aggregate(a) if a.kind == AggregateKind::List));
+    let s = scene("name b sphere 1 0 0 0\nobject b\nhyperboloid 1 0 0 0 1 0 0 2 0.5");
+    assert!(matches!(&s.world[1], Node::Primitive(p) if matches!(p.shape, Shape::Hyperboloid(_))));
     // A capped object is closed: no CSG advisory.
     assert!(warnings("difference cylinder 1 0 0 0 0 0 2 capped sphere 1 0 0 0 end").is_empty());
     assert_eq!(
