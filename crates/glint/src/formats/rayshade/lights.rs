@@ -14,6 +14,9 @@ use crate::scene::{Light, LightKind};
 /// made: each is a light that every shaded point visits).
 pub const MAX_AREA_CELLS: i64 = 65536;
 
+/// The most lights a scene may have in all (area cells counted).
+pub const MAX_LIGHTS: usize = 1 << 20;
+
 impl Parser<'_> {
     pub(super) fn light_statement(&mut self) -> PResult<()> {
         self.bump();
@@ -122,6 +125,9 @@ impl Parser<'_> {
                     "a light kind (ambient, point, directional, extended, spot or area)",
                 ));
             }
+        }
+        if self.lights.len() + kinds.len() > MAX_LIGHTS {
+            return Err(self.error_at(at, format!("more than {MAX_LIGHTS} lights in all")));
         }
         let casts_shadows = !self.eat(Kw::Noshadow);
         self.lights.extend(kinds.into_iter().map(|kind| Light {
