@@ -21,7 +21,7 @@ pub struct View {
     lookp: Option<(Vec3, usize)>,
     up: Option<(Vec3, usize)>,
     fov: Option<(f32, Option<f32>)>,
-    aperture: Option<f32>,
+    aperture: Option<(f32, usize)>,
     focaldist: Option<f32>,
     eyesep: Option<f32>,
     screen: Option<(u32, u32)>,
@@ -80,7 +80,7 @@ impl Parser<'_> {
                         self.error_at(at, format!("the aperture must not be negative, not {a}"))
                     );
                 }
-                self.view.aperture = Some(a);
+                self.view.aperture = Some((a, at));
             }
             Kw::Focaldist => {
                 let f = self.real32("focal distance")?;
@@ -374,7 +374,7 @@ impl Parser<'_> {
             camera.width = w;
             camera.height = h;
         }
-        camera.aperture = v.aperture.unwrap_or(0.0);
+        camera.aperture = v.aperture.map_or(0.0, |a| a.0);
         camera.focal_distance = v.focaldist;
         camera.eye_separation = v.eyesep;
         let at_of = |x: Option<(Vec3, usize)>| x.map(|(_, o)| o);
@@ -404,8 +404,7 @@ impl Parser<'_> {
             }
             self.b.options().window = Some(w.map(|x| x as u32));
         }
-        if camera.aperture > 0.0 {
-            let o = end;
+        if let Some((_, o)) = v.aperture.filter(|a| a.0 > 0.0) {
             self.warn_once("aperture", o, "aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used");
         }
         if let Some((n, o)) = v.frames.filter(|f| f.0 > 1) {

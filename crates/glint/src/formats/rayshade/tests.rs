@@ -576,3 +576,22 @@ fn extensions_capped_hyperboloid_and_quoted_names() {
     );
     assert_eq!(warnings("hyperboloid 1 0 0 0 1 0 0 2 2")[0], "t.ray:1:1: warning: degenerate hyperboloid dropped: radii 1, 1 and waist 2 need 0 < waist <= both end radii, and the ends must differ");
 }
+
+#[test]
+fn unrendered_features_warn_once_per_kind() {
+    let w = warnings(
+        "light 1 extended 1 0 0 5 light 1 extended 1 0 0 6\n\
+         light 1 area 0 0 0 1 0 0 2 0 1 0 2 light 1 area 0 0 0 1 0 0 2 0 1 0 2\n\
+         atmosphere fog 1 1 1 1 1 1 atmosphere mist 1 1 1 1 1 1 0 1\n\
+         aperture 0.1 sphere 1 0 0 0",
+    );
+    assert_eq!(
+        w,
+        vec![
+            "t.ray:1:9: warning: extended lights are parsed but rendered as point lights at their centre (no soft shadows yet)",
+            "t.ray:2:9: warning: area lights are parsed but rendered as the centres of their cells (no soft shadows yet)",
+            "t.ray:3:1: warning: atmosphere (index and fog, mist, fogdeck) is parsed but not rendered yet",
+            "t.ray:4:1: warning: aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used",
+        ]
+    );
+}
