@@ -484,15 +484,7 @@ impl Geometry {
             }),
             PrimKind::Instance => return self.intersect_instance(i, ray, t_max, s),
             PrimKind::Csg => return self.intersect_csg(i, ray, t_max, s),
-            PrimKind::Simple => {
-                let kind = id.simple_kind()?;
-                let k = kind as usize;
-                counted(&mut c.simple_tests[k], &mut c.simple_hits[k], {
-                    self.simple
-                        .intersect(kind, i, ray, t_max)
-                        .map(|h| (h.t, h.u, h.v, h.face))
-                })
-            }
+            PrimKind::Simple => return self.intersect_simple(id, ray, t_max, s),
             kind => {
                 let barycentric = match kind {
                     PrimKind::Triangle => self.triangles[i].intersect(ray, t_max),
@@ -517,6 +509,20 @@ impl Geometry {
     #[inline(never)]
     fn intersect_instance(&self, i: usize, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         self.instances.get(i)?.intersect(i as u32, ray, t_max, s)
+    }
+
+    /// The primitives of `simple_primitives!`, also out of line.
+    #[inline(never)]
+    fn intersect_simple(&self, id: PrimId, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
+        let kind = id.simple_kind()?;
+        let k = kind as usize;
+        let c = &mut s.counters;
+        let h = counted(
+            &mut c.simple_tests[k],
+            &mut c.simple_hits[k],
+            self.simple.intersect(kind, id.index(), ray, t_max),
+        )?;
+        Some(Hit::new(h.t, id, h.u, h.v, h.face))
     }
 
     #[inline(never)]

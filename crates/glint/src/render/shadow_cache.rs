@@ -224,10 +224,13 @@ impl ShadowCache {
         s: &mut Scratch,
     ) -> bool {
         let (accel, geom) = (occ.accel, occ.geometry);
-        for &id in occ.unbounded {
-            if geom.intersect(id, ray, t_max, s).is_some() {
-                return true;
-            }
+        if !occ.unbounded.is_empty()
+            && occ
+                .unbounded
+                .iter()
+                .any(|&id| geom.intersect(id, ray, t_max, s).is_some())
+        {
+            return true;
         }
         let Some(slot) = self.slot(light, node) else {
             return accel.blocked(geom, ray, t_max, s);

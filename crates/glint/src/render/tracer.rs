@@ -18,8 +18,8 @@ const DEFAULT_MATERIAL: Material = Material::DEFAULT;
 pub struct Tracer<'a> {
     scene: &'a Scene,
     root: &'a CompiledObject,
-    /// Where each light is (NFF lights are points).
-    light_positions: Vec<Vec3>,
+    /// Where each light is (NFF lights are points) and its colour.
+    lights: Vec<(Vec3, Color)>,
     /// Eye rays have depth 1; rays at this depth spawn no further rays.
     max_depth: u32,
     two_sided: bool,
@@ -40,10 +40,10 @@ impl<'a> Tracer<'a> {
         Tracer {
             scene,
             root,
-            light_positions: scene
+            lights: scene
                 .lights
                 .iter()
-                .map(|l| l.position().unwrap_or(Vec3::ZERO))
+                .map(|l| (l.position().unwrap_or(Vec3::ZERO), l.color))
                 .collect(),
             max_depth: max_depth.max(1),
             two_sided,
@@ -95,13 +95,7 @@ impl<'a> Tracer<'a> {
         let i = self.intensity;
 
         let mut color = m.color * (m.kd * i);
-        for (light_index, (light, &position)) in self
-            .scene
-            .lights
-            .iter()
-            .zip(&self.light_positions)
-            .enumerate()
-        {
+        for (light_index, &(position, light_color)) in self.lights.iter().enumerate() {
             let to_light = position - p;
             let distance = to_light.length();
             let l = to_light / distance;
@@ -133,7 +127,7 @@ impl<'a> Tracer<'a> {
                     lit += Vec3::splat(m.ks * r_dot_v.powf(m.shine));
                 }
             }
-            color += light.color * lit * i;
+            color += light_color * lit * i;
         }
 
         if depth >= self.max_depth || !(m.ks > 0.0 || transmitter) {
