@@ -166,18 +166,21 @@ def agree(a, b):
 
 
 def compare(out_dir, name):
-    """Compares one pair; returns (fraction, mismatches, total, notes)."""
+    """Compares one pair; returns (fraction, mismatches, total, inexact,
+    notes), inexact counting the agreeing pixels that are not identical."""
     pov = os.path.join(out_dir, f"{name}-pov.ppm")
     gl = os.path.join(out_dir, f"{name}-glint.ppm")
     for path in (pov, gl):
         if not os.path.exists(path):
-            return None, None, None, [f"missing {os.path.basename(path)} (render failed)"]
+            return None, None, None, None, [f"missing {os.path.basename(path)} (render failed)"]
     w, h, a = read_image(pov)
     w2, h2, b = read_image(gl)
     if (w, h) != (w2, h2):
-        return None, None, None, [f"sizes differ: POV-Ray {w}x{h}, glint {w2}x{h2}"]
+        return None, None, None, None, [f"sizes differ: POV-Ray {w}x{h}, glint {w2}x{h2}"]
     bad = []
     pairs = {}
+    inexact = 0
+    near = {}
     # The difference picture: POV-Ray | glint | agreement, where agreeing
     # pixels are the POV-Ray colour at a quarter and mismatches white.
     panel = []
@@ -187,6 +190,9 @@ def compare(out_dir, name):
             pa, pb = a[y][x], b[y][x]
             if agree(pa, pb):
                 line.append(tuple(v // 4 for v in pa))
+                if pa != pb:
+                    inexact += 1
+                    near[(pa, pb)] = near.get((pa, pb), 0) + 1
             else:
                 line.append((255, 255, 255))
                 bad.append((x, y, pa, pb))
@@ -203,25 +209,27 @@ def compare(out_dir, name):
         notes.append(f"... {len(bad) - LIST} more")
     for (pa, pb), n in sorted(pairs.items(), key=lambda kv: -kv[1])[:LIST]:
         notes.append(f"{n} pixels POV-Ray {pa} where glint {pb}")
+    for (pa, pb), n in sorted(near.items(), key=lambda kv: -kv[1])[:LIST]:
+        notes.append(f"within tolerance, not identical: {n} pixels POV-Ray {pa} glint {pb}")
     with open(os.path.join(out_dir, f"{name}-mismatches.txt"), "w") as f:
         for x, y, pa, pb in bad:
             f.write(f"{x} {h - 1 - y} {' '.join(map(str, pa))} {' '.join(map(str, pb))}\n")
     total = w * h
-    return (total - len(bad)) / total, len(bad), total, notes
+    return (total - len(bad)) / total, len(bad), total, inexact, notes
 
 
 def cmd_scenes(out_dir, names):
-    print(f"| scene | agreement | mismatched pixels | of |")
-    print(f"| --- | ---: | ---: | ---: |")
+    print("| scene | agreement | mismatched pixels | of | agreeing but not identical |")
+    print("| --- | ---: | ---: | ---: | ---: |")
     failed = []
     details = []
     for name in names:
-        frac, nbad, total, notes = compare(out_dir, name)
+        frac, nbad, total, inexact, notes = compare(out_dir, name)
         if frac is None:
-            print(f"| {name} | failed | - | - |")
+            print(f"| {name} | failed | - | - | - |")
             failed.append(name)
         else:
-            print(f"| {name} | {100 * frac:.2f} % | {nbad} | {total} |")
+            print(f"| {name} | {100 * frac:.2f} % | {nbad} | {total} | {inexact} |")
             if frac < THRESHOLD:
                 failed.append(name)
         if notes:
