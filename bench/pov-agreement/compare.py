@@ -229,7 +229,7 @@ def cmd_scenes(out_dir, names):
             print(f"| {name} | failed | - | - | - |")
             failed.append(name)
         else:
-            print(f"| {name} | {100 * frac:.2f} % | {nbad} | {total} | {inexact} |")
+            print(f"| {name} | {100 * frac:.3f} % | {nbad} | {total} | {inexact} |")
             if frac < THRESHOLD:
                 failed.append(name)
         if notes:

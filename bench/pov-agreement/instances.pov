@@ -29,7 +29,7 @@ RayshadeCamera(<0, -14, 1.5>, <0, 0, 0.5>, <0, 0, 1>, 55, 0, 200, 150)
 }
 
 object { Arrow texture { Red } translate <-5.5, 0, 3.5> }
-object { Arrow texture { Green } Axis_Rotate_Trans(y, -90) translate <-3, 0, 1.5> }
+object { Arrow texture { Green } Axis_Rotate_Trans(y, -90) translate <-3, 0, 1.9> }
 object { Arrow texture { Blue } translate <2, 0, 0> Axis_Rotate_Trans(y, -90) translate <-1.5, 0, 1.3> }
 object { Arrow texture { Yellow } scale <1.5, 1, 0.5> Axis_Rotate_Trans(<1, 1, 1>, 40) translate <1.5, 0, 3.5> }
 // Rayshade's transform a b c d e f g h i tx ty tz maps (x, y, z) to
