@@ -3,7 +3,7 @@
 #version 3.7;
 #include "rayshade.inc"
 
-RayshadeCamera(<3, -11, 7>, <0, 0, 0.3>, <-0.3, 0, 1>, 50, 0, 200, 150)
+RayshadeCamera(<3, -11, 7>, <0, 0, 0.3>, <-0.3, 0, 1>, 50, 40, 200, 150)
 
 #declare Orange  = Flat(<1, 0.5, 0>)
 #declare Red     = Flat(<1, 0, 0>)
