@@ -38,7 +38,21 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
     if p.polyhedron > 0 {
         out!(text, ", {} polyhedra", p.polyhedron);
     }
+    for (kind, n) in &p.others {
+        out!(text, ", {n} {kind}");
+    }
     outln!(text);
+    let t = s.tree_counts();
+    if t.instances + t.csg + t.definitions > 0 {
+        outln!(
+            text,
+            "tree        {} definitions, {} instances, {} CSG operations, {} aggregates",
+            t.definitions,
+            t.instances,
+            t.csg,
+            t.aggregates
+        );
+    }
     let b = s.bounds();
     if b.is_empty() {
         outln!(text, "bounds      (empty)");
@@ -62,12 +76,22 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
         c.height
     );
     outln!(text, "background  {}", v3(s.background));
-    outln!(
-        text,
-        "lights      {} (each and the ambient at intensity {:.4})",
-        s.lights.len(),
-        s.light_intensity()
-    );
+    if s.rules == glint::scene::ShadingRules::Rayshade {
+        outln!(
+            text,
+            "lights      {} (ambient {}); {} surfaces",
+            s.lights.len(),
+            v3(s.ambient),
+            s.surfaces.len()
+        );
+    } else {
+        outln!(
+            text,
+            "lights      {} (each and the ambient at intensity {:.4})",
+            s.lights.len(),
+            s.light_intensity()
+        );
+    }
     for (i, l) in s.lights.iter().enumerate() {
         let place = match l.kind {
             glint::scene::LightKind::Directional { direction } => {
@@ -89,6 +113,9 @@ pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
             glint::Node::Aggregate(a) => stack.extend(&a.children),
             _ => {}
         }
+    }
+    if s.rules == glint::scene::ShadingRules::Rayshade {
+        return crate::emit(&text);
     }
     outln!(text, "materials   {}", s.materials.len());
     for (i, (m, n)) in s.materials.iter().zip(&used).enumerate() {
