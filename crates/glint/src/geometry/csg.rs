@@ -74,6 +74,8 @@ impl CsgPrim {
     }
 
     /// The nearest surface of the combined solid with `0 < t < t_max`.
+    // `!(a < b)` on purpose: NaN distances count as misses.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn intersect(&self, index: u32, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         s.counters.csg_tests += 1;
         let mut next = [self.crossing(0, ray, 0.0, s), self.crossing(1, ray, 0.0, s)];

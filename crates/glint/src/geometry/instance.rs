@@ -83,6 +83,8 @@ impl InstancePrim {
     }
 
     /// The nearest hit in the object, as a hit of the holder's ray.
+    // `!(a < b)` on purpose: NaN distances count as misses.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn intersect(&self, index: u32, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         s.counters.instance_tests += 1;
         let (inner, scale) = self.ray_to_object(ray)?;

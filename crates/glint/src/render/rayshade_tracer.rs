@@ -244,6 +244,8 @@ impl<'a> RayshadeTracer<'a> {
     /// of it without shadows, none behind an opaque surface, and through
     /// transparent surfaces their transparency times their body colour at
     /// each crossing and the extinction over each stretch inside.
+    // `!(a < b)` on purpose: NaN distances count as misses.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     #[allow(clippy::too_many_arguments)]
     fn shadowed(
         &self,
