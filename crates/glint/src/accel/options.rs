@@ -10,7 +10,7 @@ pub struct AccelOptions {
     /// Uniform grid: cells along x, y and z, instead of the heuristic.
     pub grid_resolution: Option<[u32; 3]>,
     /// Uniform grid: cells per primitive that the heuristic aims for
-    /// (Klimaszewski's λ; see `grid.rs`).
+    /// (Klimaszewski's λ; see `grid/mod.rs`).
     pub grid_density: Option<f32>,
 }
 
