@@ -5,3 +5,4 @@ pub mod image;
 pub mod nff;
 mod nff_tokens;
 pub mod nff_write;
+pub mod rayshade;
