@@ -1,5 +1,8 @@
 //! The Rayshade 4 scene language (spec/rayshade.md): the preprocessor
-//! (2.3), the lexer (2.4), expressions (3) and the parser (4–16), feeding a
+//! (2.3; `preprocess` with its private `pp_*` helpers: lexing, the file
+//! stack, directives, macro definitions and expansion, `#if` expressions,
+//! and the map from output bytes to where they came from), the lexer
+//! (2.4), expressions (3) and the parser (4–16), feeding a
 //! `SceneBuilder`. `read_path` and `read_text` are the ways in; both give
 //! the scene, the warnings (`FILE:LINE:COLUMN: warning: …`) and the lines
 //! `print` statements produced (the library never prints).
@@ -14,7 +17,15 @@ mod lexer;
 mod lights;
 mod objects;
 mod parser;
-mod preprocess_shim;
+mod pp_define;
+mod pp_directives;
+mod pp_expr;
+mod pp_lex;
+mod pp_macros;
+mod pp_map;
+mod pp_reader;
+mod pp_token;
+pub mod preprocess;
 mod primitives;
 mod statements;
 mod surfaces;
@@ -31,7 +42,6 @@ use std::path::Path;
 use super::load::LoadOptions;
 use crate::scene::{Scene, TreeBuilder};
 use preprocess::{PreprocessOptions, Preprocessed};
-use preprocess_shim as preprocess;
 
 #[derive(Debug)]
 pub struct RayshadeScene {

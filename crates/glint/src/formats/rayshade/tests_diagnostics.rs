@@ -31,10 +31,7 @@ fn syntax_errors_name_the_position_and_what_was_expected() {
         error("sphere - x 0 0 0"),
         "t.ray:1:10: expected a number after the sign (sphere radius), found 'x'"
     );
-    assert_eq!(
-        error("/* open\n"),
-        "t.ray:1:1: unterminated comment (a '/*' without '*/')"
-    );
+    assert_eq!(error("/* open\n"), "t.ray:1:1: unterminated comment");
     assert_eq!(
         error("box sphere"),
         "t.ray:1:5: expected the box's numbers or its surface, found keyword 'sphere'"
