@@ -36,9 +36,7 @@ impl PreparedScene {
         options: &AccelOptions,
     ) -> crate::Result<PreparedScene> {
         let compile = compile.into();
-        let counts = scene.tree_counts();
-        let start = Instant::now();
-        let compiled = compile_scene(&scene, compile, accel, options)?;
+        let (compiled, counts, build_seconds) = compiled(&scene, accel, compile, options)?;
         scene.world = Vec::new();
         scene.objects = Vec::new();
         Ok(PreparedScene {
@@ -47,7 +45,7 @@ impl PreparedScene {
             counts,
             accel,
             compile,
-            build_seconds: start.elapsed().as_secs_f64(),
+            build_seconds,
         })
     }
 
@@ -60,10 +58,7 @@ impl PreparedScene {
         options: &AccelOptions,
     ) -> crate::Result<PreparedScene> {
         let compile = compile.into();
-        let counts = scene.tree_counts();
-        let start = Instant::now();
-        let compiled = compile_scene(scene, compile, accel, options)?;
-        let build_seconds = start.elapsed().as_secs_f64();
+        let (compiled, counts, build_seconds) = compiled(scene, accel, compile, options)?;
         Ok(PreparedScene {
             scene: Scene {
                 world: Vec::new(),
@@ -168,4 +163,17 @@ impl PreparedScene {
     ) -> crate::Result<RenderOutput> {
         crate::render::render(&self.scene, self.root(), settings, window, progress)
     }
+}
+
+/// The scene compiled, what its tree held, and the seconds compiling took.
+fn compiled(
+    scene: &Scene,
+    accel: AccelKind,
+    compile: CompileOptions,
+    options: &AccelOptions,
+) -> crate::Result<(CompiledScene, TreeCounts, f64)> {
+    let counts = scene.tree_counts();
+    let start = Instant::now();
+    let compiled = compile_scene(scene, compile, accel, options)?;
+    Ok((compiled, counts, start.elapsed().as_secs_f64()))
 }
