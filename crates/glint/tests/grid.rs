@@ -54,22 +54,16 @@ fn assert_grid_agrees_with_list(name: &str, scene: &Scene, options: &AccelOption
 fn grid_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
     let names = common::spd_names();
     for name in &names {
-        let Some(scene) = common::spd_scene(name) else {
-            return;
-        };
+        let scene = common::spd_scene(name);
         assert_grid_agrees_with_list(name, &scene, &AccelOptions::default());
     }
-    if common::spd_dir().is_some() {
-        assert!(names.len() >= 11, "expected the SPD scenes: {names:?}");
-    }
+    assert!(names.len() >= 11, "expected the SPD scenes: {names:?}");
 }
 
 #[test]
 fn forced_resolutions_and_densities_change_speed_not_answers() {
     for name in ["balls", "gears", "tetra"] {
-        let Some(scene) = common::spd_scene(name) else {
-            return;
-        };
+        let scene = common::spd_scene(name);
         for options in [
             AccelOptions {
                 grid_resolution: Some([1, 1, 1]),
@@ -91,9 +85,7 @@ fn forced_resolutions_and_densities_change_speed_not_answers() {
 
 #[test]
 fn the_grid_renders_the_same_on_one_thread_and_on_four() {
-    let Some(scene) = common::spd_scene("balls") else {
-        return;
-    };
+    let scene = common::spd_scene("balls");
     let p = PreparedScene::from_scene(
         &scene,
         AccelKind::Grid,

@@ -64,9 +64,7 @@ fn max_level_difference(a: &Image, b: &Image) -> i32 {
 fn every_cache_mode_on_the_grid_finds_what_the_bvh_finds_on_every_spd_scene() {
     let names = common::spd_names();
     for name in &names {
-        let Some(scene) = common::spd_scene(name) else {
-            return;
-        };
+        let scene = common::spd_scene(name);
         let (want_image, want) = run(
             &scene,
             AccelKind::Bvh,
@@ -91,9 +89,7 @@ fn every_cache_mode_on_the_grid_finds_what_the_bvh_finds_on_every_spd_scene() {
 
 #[test]
 fn caches_succeed_on_balls_and_save_tests() {
-    let Some(scene) = common::spd_scene("balls") else {
-        return;
-    };
+    let scene = common::spd_scene("balls");
     let count = |mode| {
         run(
             &scene,
@@ -130,9 +126,7 @@ fn caches_succeed_on_balls_and_save_tests() {
 
 #[test]
 fn cache_counts_do_not_depend_on_the_thread_count() {
-    let Some(scene) = common::spd_scene("tree") else {
-        return;
-    };
+    let scene = common::spd_scene("tree");
     let settings = |threads| RenderSettings {
         threads,
         ..spd_settings("tree", &scene, ShadowCacheMode::Voxel)
@@ -146,9 +140,7 @@ fn cache_counts_do_not_depend_on_the_thread_count() {
 
 #[test]
 fn the_voxel_cache_is_refused_without_a_grid() {
-    let Some(scene) = common::spd_scene("tetra") else {
-        return;
-    };
+    let scene = common::spd_scene("tetra");
     let p = PreparedScene::from_scene(
         &scene,
         AccelKind::Bvh,
@@ -166,9 +158,7 @@ fn the_voxel_cache_is_refused_without_a_grid() {
 
 #[test]
 fn every_scanline_starts_with_empty_caches() {
-    let Some(scene) = common::spd_scene("balls") else {
-        return;
-    };
+    let scene = common::spd_scene("balls");
     let columns = |width| {
         let settings = RenderSettings {
             width,

@@ -14,9 +14,7 @@ use glint::{Counters, Geometry, PolygonMode};
 fn slabs_find_the_same_nearest_hit_and_blocker_as_the_list_on_every_spd_scene() {
     let names = common::spd_names();
     for name in &names {
-        let Some(scene) = common::spd_scene(name) else {
-            return;
-        };
+        let scene = common::spd_scene(name);
         let p = PreparedScene::from_scene(
             &scene,
             AccelKind::Slabs,
@@ -62,13 +60,11 @@ fn slabs_find_the_same_nearest_hit_and_blocker_as_the_list_on_every_spd_scene() 
         }
         assert!(hits >= 30, "{name}: too few hits to mean anything ({hits})");
     }
-    if common::spd_dir().is_some() {
-        assert!(names.len() >= 11, "expected the SPD scenes: {names:?}");
-    }
+    assert!(names.len() >= 11, "expected the SPD scenes: {names:?}");
 }
 
-fn spd_counts(name: &str, accel: AccelKind) -> Option<Counters> {
-    let scene = common::spd_scene(name)?;
+fn spd_counts(name: &str, accel: AccelKind) -> Counters {
+    let scene = common::spd_scene(name);
     let settings = RenderSettings {
         spd: true,
         ..RenderSettings::for_scene(&scene)
@@ -81,7 +77,7 @@ fn spd_counts(name: &str, accel: AccelKind) -> Option<Counters> {
     )
     .unwrap();
     let out = p.render(&settings, None, &NoProgress).unwrap();
-    Some(out.counters)
+    out.counters
 }
 
 /// Every ray count of the SPD procedure, which must not depend on the
@@ -101,12 +97,10 @@ fn ray_counts(c: &Counters) -> [u64; 7] {
 #[test]
 fn spd_ray_counts_of_tetra_and_balls_are_those_of_the_bvh() {
     for name in ["tetra", "balls"] {
-        let (Some(slabs), Some(bvh)) = (
+        let (slabs, bvh) = (
             spd_counts(name, AccelKind::Slabs),
             spd_counts(name, AccelKind::Bvh),
-        ) else {
-            return;
-        };
+        );
         assert_eq!(ray_counts(&slabs), ray_counts(&bvh), "{name}");
         assert!(slabs.shadow > 40_000, "{name}: {slabs:?}");
         // The slab scheme counts volume tests, not box tests.

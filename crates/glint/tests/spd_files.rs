@@ -1,10 +1,9 @@
 //! The reference SPD scenes (`shared/spd`, written by the original SPD 3.14
 //! programs) must all read with the primitive and light counts the files
 //! hold, keep exact values, and survive a write/read round trip unchanged.
-//! The folder is `$GLINT_SHARED/spd`, or `shared/spd` beside the checkout;
-//! without it these tests print a note and pass.
+//! They travel with the repository, gzipped (`tests/data/spd`).
 
-use std::path::PathBuf;
+mod common;
 
 use glint::formats::nff::{read_path, NffOptions, NffScene};
 use glint::formats::nff_write;
@@ -46,23 +45,6 @@ const EXPECTED: [(&str, [usize; 5]); 31] = [
     ("tree", [4095, 1, 0, 4095, 7]),
 ];
 
-/// The reference folder, or `None` (with a note) when it is not there.
-fn spd_dir() -> Option<PathBuf> {
-    let dir = match std::env::var_os("GLINT_SHARED") {
-        Some(shared) => PathBuf::from(shared).join("spd"),
-        None => PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/spd")),
-    };
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "note: {} not found; SPD reference tests skipped",
-            dir.display()
-        );
-        None
-    }
-}
-
 fn read(dir: &std::path::Path, name: &str) -> NffScene {
     let path = dir.join(format!("{name}.nff"));
     match read_path(&path, &NffOptions::default()) {
@@ -73,7 +55,7 @@ fn read(dir: &std::path::Path, name: &str) -> NffScene {
 
 #[test]
 fn every_reference_file_reads_with_the_expected_counts() {
-    let Some(dir) = spd_dir() else { return };
+    let dir = common::spd_dir();
     // Every file in the folder is one we know, and the other way round.
     let mut present: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
@@ -110,7 +92,7 @@ fn every_reference_file_reads_with_the_expected_counts() {
 
 #[test]
 fn tetra_s1_exact_values() {
-    let Some(dir) = spd_dir() else { return };
+    let dir = common::spd_dir();
     let s = read(&dir, "tetra-s1").scene;
     assert_eq!(s.background, Vec3::new(0.078, 0.361, 0.753));
     let c = s.camera;
@@ -150,7 +132,7 @@ fn tetra_s1_exact_values() {
 
 #[test]
 fn cones_spheres_and_patches_keep_their_values() {
-    let Some(dir) = spd_dir() else { return };
+    let dir = common::spd_dir();
     // jacks.nff line 11: `c -0.704769 -0.128258 -0.222149 0.075 0.704769
     // 0.128258 0.222149 0.075`.
     let jacks = read(&dir, "jacks").scene;
@@ -188,7 +170,7 @@ fn cones_spheres_and_patches_keep_their_values() {
 
 #[test]
 fn every_reference_file_round_trips_through_the_writer() {
-    let Some(dir) = spd_dir() else { return };
+    let dir = common::spd_dir();
     for (name, _) in EXPECTED {
         let scene = read(&dir, name).scene;
         let text = nff_write::to_string(&scene);

@@ -205,24 +205,21 @@ fn worst_relative(want: &[Entity], got: &[Entity]) -> f64 {
 }
 
 /// Compares `name` at its default size and at sizes 1 and 2 with the
-/// reference files that exist; panics listing every mismatch.
+/// reference files; panics listing every mismatch. The reference set has
+/// jacks at its default size (1) only.
 fn check(name: &str) {
-    let Some(dir) = common::spd_dir() else {
-        return;
-    };
+    let dir = common::spd_dir();
     let generator = spd::find(name).unwrap();
-    let cases = [
-        (name.to_string(), generator.default_size),
-        (format!("{name}-s1"), 1),
-        (format!("{name}-s2"), 2),
-    ];
+    let mut cases = vec![(name.to_string(), generator.default_size)];
+    if name != "jacks" {
+        cases.push((format!("{name}-s1"), 1));
+        cases.push((format!("{name}-s2"), 2));
+    }
     let mut failures = Vec::new();
     for (file, size) in cases {
         let path = dir.join(format!("{file}.nff"));
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            eprintln!("note: {} not found, skipping", path.display());
-            continue;
-        };
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let want = tokenize(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut recorder = Recorder::default();
         let options = GenOptions {

@@ -37,9 +37,7 @@ fn assert_within_2_percent(what: &str, got: u64, reference: u64) {
 
 #[test]
 fn tetra_counts_match_the_reference_table() {
-    let Some(scene) = common::spd_scene("tetra") else {
-        return;
-    };
+    let scene = common::spd_scene("tetra");
     let c = spd_counts(&scene, false);
     assert_eq!(c.eye, 513 * 513);
     assert_within_2_percent("eye hits", c.eye_hit, 49_788);
@@ -49,9 +47,7 @@ fn tetra_counts_match_the_reference_table() {
 
 #[test]
 fn balls_counts_match_the_reference_table() {
-    let Some(scene) = common::spd_scene("balls") else {
-        return;
-    };
+    let scene = common::spd_scene("balls");
     let c = spd_counts(&scene, false);
     assert_eq!(c.eye, 513 * 513);
     assert_within_2_percent("eye hits", c.eye_hit, 263_169);
@@ -62,9 +58,7 @@ fn balls_counts_match_the_reference_table() {
 
 #[test]
 fn gears_counts_match_the_reference_table() {
-    let Some(scene) = common::spd_scene("gears") else {
-        return;
-    };
+    let scene = common::spd_scene("gears");
     let c = spd_counts(&scene, false);
     assert_within_2_percent("eye hits", c.eye_hit, 245_086);
     assert_within_2_percent("reflection rays", c.reflect, 304_643);
@@ -87,9 +81,7 @@ fn bvh_finds_the_same_nearest_hit_as_the_list_on_every_spd_scene() {
         "balls", "gears", "mount", "rings", "teapot", "tetra", "tree", "shells", "lattice",
         "jacks", "sombrero",
     ] {
-        let Some(scene) = common::spd_scene(name) else {
-            return;
-        };
+        let scene = common::spd_scene(name);
         let p = PreparedScene::from_scene(
             &scene,
             AccelKind::Bvh,

@@ -1,31 +1,54 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use glint::render::{random_pair, EyeRays};
 use glint::{Ray, Scene, Vec3};
 
-/// The reference SPD scenes (`$GLINT_SHARED/spd`, else `shared/spd` beside
-/// the checkout), or `None` when absent: tests that need them then skip.
-pub fn spd_dir() -> Option<PathBuf> {
-    let base = std::env::var_os("GLINT_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared")));
-    let dir = base.join("spd");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("note: {} not found, skipping", dir.display());
-        None
-    }
+/// The reference SPD scenes, unpacked once from `tests/data/spd/*.nff.gz`
+/// (they travel with the repository) into Cargo's temporary folder.
+pub fn spd_dir() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        use std::io::Read;
+        let packed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/spd");
+        // One folder per test process: processes never write each other's files.
+        let dir =
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("spd-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut count = 0;
+        for entry in std::fs::read_dir(&packed).unwrap() {
+            let path = entry.unwrap().path();
+            let Some(name) = path
+                .file_name()
+                .and_then(|n| n.to_str()?.strip_suffix(".gz"))
+            else {
+                continue;
+            };
+            let mut text = Vec::new();
+            flate2::read::GzDecoder::new(std::fs::File::open(&path).unwrap())
+                .read_to_end(&mut text)
+                .unwrap();
+            std::fs::write(dir.join(name), text).unwrap();
+            count += 1;
+        }
+        assert_eq!(
+            count,
+            31,
+            "expected the 31 reference SPD files in {}",
+            packed.display()
+        );
+        dir
+    })
+    .clone()
 }
 
 /// Reads a reference SPD scene by name (`balls`, `gears-s1`, ...).
-pub fn spd_scene(name: &str) -> Option<glint::Scene> {
-    let path = spd_dir()?.join(format!("{name}.nff"));
+pub fn spd_scene(name: &str) -> glint::Scene {
+    let path = spd_dir().join(format!("{name}.nff"));
     let parsed = glint::formats::nff::read_path(&path, &Default::default()).unwrap();
-    Some(parsed.scene)
+    parsed.scene
 }
 
 /// Rays from the eye through random image points, and from random points in
@@ -57,9 +80,7 @@ pub fn random_rays(scene: &Scene, n: u32) -> Vec<Ray> {
 
 /// Every reference SPD scene, by name, in name order (empty when absent).
 pub fn spd_names() -> Vec<String> {
-    let Some(dir) = spd_dir() else {
-        return Vec::new();
-    };
+    let dir = spd_dir();
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .map(|entries| {
             entries
