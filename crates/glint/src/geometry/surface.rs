@@ -26,58 +26,87 @@ impl Geometry {
     /// case of every NFF scene: its point, normals and surface only.
     #[inline]
     fn flat_surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+        match self.classic_surface(hit, ray.at(hit.t)) {
+            Some((s, surface)) => point_of(s, s.point, bound_surface(surface), hit.csg_entering),
+            None => self.surface_at(hit, ray, false),
+        }
+    }
+
+    /// Point, normals and surface binding of a hit on one of the classic
+    /// kinds at `p` (no uv); `None` for the other kinds.
+    #[inline]
+    fn classic_surface(&self, hit: &Hit, p: Vec3) -> Option<(SurfaceInteraction, u32)> {
         let i = hit.prim.index();
-        let p = ray.at(hit.t);
-        let (point, geometric_normal, shading_normal, surface) = match hit.prim.kind() {
+        let flat = SurfaceInteraction::flat;
+        Some(match hit.prim.kind() {
             PrimKind::Sphere => {
                 let (q, n) = self.spheres[i].surface(p);
-                (q, n, n, self.sphere_surface[i])
+                (flat(q, n), self.sphere_surface[i])
             }
-            PrimKind::Triangle => {
-                let n = self.triangles[i].normal();
-                (p, n, n, self.triangle_surface[i])
-            }
-            PrimKind::MollerTriangle => {
-                let n = self.moller_triangles[i].normal();
-                (p, n, n, self.triangle_surface[i])
-            }
-            PrimKind::SnyderBarrTriangle => {
-                let n = self.snyder_barr_triangles[i].normal();
-                (p, n, n, self.triangle_surface[i])
-            }
+            PrimKind::Triangle => (
+                flat(p, self.triangles[i].normal()),
+                self.triangle_surface[i],
+            ),
+            PrimKind::MollerTriangle => (
+                flat(p, self.moller_triangles[i].normal()),
+                self.triangle_surface[i],
+            ),
+            PrimKind::SnyderBarrTriangle => (
+                flat(p, self.snyder_barr_triangles[i].normal()),
+                self.triangle_surface[i],
+            ),
             PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
                 let n = match hit.prim.kind() {
                     PrimKind::MollerPatch => self.moller_patches[i].normal(),
                     PrimKind::SnyderBarrPatch => self.snyder_barr_patches[i].normal(),
                     _ => self.patches[i].normal(),
                 };
-                let s = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
-                let s = if s == Vec3::ZERO { n } else { s };
-                (p, n, s, self.patch_surface[i])
+                let shading = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
+                let mut s = flat(p, n);
+                if shading != Vec3::ZERO {
+                    s.shading_normal = shading;
+                }
+                (s, self.patch_surface[i])
             }
-            PrimKind::Cone => {
-                let n = self.cones[i].normal(p);
-                (p, n, n, self.cone_surface[i])
+            PrimKind::Cone => (flat(p, self.cones[i].normal(p)), self.cone_surface[i]),
+            PrimKind::Polygon => (flat(p, self.polygons[i].normal), self.polygon_surface[i]),
+            PrimKind::Polyhedron => (
+                flat(
+                    p,
+                    self.polyhedra[i].normal(hit.face, &self.polyhedron_planes),
+                ),
+                self.polyhedron_surface[i],
+            ),
+            PrimKind::Simple | PrimKind::Instance | PrimKind::Csg => return None,
+        })
+    }
+
+    /// Rayshade's uv (11.2) of a hit on a classic kind, and its directions.
+    fn classic_uv(&self, hit: &Hit, s: &mut SurfaceInteraction) {
+        let i = hit.prim.index();
+        let b = [1.0 - hit.beta - hit.gamma, hit.beta, hit.gamma];
+        match hit.prim.kind() {
+            PrimKind::Sphere => {
+                let sphere = &self.spheres[i];
+                (s.uv, s.dpdu, s.dpdv) = uv::sphere_uv(sphere.center, sphere.radius, s.point);
             }
+            // Rayshade's barycentric rule, or a triangleuv's own corners.
+            PrimKind::Triangle | PrimKind::MollerTriangle | PrimKind::SnyderBarrTriangle => {
+                s.uv = uv::triangle_uv(b[0], b[1], b[2]);
+            }
+            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
+                s.uv = match self.patch_uvs.get(i) {
+                    Some(Some(corners)) => uv::interpolated_uv(b, *corners),
+                    _ => uv::triangle_uv(b[0], b[1], b[2]),
+                };
+            }
+            PrimKind::Cone => (s.uv, s.dpdu, s.dpdv) = self.cones[i].uv(s.point),
             PrimKind::Polygon => {
-                let n = self.polygons[i].normal;
-                (p, n, n, self.polygon_surface[i])
+                s.uv = uv::polygon_uv(s.point);
+                (s.dpdu, s.dpdv) = (Vec3::X, Vec3::Y);
             }
-            PrimKind::Polyhedron => {
-                let n = self.polyhedra[i].normal(hit.face, &self.polyhedron_planes);
-                (p, n, n, self.polyhedron_surface[i])
-            }
-            _ => return self.surface_at(hit, ray, false),
-        };
-        let s = SurfaceInteraction {
-            point,
-            geometric_normal,
-            shading_normal,
-            uv: glam::Vec2::ZERO,
-            dpdu: Vec3::ZERO,
-            dpdv: Vec3::ZERO,
-        };
-        point_of(s, point, bound_surface(surface), hit.csg_entering)
+            _ => {}
+        }
     }
 
     /// As `surface`, with the primitive's uv and its directions.
@@ -186,72 +215,14 @@ impl Geometry {
     ) -> (SurfaceInteraction, u32) {
         let i = hit.prim.index();
         let p = ray.at(t);
+        if let Some((mut s, surface)) = self.classic_surface(hit, p) {
+            if want_uv {
+                self.classic_uv(hit, &mut s);
+            }
+            return (s, surface);
+        }
         let flat = SurfaceInteraction::flat;
-        let (s, surface) = match hit.prim.kind() {
-            PrimKind::Sphere => {
-                let sphere = &self.spheres[i];
-                let (q, n) = sphere.surface(p);
-                let mut s = flat(q, n);
-                if want_uv {
-                    (s.uv, s.dpdu, s.dpdv) = uv::sphere_uv(sphere.center, sphere.radius, q);
-                }
-                (s, self.sphere_surface[i])
-            }
-            PrimKind::Triangle | PrimKind::MollerTriangle | PrimKind::SnyderBarrTriangle => {
-                let n = match hit.prim.kind() {
-                    PrimKind::MollerTriangle => self.moller_triangles[i].normal(),
-                    PrimKind::SnyderBarrTriangle => self.snyder_barr_triangles[i].normal(),
-                    _ => self.triangles[i].normal(),
-                };
-                let mut s = flat(p, n);
-                if want_uv {
-                    // Rayshade's barycentric rule.
-                    s.uv = uv::triangle_uv(1.0 - hit.beta - hit.gamma, hit.beta, hit.gamma);
-                }
-                (s, self.triangle_surface[i])
-            }
-            PrimKind::PatchTriangle | PrimKind::MollerPatch | PrimKind::SnyderBarrPatch => {
-                let n = match hit.prim.kind() {
-                    PrimKind::MollerPatch => self.moller_patches[i].normal(),
-                    PrimKind::SnyderBarrPatch => self.snyder_barr_patches[i].normal(),
-                    _ => self.patches[i].normal(),
-                };
-                let shading = interpolate_normal(&self.patch_normals[i], hit.beta, hit.gamma);
-                let shading = if shading == Vec3::ZERO { n } else { shading };
-                let mut s = flat(p, n);
-                s.shading_normal = shading;
-                if want_uv {
-                    let b = [1.0 - hit.beta - hit.gamma, hit.beta, hit.gamma];
-                    s.uv = match self.patch_uvs.get(i) {
-                        Some(Some(corners)) => uv::interpolated_uv(b, *corners),
-                        _ => uv::triangle_uv(b[0], b[1], b[2]),
-                    };
-                }
-                (s, self.patch_surface[i])
-            }
-            PrimKind::Cone => {
-                let cone = &self.cones[i];
-                let mut s = flat(p, cone.normal(p));
-                if want_uv {
-                    (s.uv, s.dpdu, s.dpdv) = cone.uv(p);
-                }
-                (s, self.cone_surface[i])
-            }
-            PrimKind::Polygon => {
-                let mut s = flat(p, self.polygons[i].normal);
-                if want_uv {
-                    s.uv = uv::polygon_uv(p);
-                    (s.dpdu, s.dpdv) = (Vec3::X, Vec3::Y);
-                }
-                (s, self.polygon_surface[i])
-            }
-            PrimKind::Polyhedron => (
-                flat(
-                    p,
-                    self.polyhedra[i].normal(hit.face, &self.polyhedron_planes),
-                ),
-                self.polyhedron_surface[i],
-            ),
+        match hit.prim.kind() {
             PrimKind::Simple => {
                 let prim = hit
                     .prim
@@ -276,9 +247,8 @@ impl Geometry {
             }
             // A hit names its innermost primitive, never an instance or a
             // CSG operation; answer something sane all the same.
-            PrimKind::Instance | PrimKind::Csg => (flat(p, -ray.dir), NO_SURFACE),
-        };
-        (s, surface)
+            _ => (flat(p, -ray.dir), NO_SURFACE),
+        }
     }
 }
 
