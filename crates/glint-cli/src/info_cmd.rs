@@ -7,7 +7,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
-    /// NFF file, - for standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
     #[command(flatten)]
     pub reading: ReadOptions,

@@ -38,7 +38,7 @@ use clap::{Parser, Subcommand};
 #[command(
     name = "glint",
     version,
-    about = "A fast ray tracer for NFF scenes and the Standard Procedural Databases"
+    about = "A fast ray tracer for NFF, SPD and Rayshade scenes"
 )]
 struct Cli {
     #[command(subcommand)]

@@ -15,7 +15,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// NFF file, - for standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
     /// Output image; the format follows the extension (.png, .ppm)
     #[arg(short, long, default_value = "glint.png")]
