@@ -7,7 +7,7 @@ mod common;
 
 use glam::{DAffine3, DVec3};
 use glint::accel::{AccelKind, AccelOptions, Scratch};
-use glint::geometry::Hit;
+use glint::geometry::SceneHit;
 use glint::math::{Ray, Vec3};
 use glint::scene::{
     Csg, CsgOp, Instance, Node, ObjectId, SceneBuilder, ShadingRules, Surface, Transform,
@@ -95,7 +95,7 @@ fn rays(n: u32) -> Vec<Ray> {
         .collect()
 }
 
-fn nearest(p: &PreparedScene, ray: &Ray, s: &mut Scratch) -> Option<Hit> {
+fn nearest(p: &PreparedScene, ray: &Ray, s: &mut Scratch) -> Option<SceneHit> {
     p.root().nearest(ray, f32::INFINITY, s)
 }
 
@@ -130,7 +130,7 @@ fn every_scheme_agrees_with_the_list_through_three_levels_of_instances() {
             match (want, got) {
                 (None, None) => {}
                 (Some(a), Some(b)) => {
-                    assert!((a.t - b.t).abs() <= 1e-4 * a.t.max(1.0), "{kind} ray {i}");
+                    assert!((a.hit.t - b.hit.t).abs() <= 1e-4 * a.hit.t.max(1.0), "{kind} ray {i}");
                     let sa = list.root().geometry.surface(&a, ray);
                     let sb = p.root().geometry.surface(&b, ray);
                     assert_eq!(sa.surface, sb.surface, "{kind} ray {i}");
@@ -140,7 +140,7 @@ fn every_scheme_agrees_with_the_list_through_three_levels_of_instances() {
                 _ => panic!("{kind} ray {i}: list {want:?}, scheme {got:?}"),
             }
             let blocked = p.root().blocker(ray, 12.0, &mut t).is_some();
-            let want_blocked = want.is_some_and(|h| h.t < 12.0);
+            let want_blocked = want.is_some_and(|h| h.hit.t < 12.0);
             assert_eq!(blocked, want_blocked, "{kind} ray {i} shadow");
         }
     }
@@ -191,10 +191,10 @@ fn an_instance_hits_where_the_same_geometry_placed_by_hand_does() {
         assert_eq!(ha.is_some(), hb.is_some(), "ray {i}");
         if let (Some(ha), Some(hb)) = (ha, hb) {
             assert!(
-                (ha.t - hb.t).abs() < 1e-4 * ha.t,
+                (ha.hit.t - hb.hit.t).abs() < 1e-4 * ha.hit.t,
                 "ray {i}: {} vs {}",
-                ha.t,
-                hb.t
+                ha.hit.t,
+                hb.hit.t
             );
             let na = pa.root().geometry.surface(&ha, ray).geometric_normal;
             let nb = pb.root().geometry.surface(&hb, ray).geometric_normal;
@@ -269,7 +269,7 @@ fn hit_along(p: &PreparedScene, from: Vec3, dir: Vec3) -> Option<(f32, Vec3, Opt
     let mut s = Scratch::new();
     let h = p.root().nearest(&ray, f32::INFINITY, &mut s)?;
     let sp = p.root().geometry.surface(&h, &ray);
-    Some((h.t, sp.geometric_normal, sp.csg_entering))
+    Some((h.hit.t, sp.geometric_normal, sp.csg_entering))
 }
 
 fn close(a: f32, b: f32) -> bool {

@@ -4,11 +4,15 @@
 //! of schemes that test a primitive at most once per ray (ray ids, as in the
 //! source text's grid).
 
+use crate::geometry::PathArena;
 use crate::stats::Counters;
 
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub counters: Counters,
+    /// The paths of the hits of the current top-level query (instances
+    /// and CSG operands passed), which its hits refer to.
+    pub paths: PathArena,
     /// Per primitive slot: the id of the last ray that tested it. Sized and
     /// used by the schemes that mailbox; empty otherwise.
     pub mailbox: Vec<u32>,

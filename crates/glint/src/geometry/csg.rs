@@ -113,9 +113,7 @@ impl CsgPrim {
             if boundary {
                 let mut hit = here.hit;
                 hit.csg_entering = Some(entering);
-                if !hit.path.push_outer(PathStep::operand(index, pick == 1)) {
-                    return None;
-                }
+                hit.path = s.paths.push_outer(PathStep::operand(index, pick == 1), hit.path);
                 s.counters.csg_hits += 1;
                 return Some(hit);
             }
@@ -141,10 +139,10 @@ impl CsgPrim {
             dir: ray.dir,
         };
         let outer_id = s.ray_id;
-        let found = object.nearest(&query, f32::INFINITY, s);
+        let found = object.nearest_nested(&query, f32::INFINITY, s);
         s.ray_id = outer_id;
         let mut hit = found?;
-        let entering = object.geometry.enters(&hit, &query);
+        let entering = object.geometry.enters(&hit, &query, &s.paths);
         hit.t += start;
         Some(Crossing { hit, entering })
     }

@@ -91,13 +91,14 @@ impl InstancePrim {
         // The object's own traversal takes ray ids of its own: the holder's
         // is restored afterwards, so its mailboxes stay valid.
         let outer_id = s.ray_id;
-        let found = self.object.nearest(&inner, t_max * scale, s);
+        let found = self.object.nearest_nested(&inner, t_max * scale, s);
         s.ray_id = outer_id;
         let mut hit = found?;
         hit.t /= scale;
-        if !(hit.t < t_max) || !hit.path.push_outer(PathStep::instance(index)) {
+        if !(hit.t < t_max) {
             return None;
         }
+        hit.path = s.paths.push_outer(PathStep::instance(index), hit.path);
         s.counters.instance_hits += 1;
         Some(hit)
     }

@@ -28,7 +28,7 @@ mod tests;
 
 pub use compile::{compile_scene, CompiledScene};
 pub use csg::CsgPrim;
-pub use hit::{Hit, HitPath, PathStep, SurfacePoint, MAX_NESTING};
+pub use hit::{Hit, HitPath, PathArena, PathRef, PathStep, SceneHit, SurfacePoint, MAX_NESTING};
 pub use instance::InstancePrim;
 pub use object::CompiledObject;
 pub use options::{CompileOptions, PolygonMode, TriangleTest, MAX_EAR_CLIPPED};

@@ -4,7 +4,7 @@
 //! CSG operations hold objects by `Arc`, so each definition is compiled
 //! once however often it is used.
 
-use super::hit::Hit;
+use super::hit::{Hit, SceneHit};
 use super::{Geometry, PrimId};
 use crate::accel::{Accel, Accelerator, Blocker, Scratch};
 use crate::math::{Aabb, Ray};
@@ -21,9 +21,18 @@ pub struct CompiledObject {
 }
 
 impl CompiledObject {
-    /// The nearest hit with `0 < t < t_max`.
+    /// The nearest hit with `0 < t < t_max`: a query of its own.
     #[inline(always)]
-    pub fn nearest(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
+    pub fn nearest(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<SceneHit> {
+        s.paths.clear();
+        let hit = self.nearest_nested(ray, t_max, s)?;
+        Some(SceneHit::new(hit, &s.paths))
+    }
+
+    /// `nearest` as part of an enclosing query (an instance's object, a
+    /// CSG operand), adding to its paths.
+    #[inline(always)]
+    pub fn nearest_nested(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         let mut best = self.accel.nearest(&self.geometry, ray, t_max, s);
         if !self.unbounded.is_empty() {
             let mut limit = best.map_or(t_max, |h| h.t);
@@ -37,9 +46,10 @@ impl CompiledObject {
         best
     }
 
-    /// Something hit with `0 < t < t_max`, if any.
+    /// Something hit with `0 < t < t_max`, if any: a query of its own.
     #[inline(always)]
     pub fn blocker(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
+        s.paths.clear();
         for &id in &self.unbounded {
             if self.geometry.intersect(id, ray, t_max, s).is_some() {
                 return Some(Blocker {

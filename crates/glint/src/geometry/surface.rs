@@ -5,7 +5,7 @@
 //! its innermost holder's). Texture coordinates cost a few transcendental
 //! functions, so they are worked out only when asked for.
 
-use super::hit::{Hit, SurfacePoint};
+use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint};
 use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
@@ -15,26 +15,27 @@ use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteract
 impl Geometry {
     /// Point, normals and surface of a hit found along `ray` (in the space
     /// of this geometry), without texture coordinates.
-    pub fn surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
+    #[inline]
+    pub fn surface(&self, hit: &SceneHit, ray: &Ray) -> SurfacePoint {
         if hit.path.is_empty() {
-            return self.flat_surface(hit, ray);
+            return self.flat_surface(&hit.hit, ray);
         }
-        self.surface_at(hit, ray, false)
+        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, false)
     }
 
     /// `surface` for a hit on a primitive of this geometry itself, the
     /// case of every NFF scene: its point, normals and surface only.
-    #[inline]
+    #[inline(always)]
     fn flat_surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
         match self.classic_surface(hit, ray.at(hit.t)) {
             Some((s, surface)) => point_of(s, s.point, bound_surface(surface), hit.csg_entering),
-            None => self.surface_at(hit, ray, false),
+            None => self.surface_at(hit, std::iter::empty(), ray, false),
         }
     }
 
     /// Point, normals and surface binding of a hit on one of the classic
     /// kinds at `p` (no uv); `None` for the other kinds.
-    #[inline]
+    #[inline(always)]
     fn classic_surface(&self, hit: &Hit, p: Vec3) -> Option<(SurfaceInteraction, u32)> {
         let i = hit.prim.index();
         let flat = SurfaceInteraction::flat;
@@ -110,16 +111,24 @@ impl Geometry {
     }
 
     /// As `surface`, with the primitive's uv and its directions.
-    pub fn surface_with_uv(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
-        self.surface_at(hit, ray, true)
+    pub fn surface_with_uv(&self, hit: &SceneHit, ray: &Ray) -> SurfacePoint {
+        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, true)
     }
 
-    fn surface_at(&self, hit: &Hit, ray: &Ray, want_uv: bool) -> SurfacePoint {
-        if hit.path.is_empty() {
+    /// The surface of a hit whose path has the steps `path` (outermost
+    /// first).
+    fn surface_at(
+        &self,
+        hit: &Hit,
+        mut path: impl Iterator<Item = PathStep>,
+        ray: &Ray,
+        want_uv: bool,
+    ) -> SurfacePoint {
+        let Some(outermost) = path.next() else {
             let (s, surface) = self.leaf_surface(hit, ray, hit.t, want_uv);
             return point_of(s, s.point, bound_surface(surface), hit.csg_entering);
-        }
-        let leaf = self.descend(hit, ray);
+        };
+        let leaf = self.descend(hit, std::iter::once(outermost).chain(path), ray);
         let (geometry, ray, t, bound, frames) =
             (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
         let (s, surface) = geometry.leaf_surface(hit, &ray, t, want_uv);
@@ -139,15 +148,20 @@ impl Geometry {
 
     /// Follows a hit's path down to the geometry of its primitive, moving
     /// the ray (and the hit's distance) into each level.
-    fn descend<'g>(&'g self, hit: &Hit, ray: &Ray) -> Leaf<'g> {
+    fn descend<'g>(
+        &'g self,
+        hit: &Hit,
+        path: impl Iterator<Item = PathStep>,
+        ray: &Ray,
+    ) -> Leaf<'g> {
         let mut leaf = Leaf {
             geometry: self,
             ray: *ray,
             t: hit.t,
             bound: None,
-            frames: Vec::with_capacity(hit.path.len()),
+            frames: Vec::new(),
         };
-        for step in hit.path.outer_to_inner() {
+        for step in path {
             let geometry = leaf.geometry;
             match step.csg_operand() {
                 None => {
@@ -178,11 +192,11 @@ impl Geometry {
     /// Rayshade 11.4): spheres and boxes ask whether the ray starts outside
     /// them, every other primitive answers by the sign of the direction
     /// against its geometric normal (a sign no transform changes).
-    pub(crate) fn enters(&self, hit: &Hit, ray: &Ray) -> bool {
+    pub(crate) fn enters(&self, hit: &Hit, ray: &Ray, paths: &PathArena) -> bool {
         if let Some(e) = hit.csg_entering {
             return e;
         }
-        let leaf = self.descend(hit, ray);
+        let leaf = self.descend(hit, paths.outer_to_inner(hit.path), ray);
         let g = leaf.geometry;
         let i = hit.prim.index();
         match hit.prim.kind() {

@@ -83,7 +83,7 @@ fn patch_hit_interpolates_the_shading_normal() {
     let hit = g
         .intersect(boxes[0].id, &ray, f32::INFINITY, &mut scratch)
         .unwrap();
-    let s = g.surface(&hit, &ray);
+    let s = g.surface(&SceneHit::flat(hit), &ray);
     assert_eq!(s.geometric_normal, Vec3::Z);
     assert!((s.shading_normal - n0).length() < 1e-5);
     assert_eq!(
@@ -139,7 +139,7 @@ fn materials_follow_their_primitives() {
     let hit = g
         .intersect(boxes[1].id, &ray, f32::INFINITY, &mut Scratch::new())
         .unwrap();
-    assert_eq!(g.surface(&hit, &ray).material, 1);
+    assert_eq!(g.surface(&SceneHit::flat(hit), &ray).material, 1);
 }
 
 fn with_test(triangle_test: TriangleTest) -> CompileOptions {
@@ -227,7 +227,7 @@ fn every_test_hits_and_shades_a_patch_the_same() {
             .unwrap();
         assert!((hit.t - 1.0).abs() < 1e-6, "{test}");
         assert!((hit.beta - 0.25).abs() < 1e-6 && (hit.gamma - 0.25).abs() < 1e-6);
-        let s = g.surface(&hit, &ray);
+        let s = g.surface(&SceneHit::flat(hit), &ray);
         assert_eq!((s.geometric_normal, s.material), (Vec3::Z, 0), "{test}");
         let want = (n0 * 0.5 + Vec3::Z * 0.5).normalize();
         assert!((s.shading_normal - want).length() < 1e-5, "{test}");
@@ -235,7 +235,7 @@ fn every_test_hits_and_shades_a_patch_the_same() {
         let hit = g
             .intersect(boxes[1].id, &ray, f32::INFINITY, &mut scratch)
             .unwrap();
-        let s = g.surface(&hit, &ray);
+        let s = g.surface(&SceneHit::flat(hit), &ray);
         assert_eq!((s.geometric_normal, s.material), (-Vec3::Z, 1), "{test}");
         assert_eq!(
             (
@@ -276,7 +276,7 @@ fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
         .intersect(boxes[2].id, &from_above, f32::INFINITY, &mut scratch)
         .unwrap();
     assert_eq!(hit.t, 3.0);
-    let s = g.surface(&hit, &from_above);
+    let s = g.surface(&SceneHit::flat(hit), &from_above);
     assert_eq!((s.geometric_normal, s.shading_normal), (Vec3::Z, Vec3::Z));
     assert_eq!(s.material, 2);
     // From inside: the far face, its normal pointing out.
@@ -284,7 +284,7 @@ fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
     let hit = g
         .intersect(boxes[0].id, &inside, f32::INFINITY, &mut scratch)
         .unwrap();
-    assert_eq!(g.surface(&hit, &inside).geometric_normal, -Vec3::Y);
+    assert_eq!(g.surface(&SceneHit::flat(hit), &inside).geometric_normal, -Vec3::Y);
     let past = Ray::new(Vec3::new(3.0, 3.0, 3.0), Vec3::X);
     assert!(g
         .intersect(boxes[0].id, &past, f32::INFINITY, &mut scratch)
@@ -346,7 +346,7 @@ fn simple_primitives_are_counted_by_kind_and_keep_their_surfaces() {
         ),
         (1, 1)
     );
-    let s = g.surface(&hit, &ray);
+    let s = g.surface(&SceneHit::flat(hit), &ray);
     assert_eq!((s.geometric_normal, s.surface), (Vec3::Z, Some(1)));
     let mut slots: Vec<usize> = boxes.iter().map(|b| g.slot(b.id)).collect();
     slots.sort_unstable();

@@ -148,7 +148,7 @@ impl<'a> RayshadeTracer<'a> {
         }
 
         if depth >= self.max_depth {
-            return (color, hit.t);
+            return (color, hit.hit.t);
         }
         let mut kr = specular_reflectance(surf);
         if surf.transp > EPS {
@@ -192,7 +192,7 @@ impl<'a> RayshadeTracer<'a> {
             let (c, _) = self.trace(&bounced, depth + 1, kr * weight, media, state);
             color += c * kr;
         }
-        (color, hit.t)
+        (color, hit.hit.t)
     }
 
     /// What `light` adds at `p` (10.1).
@@ -292,7 +292,7 @@ impl<'a> RayshadeTracer<'a> {
                 state.scratch.counters.shadow_blocked += 1;
                 return Color::ZERO;
             }
-            let at = travelled + hit.t;
+            let at = travelled + hit.hit.t;
             let entering = s
                 .csg_entering
                 .unwrap_or(ray.dir.dot(s.geometric_normal) < 0.0);

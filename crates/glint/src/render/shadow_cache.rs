@@ -224,6 +224,8 @@ impl ShadowCache {
         s: &mut Scratch,
     ) -> bool {
         let (accel, geom) = (occ.accel, occ.geometry);
+        // A query of its own: the paths of earlier ones are done with.
+        s.paths.clear();
         if !occ.unbounded.is_empty()
             && occ
                 .unbounded
