@@ -458,7 +458,8 @@ impl Geometry {
     /// Tests one primitive against the ray, counting the test.
     #[inline(always)]
     pub fn intersect(&self, id: PrimId, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
-        let i = id.index();
+        // `Simple` takes its own index in `intersect_simple`.
+        let i = id.index_unless_simple();
         let c = &mut s.counters;
         // (t, β, γ, face), with the test and any hit counted per type.
         let found = match id.kind() {

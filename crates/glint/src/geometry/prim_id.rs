@@ -85,6 +85,14 @@ impl PrimId {
         }
     }
 
+    /// `index` for a primitive known not to be `Simple`, without asking:
+    /// the primitive loop decodes the kind once, in its `match`. (For a
+    /// `Simple` one this includes its simple kind's bits.)
+    #[inline(always)]
+    pub fn index_unless_simple(self) -> usize {
+        (self.0 & Self::MAX_INDEX) as usize
+    }
+
     /// The simple kind of a `Simple` primitive.
     #[inline]
     pub fn simple_kind(self) -> Option<SimpleKind> {
