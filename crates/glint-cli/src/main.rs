@@ -14,14 +14,6 @@ macro_rules! outln {
     }};
 }
 
-/// As `outln!`, without the newline.
-macro_rules! out {
-    ($out:expr, $($arg:tt)*) => {{
-        use std::fmt::Write as _;
-        let _ = write!($out, $($arg)*);
-    }};
-}
-
 mod bench_cmd;
 mod gen_cmd;
 mod info_cmd;

@@ -6,6 +6,7 @@
 mod atmosphere;
 mod builder;
 mod camera;
+mod describe;
 mod light;
 mod material;
 mod node;
@@ -18,6 +19,7 @@ pub use atmosphere::{Atmosphere, AtmosphereEffect};
 pub(crate) use builder::white_light;
 pub use builder::{SceneBuilder, SceneSink, TreeBuilder};
 pub use camera::{Camera, Projection};
+pub use describe::describe;
 pub use light::{Light, LightKind};
 pub use material::Material;
 pub use node::{
