@@ -136,13 +136,7 @@ fn parse_triangle_test(s: &str) -> Result<TriangleTest, String> {
 }
 
 fn parse_polygons(s: &str) -> Result<PolygonMode, String> {
-    match s {
-        "triangulate" => Ok(PolygonMode::Triangulate),
-        "crossing" => Ok(PolygonMode::Crossing),
-        _ => Err(format!(
-            "unknown polygon test '{s}' (expected triangulate or crossing)"
-        )),
-    }
+    s.parse().map_err(|e: glint::Error| e.to_string())
 }
 
 /// One efficiency setting: an accelerator and a shadow cache.

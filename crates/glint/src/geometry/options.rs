@@ -64,6 +64,19 @@ impl fmt::Display for TriangleTest {
     }
 }
 
+impl FromStr for PolygonMode {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<PolygonMode> {
+        match s {
+            "triangulate" => Ok(PolygonMode::Triangulate),
+            "crossing" => Ok(PolygonMode::Crossing),
+            _ => Err(crate::Error::Invalid(format!(
+                "unknown polygon test '{s}' (expected triangulate or crossing)"
+            ))),
+        }
+    }
+}
+
 impl FromStr for TriangleTest {
     type Err = crate::Error;
     fn from_str(s: &str) -> crate::Result<TriangleTest> {

@@ -1,0 +1,175 @@
+//! The keyword arguments of `glint.render`, checked and turned into what
+//! the library takes: the same options as the command line's `render`,
+//! with the same defaults and limits, each error a `ValueError` naming
+//! its option.
+
+use glint::accel::AccelOptions;
+use glint::formats::load::LoadOptions;
+use glint::formats::nff::NffOptions;
+use glint::render::ShadowCacheMode;
+use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest, Window};
+use pyo3::prelude::*;
+
+use crate::errors::bad_option;
+
+/// How to trace: everything but where the scene comes from.
+pub struct TraceOptions {
+    pub spd: bool,
+    pub threads: Option<u32>,
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+    pub samples: Option<u32>,
+    pub max_depth: Option<u32>,
+    pub seed: u64,
+    pub accel: AccelKind,
+    pub shadow_cache: ShadowCacheMode,
+    pub accel_options: AccelOptions,
+    pub two_sided: bool,
+    pub compile: CompileOptions,
+    pub window: Option<[u32; 4]>,
+}
+
+/// An option's value parsed by the library's own names (`"bvh"`, ...).
+pub fn named<T>(name: &str, value: &str) -> PyResult<T>
+where
+    T: std::str::FromStr<Err = glint::Error>,
+{
+    value.parse().map_err(|e: glint::Error| bad_option(name, e))
+}
+
+/// A whole number within `range`, as the command line's limits.
+pub fn bounded(
+    name: &str,
+    value: Option<u32>,
+    range: std::ops::RangeInclusive<u32>,
+) -> PyResult<Option<u32>> {
+    match value {
+        Some(v) if !range.contains(&v) => Err(bad_option(
+            name,
+            format!("{v} is not in {}..={}", range.start(), range.end()),
+        )),
+        v => Ok(v),
+    }
+}
+
+/// `grid_res`: N or (X, Y, Z), whole numbers from 1.
+pub fn grid_resolution(value: Option<&Bound<'_, PyAny>>) -> PyResult<Option<[u32; 3]>> {
+    let Some(v) = value else {
+        return Ok(None);
+    };
+    let res = if let Ok(n) = v.extract::<u32>() {
+        [n; 3]
+    } else if let Ok(xyz) = v.extract::<[u32; 3]>() {
+        xyz
+    } else {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "grid_res: expected an int or a tuple of three ints",
+        ));
+    };
+    if res.contains(&0) {
+        return Err(bad_option("grid_res", "cells per axis start at 1"));
+    }
+    Ok(Some(res))
+}
+
+impl TraceOptions {
+    /// Checks the combination, as the command line does, before any work.
+    pub fn check(&self) -> PyResult<()> {
+        self.accel_options
+            .validate()
+            .map_err(|e| bad_option("grid_res/grid_density", e))?;
+        if self.accel != AccelKind::Grid {
+            if self.accel_options.has_grid_options() {
+                return Err(bad_option(
+                    "grid_res/grid_density",
+                    format!("apply to accel='grid', not '{}'", self.accel),
+                ));
+            }
+            if self.shadow_cache == ShadowCacheMode::Voxel {
+                return Err(bad_option(
+                    "shadow_cache",
+                    format!(
+                        "'voxel' needs accel='grid' (not '{}'); use 'object'",
+                        self.accel
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The render settings for `scene`: its own, then these options.
+    pub fn settings(&self, scene: &Scene) -> RenderSettings {
+        let mut s = RenderSettings::for_scene(scene);
+        s.width = self.width.unwrap_or(s.width);
+        s.height = self.height.unwrap_or(s.height);
+        s.spd = self.spd;
+        s.max_depth = self.max_depth.unwrap_or(s.max_depth);
+        s.samples = if self.spd {
+            1
+        } else {
+            self.samples.unwrap_or(s.samples)
+        };
+        s.seed = self.seed;
+        s.two_sided = self.two_sided;
+        s.threads = self.threads.unwrap_or(0) as usize;
+        s.shadow_cache = self.shadow_cache;
+        s
+    }
+
+    pub fn window(&self) -> Option<Window> {
+        self.window
+            .map(|[x0, y0, x1, y1]| Window { x0, y0, x1, y1 })
+    }
+}
+
+/// How to read a scene file: `defines`, `include`, `strict`, `lenient`.
+pub fn load_options(
+    defines: Option<&Bound<'_, PyAny>>,
+    include: Option<Vec<std::path::PathBuf>>,
+    strict: bool,
+    lenient: bool,
+) -> PyResult<LoadOptions> {
+    let defines = match defines {
+        None => Vec::new(),
+        Some(d) => {
+            if let Ok(map) = d.cast::<pyo3::types::PyDict>() {
+                let mut out = Vec::new();
+                for (k, v) in map.iter() {
+                    let name: String = k.extract().map_err(|_| {
+                        pyo3::exceptions::PyTypeError::new_err("defines: names must be str")
+                    })?;
+                    out.push((name, v.str()?.to_string()));
+                }
+                out
+            } else {
+                let names: Vec<String> = d.extract().map_err(|_| {
+                    pyo3::exceptions::PyTypeError::new_err(
+                        "defines: expected a dict of NAME: value or a list of NAME or NAME=VALUE strings",
+                    )
+                })?;
+                names
+                    .iter()
+                    .map(|n| match n.split_once('=') {
+                        Some((name, value)) => (name.to_string(), value.to_string()),
+                        None => (n.clone(), "1".to_string()),
+                    })
+                    .collect()
+            }
+        }
+    };
+    Ok(LoadOptions {
+        nff: NffOptions { lenient, strict },
+        defines,
+        include_dirs: include.unwrap_or_default(),
+        strict,
+    })
+}
+
+/// `polygons` and `triangle_test`.
+pub fn compile_options(polygons: &str, triangle_test: &str) -> PyResult<CompileOptions> {
+    Ok(CompileOptions {
+        polygons: named::<PolygonMode>("polygons", polygons)?,
+        triangle_test: named::<TriangleTest>("triangle_test", triangle_test)?,
+    })
+}

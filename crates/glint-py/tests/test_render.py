@@ -1,0 +1,183 @@
+"""glint from Python gives the command line's images, statistics and
+errors, and lets other Python threads run while it renders."""
+
+import json
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import glint
+from conftest import read_ppm
+
+
+@pytest.mark.parametrize(
+    "scene, options",
+    [
+        ("spd:tetra", ["--spd"]),
+        ("spd:balls", ["--spd"]),
+        ("spd:gears", ["--spd", "--accel", "grid", "--shadow-cache", "voxel"]),
+        ("spd:teapot", ["--two-sided", "--samples", "4", "--seed", "3"]),
+    ],
+)
+def test_images_are_the_command_lines(cli, tmp_path, scene, options):
+    out = tmp_path / "cli.ppm"
+    cli("render", scene, *options, "--width", 48, "--height", 40, "-q", "-o", out)
+    width, height, pixels = read_ppm(out)
+    kwargs = {"width": 48, "height": 40}
+    args = iter(options)
+    for flag in args:
+        name = flag[2:].replace("-", "_")
+        kwargs[name] = True if name in ("spd", "two_sided") else next(args)
+    for key in ("samples", "seed"):
+        if key in kwargs:
+            kwargs[key] = int(kwargs[key])
+    img = glint.render(scene, **kwargs)
+    assert img.shape == (height, width, 3) and img.dtype == np.float32
+    assert glint.to_uint8(img).tobytes() == pixels
+    # Something was drawn: not a flat image.
+    assert len(set(pixels)) > 10
+
+
+def test_stats_are_the_command_lines(cli, tmp_path):
+    out = tmp_path / "stats.json"
+    cli("render", "spd:tetra", "--spd", "--width", 32, "--height", 32, "-q",
+        "-o", tmp_path / "x.ppm", "--stats-json", out)
+    want = json.loads(out.read_text())
+    img, stats = glint.render("spd:tetra", spd=True, width=32, height=32, stats=True)
+    assert img.shape == (32, 32, 3)
+    for key in ("rays", "tests", "hits", "primitives", "settings", "bvh"):
+        assert stats[key] == want[key], key
+    assert stats["width"] == 32 and stats["time_s"]["trace"] > 0
+
+
+def test_a_window_is_that_part_of_the_image():
+    full = glint.render("spd:balls", width=40, height=30, spd=True)
+    part = glint.render("spd:balls", width=40, height=30, spd=True, window=(8, 4, 33, 20))
+    assert part.shape == (16, 25, 3)
+    assert np.array_equal(part, full[4:20, 8:33])
+
+
+def test_images_are_the_same_for_any_thread_count():
+    one = glint.render("spd:mount", width=32, height=32, threads=1)
+    two = glint.render("spd:mount", width=32, height=32, threads=2)
+    assert np.array_equal(one, two)
+
+
+def test_progress_is_told_every_tile():
+    seen = []
+    glint.render("spd:tetra", width=64, height=64, progress=lambda d, t: seen.append((d, t)))
+    total = seen[0][1]
+    assert total == 16  # 16 × 16 pixel tiles
+    assert seen[0] == (0, total) and seen[-1] == (total, total)
+    assert sorted(d for d, _ in seen) == list(range(total + 1))
+
+
+def test_an_exception_in_progress_is_raised():
+    def fail(done, total):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError):
+        glint.render("spd:tetra", width=16, height=16, progress=fail)
+
+
+def test_other_threads_run_while_it_renders():
+    # This thread counts while another renders; the renderer reads the
+    # count just before and just after the render. Holding the GIL through
+    # the render would leave this thread one switch interval (1 ms here)
+    # of counting, at the call's edge; released, it counts throughout.
+    scene = glint.load("spd:balls")
+    old_interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.001)
+    try:
+        per_ms = spins_per_ms()
+        state = {"spins": 0}
+
+        def work():
+            before = state["spins"]
+            state["img"] = glint.render(scene, width=240, height=240)
+            state["during"] = state["spins"] - before
+
+        worker = threading.Thread(target=work)
+        worker.start()
+        while worker.is_alive():
+            state["spins"] += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(old_interval)
+    assert state["img"].shape == (240, 240, 3)
+    assert state["during"] > 20 * per_ms, (state["during"], per_ms)
+
+
+def spins_per_ms():
+    """How far the counting loop gets in a millisecond on this machine."""
+    state, start = {"spins": 0}, time.perf_counter()
+    while time.perf_counter() - start < 0.05:
+        state["spins"] += 1
+    return state["spins"] / 50
+
+
+def test_a_malformed_scene_is_a_scene_error_with_its_place(cli, tmp_path):
+    bad = tmp_path / "bad.nff"
+    bad.write_text("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 8 8\ns 0 0 zero 1\n")
+    want = cli("render", bad, "-o", tmp_path / "x.ppm", check=False)
+    assert want.returncode == 2
+    with pytest.raises(glint.SceneError) as caught:
+        glint.render(str(bad))
+    e = caught.value
+    assert (e.file, e.line, e.column) == (str(bad), 8, 7)
+    assert str(e) in want.stderr
+    assert isinstance(e, ValueError)
+    with pytest.raises(glint.SceneError):
+        glint.load(bad)
+
+
+def test_a_missing_file_is_file_not_found(tmp_path):
+    with pytest.raises(FileNotFoundError) as caught:
+        glint.render(str(tmp_path / "nowhere.nff"))
+    assert "nowhere.nff" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"accel": "octree"}, "accel"),
+        ({"width": 0}, "width"),
+        ({"samples": 5000}, "samples"),
+        ({"shadow_cache": "voxel"}, "shadow_cache"),
+        ({"grid_res": 0, "accel": "grid"}, "grid_res"),
+        ({"grid_res": 8}, "grid_res"),
+        ({"polygons": "fan"}, "polygons"),
+        ({"window": (0, 0, 99, 4), "width": 8, "height": 8}, "window"),
+    ],
+)
+def test_bad_values_are_value_errors_naming_the_option(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        glint.render("spd:tetra", **kwargs)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [({"width": "wide"}, "width"), ({"progress": 3}, "progress"), ({"grid_res": "x"}, "grid_res")],
+)
+def test_bad_types_are_type_errors_naming_the_option(kwargs, name):
+    with pytest.raises(TypeError, match=name):
+        glint.render("spd:tetra", **kwargs)
+
+
+def test_a_loaded_scene_describes_itself_as_glint_info_does(cli):
+    scene = glint.load("spd:gears")
+    assert scene.info() == cli("info", "spd:gears").stdout
+    assert scene.name == "spd:gears" and scene.resolution == (512, 512)
+    # Rendered twice from the one reading, the same image as from its name.
+    a = glint.render(scene, width=24, height=24)
+    assert np.array_equal(a, glint.render(scene, width=24, height=24))
+    assert np.array_equal(a, glint.render("spd:gears", width=24, height=24))
+
+
+def test_to_uint8_rounds_and_clamps_as_the_writers_do():
+    img = np.array([[[-1.0, 0.0, 0.5], [1.0 / 255 * 0.49, 0.999, 7.0]]], dtype=np.float32)
+    assert glint.to_uint8(img).tolist() == [[[0, 0, 128], [0, 255, 255]]]
+    assert glint.to_uint8(img.astype(np.float64)).dtype == np.uint8
