@@ -18,11 +18,7 @@ pub fn describe(s: &Scene) -> String {
     let _ = write!(
         text,
         "primitives  {} total: {} spheres, {} polygons, {} patches, {} cones",
-        p.total,
-        p.sphere,
-        p.polygon,
-        p.patch,
-        p.cone
+        p.total, p.sphere, p.polygon, p.patch, p.cone
     );
     if p.polyhedron > 0 {
         let _ = write!(text, ", {} polyhedra", p.polyhedron);
@@ -36,10 +32,7 @@ pub fn describe(s: &Scene) -> String {
         let _ = writeln!(
             text,
             "tree        {} definitions, {} instances, {} CSG operations, {} aggregates",
-            t.definitions,
-            t.instances,
-            t.csg,
-            t.aggregates
+            t.definitions, t.instances, t.csg, t.aggregates
         );
     }
     let b = s.bounds();
@@ -59,10 +52,7 @@ pub fn describe(s: &Scene) -> String {
     let _ = writeln!(
         text,
         "            angle {}°  hither {}  resolution {} x {}",
-        c.angle,
-        c.hither,
-        c.width,
-        c.height
+        c.angle, c.hither, c.width, c.height
     );
     let _ = writeln!(text, "background  {}", v3(s.background));
     if s.rules == ShadingRules::Rayshade {
