@@ -1,0 +1,105 @@
+"""Rendering across machines with Dask: a frame cut into tiles, each tile
+rendered by ``glint.render(scene, window=...)`` on a worker of a
+``distributed.Client``, the tiles put back together here.
+
+Each pixel depends only on its position, the scene and the options, so the
+assembled image is bit for bit the image of one local render, however the
+tiles are cut and whichever workers render them; a worker that dies takes
+only its tasks with it, which Dask runs again elsewhere.
+
+The scene is named by a path (or ``spd:NAME[:SIZE]``) that every worker can
+read: workers read it themselves, so nothing but the name travels.
+
+>>> from distributed import Client
+>>> import glint.dask
+>>> img = glint.dask.render("spd:gears", Client("tcp://scheduler:8786"), tiles=32, spd=True)
+"""
+
+import math
+
+import numpy as np
+
+import glint
+
+__all__ = ["render", "submit", "assemble", "tile_windows"]
+
+
+def tile_windows(width, height, tiles):
+    """About ``tiles`` rectangles ``(x0, y0, x1, y1)`` covering a width ×
+    height image: a grid as square as the image allows, row by row."""
+    if tiles < 1:
+        raise ValueError(f"tiles: {tiles} is not a positive number of tiles")
+    columns = max(1, min(width, round(math.sqrt(tiles * width / height))))
+    rows = max(1, min(height, math.ceil(tiles / columns)))
+    xs = [width * i // columns for i in range(columns + 1)]
+    ys = [height * j // rows for j in range(rows + 1)]
+    return [
+        (xs[i], ys[j], xs[i + 1], ys[j + 1])
+        for j in range(rows)
+        for i in range(columns)
+        if xs[i] < xs[i + 1] and ys[j] < ys[j + 1]
+    ]
+
+
+def _resolution(scene, options):
+    """The image size a render of ``scene`` with ``options`` has."""
+    width, height = options.get("width"), options.get("height")
+    if width is None or height is None:
+        reading = {k: options[k] for k in ("defines", "include", "strict", "lenient") if k in options}
+        own = glint.load(scene, **reading).resolution
+        width = own[0] if width is None else width
+        height = own[1] if height is None else height
+    return width, height
+
+
+def _render_tile(scene, window, options):
+    return glint.render(scene, window=window, **options)
+
+
+def _connect(client):
+    if isinstance(client, str):
+        from distributed import Client
+
+        # A scheduler that cannot be reached fails after the timeout
+        # (OSError), instead of waiting for ever.
+        return Client(client, timeout="10s")
+    return client
+
+
+def submit(scene, client, tiles=16, **options):
+    """Starts the render: returns the image's ``(height, width)`` and a list
+    of ``(window, future)``, one per tile, for ``assemble``."""
+    if isinstance(scene, glint.Scene):
+        raise TypeError(
+            "scene: pass the scene's path or spd:NAME; each worker reads it itself"
+        )
+    if "window" in options or "progress" in options or "stats" in options:
+        raise TypeError("window, progress and stats are not options of glint.dask.render")
+    client = _connect(client)
+    size = client.submit(_resolution, scene, options, pure=False).result()
+    width, height = size
+    parts = []
+    for window in tile_windows(width, height, tiles):
+        future = client.submit(
+            _render_tile, scene, window, options,
+            key=f"glint-tile-{scene}-{window}-{hash(repr(sorted(options.items())))}",
+        )
+        parts.append((window, future))
+    return (height, width), parts
+
+
+def assemble(shape, parts):
+    """Waits for every tile and puts the image together."""
+    height, width = shape
+    image = np.empty((height, width, 3), dtype=np.float32)
+    for (x0, y0, x1, y1), future in parts:
+        image[y0:y1, x0:x1] = future.result()
+    return image
+
+
+def render(scene, client, tiles=16, **options):
+    """Renders ``scene`` on the workers of ``client`` (a
+    ``distributed.Client`` or a scheduler address) in about ``tiles``
+    tiles, with the options of ``glint.render``; returns the float32 image,
+    identical to ``glint.render(scene, **options)``."""
+    return assemble(*submit(scene, client, tiles, **options))

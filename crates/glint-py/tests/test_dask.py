@@ -1,0 +1,74 @@
+"""Tiles rendered on a Dask cluster of two worker processes come together
+into exactly the local image, even when a worker dies while it renders."""
+
+import os
+import signal
+
+import numpy as np
+import pytest
+
+import glint
+import glint.dask
+
+try:
+    import distributed
+except ImportError as e:  # a failure that says what to install, not a skip
+    raise ImportError("the Dask tests need Dask: pip install 'dask[distributed]'") from e
+
+
+@pytest.fixture(scope="module")
+def client():
+    cluster = distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    )
+    c = distributed.Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+def test_tiles_cover_the_image_once():
+    for width, height, tiles in [(512, 512, 16), (37, 5, 7), (3, 100, 50), (1, 1, 9)]:
+        cover = np.zeros((height, width), dtype=int)
+        for x0, y0, x1, y1 in glint.dask.tile_windows(width, height, tiles):
+            cover[y0:y1, x0:x1] += 1
+        assert (cover == 1).all(), (width, height, tiles)
+    assert len(glint.dask.tile_windows(512, 512, 16)) == 16
+    with pytest.raises(ValueError, match="tiles"):
+        glint.dask.tile_windows(8, 8, 0)
+
+
+def test_tiles_on_two_workers_make_the_local_image(client):
+    local = glint.render("spd:gears", spd=True, width=96, height=80)
+    remote = glint.dask.render("spd:gears", client, tiles=12, spd=True, width=96, height=80)
+    assert remote.dtype == np.float32
+    assert np.array_equal(local, remote)
+    # At the scene's own size too (read by a worker to find it).
+    small = glint.dask.render("spd:tetra", client, tiles=5)
+    assert np.array_equal(small, glint.render("spd:tetra"))
+
+
+def test_a_worker_killed_while_it_renders_costs_only_its_tiles(client):
+    options = dict(width=192, height=192, samples=4)
+    local = glint.render("spd:balls", **options)
+    shape, parts = glint.dask.submit("spd:balls", client, tiles=48, **options)
+    # Once the first tile is back, kill the worker process holding the
+    # most unfinished tiles; its nanny starts a new one.
+    parts[0][1].result()
+    processing = client.processing()
+    victim = max(processing, key=lambda w: len(processing[w]))
+    assert processing[victim], "no tile left in flight to lose"
+    pid = client.run(os.getpid, workers=[victim])[victim]
+    os.kill(pid, signal.SIGKILL)
+    remote = glint.dask.assemble(shape, parts)
+    assert np.array_equal(local, remote)
+
+
+def test_an_unreachable_scheduler_is_an_error_not_a_hang():
+    with pytest.raises(OSError):
+        glint.dask.render("spd:tetra", "tcp://127.0.0.1:9", tiles=2)
+
+
+def test_a_loaded_scene_is_refused_with_a_reason(client):
+    with pytest.raises(TypeError, match="path"):
+        glint.dask.render(glint.load("spd:tetra"), client)
