@@ -7,4 +7,5 @@ pub mod load;
 pub mod nff;
 mod nff_tokens;
 pub mod nff_write;
+pub mod printf_g;
 pub mod rayshade;
