@@ -5,15 +5,13 @@
 //! their tessellation (§2.10).
 //!
 //! The originals compute in double precision, so the generators do too and
-//! everything is rounded to `f32` only here, on the way out.
+//! so does the emitter; only a `DatabaseSink` that builds a glint scene
+//! rounds to `f32`.
 
 use glam::{DAffine3, DMat3, DVec3};
 
+use super::database_sink::DatabaseSink;
 use super::tessellate::Tessellator;
-use crate::math::Vec3;
-use crate::scene::{white_light, SceneSink};
-use crate::scene::{Camera, Material};
-use crate::shapes::{Cone, Patch, Polygon, Shape, Sphere};
 
 /// `v / |v|`, or `v` unchanged when it is the zero vector (the SPD library's
 /// rule, which keeps degenerate normals at zero instead of NaN).
@@ -86,14 +84,6 @@ impl Surface {
 /// The SPD's usual background.
 pub(crate) const SKY_BLUE: [f64; 3] = [0.078, 0.361, 0.753];
 
-fn out(v: DVec3) -> Vec3 {
-    v.as_vec3()
-}
-
-fn out3(c: [f64; 3]) -> Vec3 {
-    Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
-}
-
 /// A current affine map (§2.9) and what it does to normals and radii.
 struct Transform {
     map: DAffine3,
@@ -105,10 +95,11 @@ struct Transform {
     radius_scale: f64,
 }
 
-/// Turns a generator's double-precision geometry into sink calls, following
-/// the output conventions of the SPD library.
+/// Turns a generator's double-precision geometry into the entities the SPD
+/// library would write, following its output conventions, and hands them
+/// to a `DatabaseSink`.
 pub(crate) struct Emitter<'a> {
-    sink: &'a mut dyn SceneSink,
+    sink: &'a mut dyn DatabaseSink,
     tessellator: Option<Tessellator>,
     transform: Option<Transform>,
     /// Reused for the polygon clean-up, so that it allocates nothing.
@@ -118,7 +109,7 @@ pub(crate) struct Emitter<'a> {
 impl<'a> Emitter<'a> {
     /// `tessellation`: `None` for true curved primitives, else the
     /// resolution U of §2.10.
-    pub(crate) fn new(sink: &'a mut dyn SceneSink, tessellation: Option<u32>) -> Emitter<'a> {
+    pub(crate) fn new(sink: &'a mut dyn DatabaseSink, tessellation: Option<u32>) -> Emitter<'a> {
         Emitter {
             sink,
             tessellator: tessellation.map(Tessellator::new),
@@ -140,7 +131,7 @@ impl<'a> Emitter<'a> {
     }
 
     pub(crate) fn background(&mut self, color: [f64; 3]) {
-        self.sink.background(out3(color));
+        self.sink.background(color);
     }
 
     pub(crate) fn view(&mut self, view: &View) {
@@ -150,16 +141,7 @@ impl<'a> Emitter<'a> {
     /// A view with a non-square image (glint's own generators; the SPD's
     /// are all square), ignoring `view.resolution`.
     pub(crate) fn view_sized(&mut self, view: &View, width: u32, height: u32) {
-        self.sink.view(&Camera {
-            from: out(view.from),
-            at: out(view.at),
-            up: out(view.up),
-            angle: view.angle as f32,
-            hither: view.hither as f32,
-            width,
-            height,
-            ..Camera::default()
-        });
+        self.sink.view(view, width, height);
     }
 
     pub(crate) fn light(&mut self, position: DVec3) {
@@ -167,18 +149,11 @@ impl<'a> Emitter<'a> {
             Some(t) => t.map.transform_point3(position),
             None => position,
         };
-        self.sink.light(&white_light(out(position)));
+        self.sink.light(position);
     }
 
     pub(crate) fn surface(&mut self, surface: &Surface) {
-        self.sink.material(&Material {
-            color: out3(surface.color),
-            kd: surface.kd as f32,
-            ks: surface.ks as f32,
-            shine: surface.shine() as f32,
-            transmittance: surface.kt as f32,
-            ior: surface.ior as f32,
-        });
+        self.sink.surface(surface);
     }
 
     pub(crate) fn sphere(&mut self, center: DVec3, radius: f64) {
@@ -193,11 +168,7 @@ impl<'a> Emitter<'a> {
             Some(t) => (t.map.transform_point3(center), radius * t.radius_scale),
             None => (center, radius),
         };
-        self.sink.object(Shape::Sphere(Sphere::new(
-            out(center),
-            radius as f32,
-            false,
-        )));
+        self.sink.sphere(center, radius);
     }
 
     /// A cylinder (equal radii) or truncated cone, without end caps.
@@ -218,13 +189,7 @@ impl<'a> Emitter<'a> {
             ),
             None => (base, base_radius, apex, apex_radius),
         };
-        self.sink.object(Shape::Cone(Cone::new(
-            out(base),
-            base_radius as f32,
-            out(apex),
-            apex_radius as f32,
-            false,
-        )));
+        self.sink.cone(base, base_radius, apex, apex_radius);
     }
 
     /// A polygon, after the clean-up rule of §2.7: consecutive vertices
@@ -249,8 +214,7 @@ impl<'a> Emitter<'a> {
         if v.len() < 3 {
             return;
         }
-        let vertices = v.iter().map(|&p| out(p)).collect();
-        self.sink.object(Shape::Polygon(Polygon::new(vertices)));
+        self.sink.polygon(v);
     }
 
     /// A smooth-shaded triangle (NFF `pp 3`); not subject to the clean-up.
@@ -260,7 +224,7 @@ impl<'a> Emitter<'a> {
 }
 
 fn emit_patch(
-    sink: &mut dyn SceneSink,
+    sink: &mut dyn DatabaseSink,
     transform: Option<&Transform>,
     positions: [DVec3; 3],
     normals: [DVec3; 3],
@@ -272,16 +236,16 @@ fn emit_patch(
         ),
         None => (positions, normals),
     };
-    sink.object(Shape::Patch(Patch::new(
-        positions.map(out).to_vec(),
-        normals.map(out).to_vec(),
-    )));
+    sink.patch(&positions, &normals);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Vec3;
     use crate::scene::TreeBuilder;
+    use crate::shapes::Shape;
+    use crate::spd::database_sink::SceneOutput;
 
     #[test]
     fn shine_follows_the_half_angle_rule() {
@@ -308,7 +272,8 @@ mod tests {
     #[test]
     fn clean_up_drops_repeated_vertices_and_degenerate_polygons() {
         let mut b = TreeBuilder::new("t");
-        let mut e = Emitter::new(&mut b, None);
+        let mut scene = SceneOutput::new(&mut b);
+        let mut e = Emitter::new(&mut scene, None);
         let (o, x, y) = (DVec3::ZERO, DVec3::X, DVec3::Y);
         e.polygon(&[o, x, x + DVec3::splat(1e-9), y, o]);
         e.polygon(&[o, x, x]);
@@ -327,7 +292,8 @@ mod tests {
     #[test]
     fn transform_maps_points_and_scales_radii() {
         let mut b = TreeBuilder::new("t");
-        let mut e = Emitter::new(&mut b, None);
+        let mut scene = SceneOutput::new(&mut b);
+        let mut e = Emitter::new(&mut scene, None);
         e.set_transform(Some(
             DAffine3::from_translation(DVec3::Z) * DAffine3::from_scale(DVec3::splat(2.0)),
         ));

@@ -4,9 +4,11 @@
 //! original program's output entity for entity, in the same order and with
 //! the same numbers, as specified in `spec/spd-generators.md`.
 //!
-//! A generator streams its entities into a `SceneSink` (`Generator::emit`),
-//! so that huge sizes need not fit in memory; `Generator::generate` collects
-//! them into a `Scene`.
+//! A generator streams its entities, in double precision, to a
+//! `DatabaseSink`: rounded to `f32` into a `SceneSink` (`Generator::emit`),
+//! so that huge sizes need not fit in memory, and collected into a `Scene`
+//! by `Generator::generate`; or printed as the original programs print them
+//! (`Generator::emit_original`), which reproduces their files byte for byte.
 //!
 //! Beside the eleven, glint has generators of its own for scenes that the
 //! literature describes but the SPD does not hold (`extras`: `jitter`, the
@@ -14,6 +16,8 @@
 //! `generators` lists only the SPD's, which the reference files check.
 
 mod common;
+mod database_sink;
+mod original_text;
 mod tessellate;
 
 mod balls;
@@ -32,10 +36,12 @@ mod tree;
 
 pub use crate::scene::{SceneSink, TreeBuilder};
 pub use jitter::DEFAULT_SEED;
+pub use original_text::OriginalNffStream;
 
 use crate::error::{Error, Result};
 use crate::scene::{PrimitiveCounts, Scene};
 use common::Emitter;
+use database_sink::{DatabaseSink, SceneOutput};
 
 /// What a generator writes in curves mode, by kind (spd-generators.md §4).
 #[derive(Clone, Copy, Debug, Default)]
@@ -322,7 +328,23 @@ impl Generator {
 
     /// Streams the entities to `sink` in file order without building a
     /// `Scene` (for huge sizes: balls at size 7 has 5.4 million spheres).
+    /// Every number is rounded to `f32`, glint's precision.
     pub fn emit(&self, options: &GenOptions, sink: &mut dyn SceneSink) -> Result<()> {
+        self.stream_to(options, &mut SceneOutput::new(sink))
+    }
+
+    /// Streams the database to `stream` as the original program writes it:
+    /// its layout and its double-precision numbers printed with C's `%g`,
+    /// the same text as the reference files, byte for byte.
+    pub fn emit_original<W: std::io::Write>(
+        &self,
+        options: &GenOptions,
+        stream: &mut OriginalNffStream<W>,
+    ) -> Result<()> {
+        self.stream_to(options, stream)
+    }
+
+    fn stream_to(&self, options: &GenOptions, sink: &mut dyn DatabaseSink) -> Result<()> {
         self.check_options(options)?;
         let tessellation = options.tessellate.then_some(self.tessellation);
         let mut emitter = Emitter::new(sink, tessellation);

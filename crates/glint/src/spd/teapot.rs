@@ -133,10 +133,12 @@ fn triangle(e: &mut Emitter, patch: &BezierPatch, params: [(f64, f64); 3]) {
         return;
     }
     if let Some(k) = on_axis {
+        // (0, 0, −1), not −Z: negating +Z would give −0 in x and y, which
+        // the original does not write.
         normals[k] = if positions[k].z > 1.5 {
             DVec3::Z
         } else {
-            -DVec3::Z
+            DVec3::new(0.0, 0.0, -1.0)
         };
     }
     e.patch(positions, normals);
