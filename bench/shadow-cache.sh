@@ -27,10 +27,11 @@
 # Counts come from the last voxel-cache run (the caches change what is
 # tested, never what is found, so ray counts are the same in every mode).
 #
-# The jittered fields are written by `glint gen jitter -s SIZE --scale F`
-# (SIZE^3 polygons of 8 triangles, 15 lights, 645 x 486, no reflection or
-# refraction) and rendered with 4 samples per pixel as in the article; the
-# SPD scenes follow the SPD procedure (--spd).
+# The jittered fields are written by `glint gen jitter -s SIZE --scale F
+# --precise` (SIZE^3 polygons of 8 triangles, 15 lights, 645 x 486, no
+# reflection or refraction; every number as glint computed it, not rounded
+# to the originals' six digits) and rendered with 4 samples per pixel as in
+# the article; the SPD scenes follow the SPD procedure (--spd).
 #
 # Usage: bench/shadow-cache.sh [RUNS] [SCENE...]
 #   RUNS    runs per mode and scene (default 3)
@@ -73,7 +74,7 @@ scene_setup() {
         local scale=0.2
         [ "$1" = dense ] && scale=1.0
         file=$out/$1.nff
-        if ! "$glint" gen jitter -s "$size" --scale "$scale" -o "$file" >/dev/null 2>"$out/gen.err"; then
+        if ! "$glint" gen jitter -s "$size" --scale "$scale" --precise -o "$file" >/dev/null 2>"$out/gen.err"; then
             echo "note: cannot generate the $1 field ($(head -n 1 "$out/gen.err")); skipped" >&2
             return 1
         fi

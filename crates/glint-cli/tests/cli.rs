@@ -425,6 +425,67 @@ fn gen_lists_the_databases() {
     );
 }
 
+/// A reference SPD file written by the original programs, from the
+/// library's gzipped test data.
+fn spd_reference(name: &str) -> String {
+    use std::io::Read;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../glint/tests/data/spd")
+        .join(format!("{name}.nff.gz"));
+    let mut text = String::new();
+    flate2::read::GzDecoder::new(std::fs::File::open(&path).unwrap())
+        .read_to_string(&mut text)
+        .unwrap();
+    text
+}
+
+#[test]
+fn gen_writes_the_original_programs_text_byte_for_byte() {
+    let want = spd_reference("tetra-s1");
+    let stdout = glint()
+        .args(["gen", "tetra", "--size", "1"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    // Compared as text so that a failure shows the lines.
+    assert_eq!(String::from_utf8(stdout).unwrap(), want);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("tetra.nff");
+    glint()
+        .args(["gen", "tetra", "--size", "1", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
+}
+
+#[test]
+fn gen_precise_prints_the_f32_values_in_full() {
+    let view = |args: &[&str]| {
+        let stdout = glint().args(args).assert().success().get_output().stdout.clone();
+        let text = String::from_utf8(stdout).unwrap();
+        text.lines().find(|l| l.starts_with("from ")).unwrap().to_string()
+    };
+    // tetra's eye is at (1.022846, −3.177154, −2.174512) (spd-generators.md
+    // §3.6): six digits by default, as the original prints it, and every
+    // digit of the f32 with --precise.
+    assert_eq!(view(&["gen", "tetra"]), "from 1.02285 -3.17715 -2.17451");
+    assert_eq!(
+        view(&["gen", "tetra", "--precise"]),
+        "from 1.022846 -3.177154 -2.174512"
+    );
+    glint()
+        .args(["gen", "--help"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("--precise").and(predicate::str::contains("%g")));
+}
+
+/// `--precise` text holds glint's `f32` values exactly, so rendering it is
+/// rendering the database itself; the default six digits are not (they
+/// round what glint computes).
 #[test]
 fn generated_nff_renders_like_the_database_in_memory() {
     let dir = tempfile::tempdir().unwrap();
@@ -439,7 +500,7 @@ fn generated_nff_renders_like_the_database_in_memory() {
         ("jacks", "1"),
     ] {
         let text = glint()
-            .args(["gen", name, "-s", size])
+            .args(["gen", name, "-s", size, "--precise"])
             .assert()
             .success()
             .get_output()
