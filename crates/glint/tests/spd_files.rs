@@ -11,13 +11,15 @@ use glint::{Material, Shape, Vec3};
 
 /// Spheres, polygons (`p`), patches (`pp`), cones and lights per file,
 /// counted in the files with grep.
-const EXPECTED: [(&str, [usize; 5]); 31] = [
+const EXPECTED: [(&str, [usize; 5]); 33] = [
     ("balls-s1", [10, 1, 0, 0, 3]),
     ("balls-s2", [91, 1, 0, 0, 3]),
     ("balls", [7381, 1, 0, 0, 3]),
     ("gears-s1", [0, 147, 0, 0, 5]),
     ("gears-s2", [0, 1169, 0, 0, 5]),
     ("gears", [0, 9345, 0, 0, 5]),
+    ("jacks-s1", [6, 0, 0, 3, 1]),
+    ("jacks-s2", [54, 0, 0, 27, 1]),
     ("jacks", [6, 0, 0, 3, 1]),
     ("lattice-s1", [8, 0, 0, 12, 6]),
     ("lattice-s2", [27, 0, 0, 54, 6]),
@@ -81,7 +83,7 @@ fn every_reference_file_reads_with_the_expected_counts() {
         assert_eq!(s.lights.len(), lights, "{name}");
         assert!(s.name.ends_with(&format!("{name}.nff")));
         // jacks alone is drawn at 256 by 256.
-        let size = if name == "jacks" { 256 } else { 512 };
+        let size = if name.starts_with("jacks") { 256 } else { 512 };
         assert_eq!((s.camera.width, s.camera.height), (size, size), "{name}");
         assert!(s
             .flat_primitives()

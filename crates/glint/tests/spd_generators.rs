@@ -205,16 +205,15 @@ fn worst_relative(want: &[Entity], got: &[Entity]) -> f64 {
 }
 
 /// Compares `name` at its default size and at sizes 1 and 2 with the
-/// reference files; panics listing every mismatch. The reference set has
-/// jacks at its default size (1) only.
+/// reference files; panics listing every mismatch.
 fn check(name: &str) {
     let dir = common::spd_dir();
     let generator = spd::find(name).unwrap();
-    let mut cases = vec![(name.to_string(), generator.default_size)];
-    if name != "jacks" {
-        cases.push((format!("{name}-s1"), 1));
-        cases.push((format!("{name}-s2"), 2));
-    }
+    let cases = [
+        (name.to_string(), generator.default_size),
+        (format!("{name}-s1"), 1),
+        (format!("{name}-s2"), 2),
+    ];
     let mut failures = Vec::new();
     for (file, size) in cases {
         let path = dir.join(format!("{file}.nff"));

@@ -35,8 +35,8 @@ pub fn spd_dir() -> PathBuf {
         }
         assert_eq!(
             count,
-            31,
-            "expected the 31 reference SPD files in {}",
+            33,
+            "expected the 33 reference SPD files in {}",
             packed.display()
         );
         dir
