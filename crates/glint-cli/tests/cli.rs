@@ -464,9 +464,18 @@ fn gen_writes_the_original_programs_text_byte_for_byte() {
 #[test]
 fn gen_precise_prints_the_f32_values_in_full() {
     let view = |args: &[&str]| {
-        let stdout = glint().args(args).assert().success().get_output().stdout.clone();
+        let stdout = glint()
+            .args(args)
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
         let text = String::from_utf8(stdout).unwrap();
-        text.lines().find(|l| l.starts_with("from ")).unwrap().to_string()
+        text.lines()
+            .find(|l| l.starts_with("from "))
+            .unwrap()
+            .to_string()
     };
     // tetra's eye is at (1.022846, −3.177154, −2.174512) (spd-generators.md
     // §3.6): six digits by default, as the original prints it, and every

@@ -38,7 +38,10 @@ impl fmt::Display for PrintfG {
         }
         // "-d.ddddde-308" is the longest text either form can take.
         let mut buf = [0u8; 40];
-        let scientific = format_into(&mut buf, format_args!("{:.*e}", (PRECISION - 1) as usize, v));
+        let scientific = format_into(
+            &mut buf,
+            format_args!("{:.*e}", (PRECISION - 1) as usize, v),
+        );
         let (mantissa, exponent) = scientific.split_once('e').ok_or(fmt::Error)?;
         let exponent: i32 = exponent.parse().map_err(|_| fmt::Error)?;
         if (-4..PRECISION).contains(&exponent) {
