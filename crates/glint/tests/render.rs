@@ -1,60 +1,15 @@
 //! The renderer on small scenes built in code, checked against values
 //! worked out by hand from the shading model of nff.md.
 
+mod common;
+
+use common::small_scenes::{camera, matte, rgb, run, sphere};
 use glint::accel::AccelKind;
 use glint::accel::AccelOptions;
-use glint::render::{quantize, NoProgress, RenderSettings, Window};
-use glint::shapes::{Polygon, Shape, Sphere};
+use glint::render::{NoProgress, RenderSettings, Window};
+use glint::shapes::{Polygon, Shape};
 use glint::PreparedScene;
-use glint::{Camera, Color, Light, Material, Node, PolygonMode, Scene, Vec3};
-
-fn camera(size: u32) -> Camera {
-    Camera {
-        from: Vec3::new(0.0, 0.0, 10.0),
-        at: Vec3::ZERO,
-        up: Vec3::Y,
-        angle: 30.0,
-        hither: 1.0,
-        width: size,
-        height: size,
-        ..Camera::default()
-    }
-}
-
-fn matte(color: Color, kd: f32) -> Material {
-    Material {
-        color,
-        kd,
-        ks: 0.0,
-        shine: 0.0,
-        transmittance: 0.0,
-        ior: 1.0,
-    }
-}
-
-fn sphere(center: Vec3, radius: f32, material: u32) -> Node {
-    Node::primitive(Shape::Sphere(Sphere::new(center, radius, false)), material)
-}
-
-fn run(
-    scene: &Scene,
-    settings: &RenderSettings,
-    accel: AccelKind,
-) -> (glint::Image, glint::Counters) {
-    let p = PreparedScene::from_scene(
-        scene,
-        accel,
-        PolygonMode::Triangulate,
-        &AccelOptions::default(),
-    )
-    .unwrap();
-    let out = p.render(settings, None, &NoProgress).unwrap();
-    (out.image, out.counters)
-}
-
-fn rgb(c: Color) -> [u8; 3] {
-    c.to_array().map(quantize)
-}
+use glint::{Color, Light, Material, Node, PolygonMode, Scene, Vec3};
 
 /// One matte sphere, lit from the eye: the centre pixel sees N·L = 1.
 fn lit_sphere() -> Scene {
@@ -130,20 +85,30 @@ fn a_mirror_reflects_the_background_weighted_by_ks() {
     // The centre ray comes straight back and misses: Ks · background.
     assert!((img.get(50, 50) - scene.background * 0.5).length() < 1e-6);
     assert_eq!(c.reflect, c.eye_hit);
-    // Depth 1: eye rays only.
-    let (_, c1) = run(
-        &scene,
-        &RenderSettings {
-            max_depth: 1,
-            ..settings
-        },
-        AccelKind::Bvh,
-    );
-    assert_eq!(c1.reflect, 0);
 }
 
 #[test]
-fn glass_sphere_refracts_and_the_centre_ray_passes_straight() {
+fn depth_one_traces_no_secondary_rays_but_still_the_eye_rays_shadow_rays() {
+    let mut scene = lit_sphere();
+    scene.materials[0].ks = 0.5;
+    scene.materials[0].shine = 1.0;
+    let settings = RenderSettings {
+        max_depth: 1,
+        ..RenderSettings::for_scene(&scene)
+    };
+    let (img, c) = run(&scene, &settings, AccelKind::Bvh);
+    assert_eq!((c.reflect, c.refract), (0, 0));
+    // Every eye hit faces the light at the eye: one shadow ray each.
+    assert_eq!(c.shadow, c.eye_hit);
+    assert!(c.eye_hit > 1000);
+    // Centre: I = 0.5, N·L = R·V = 1: ambient + Lambert C·Kd·(0.5 + 0.5)
+    // = (0.8, 0.4, 0.2), highlight 0.5·Ks = 0.25, and no mirror term:
+    // (1.05, 0.65, 0.45), written clamped: (255, 166, 115).
+    assert_eq!(rgb(img.get(50, 50)), [255, 166, 115]);
+}
+
+#[test]
+fn glass_sphere_passes_the_centre_ray_straight_and_spawns_both_rays() {
     let mut scene = lit_sphere();
     scene.lights.clear();
     scene.materials[0] = Material {
@@ -156,7 +121,8 @@ fn glass_sphere_refracts_and_the_centre_ray_passes_straight() {
     };
     let settings = RenderSettings::for_scene(&scene);
     let (img, c) = run(&scene, &settings, AccelKind::Bvh);
-    // Straight through both surfaces to the background behind.
+    // At normal incidence Snell's law does not bend: straight through both
+    // surfaces to the background behind (shading.rs checks the bending).
     assert!((img.get(50, 50) - scene.background).length() < 1e-5);
     // Transmitters always spawn a reflection ray too (spd-procedure.md 8).
     assert!(c.refract > 0 && c.reflect >= c.refract);

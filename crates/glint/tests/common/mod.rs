@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod small_scenes;
+
 use std::path::{Path, PathBuf};
 
 use glint::render::{random_pair, EyeRays};
