@@ -61,13 +61,19 @@ fn mangle(rng: &mut Rng, text: &[u8]) -> Vec<u8> {
     bytes
 }
 
-fn render_everywhere(scene: &Scene) {
+/// Renders `scene` at 6 × 5 with every scheme, in pixel-centre and SPD
+/// mode, and returns how many of the eight renders succeeded. A render
+/// that succeeds must deliver the whole picture: 6 × 5 pixels, none NaN
+/// (a mangled `1e38` may make one infinite, which the image clamps to 1),
+/// from 30 eye rays (42 corner rays in SPD mode).
+fn render_everywhere(scene: &Scene) -> usize {
     let settings = RenderSettings {
         width: 6,
         height: 5,
         threads: 1,
         ..RenderSettings::for_scene(scene)
     };
+    let mut rendered = 0;
     for kind in [
         AccelKind::Bvh,
         AccelKind::Grid,
@@ -81,13 +87,25 @@ fn render_everywhere(scene: &Scene) {
             &AccelOptions::default(),
         )
         .unwrap();
-        let _ = p.render(&settings, None, &NoProgress);
-        let spd = RenderSettings {
-            spd: true,
-            ..settings.clone()
-        };
-        let _ = p.render(&spd, None, &NoProgress);
+        for (spd, eye_rays) in [(false, 30), (true, 42)] {
+            let settings = RenderSettings {
+                spd,
+                ..settings.clone()
+            };
+            let Ok(out) = p.render(&settings, None, &NoProgress) else {
+                continue;
+            };
+            assert_eq!((out.image.width, out.image.height), (6, 5), "{kind:?}");
+            assert!(
+                !out.image.pixels.iter().any(|p| p.is_nan()),
+                "{kind:?}, spd {spd}: {:?}",
+                out.image.pixels
+            );
+            assert_eq!(out.counters.eye, eye_rays, "{kind:?}, spd {spd}");
+            rendered += 1;
+        }
     }
+    rendered
 }
 
 #[test]
@@ -96,13 +114,13 @@ fn the_unmangled_scene_parses_and_renders() {
         .unwrap()
         .scene;
     assert_eq!(scene.world.len(), 7);
-    render_everywhere(&scene);
+    assert_eq!(render_everywhere(&scene), 8, "every scheme, both modes");
 }
 
 #[test]
 fn mangled_scenes_are_rejected_or_rendered_without_panicking() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let mut parsed = 0;
+    let (mut parsed, mut rendered) = (0, 0);
     for _ in 0..4000 {
         let bytes = mangle(&mut rng, SCENE.as_bytes());
         let text = String::from_utf8_lossy(&bytes);
@@ -116,10 +134,16 @@ fn mangled_scenes_are_rejected_or_rendered_without_panicking() {
                 },
             ) {
                 parsed += 1;
-                render_everywhere(&nff.scene);
+                rendered += render_everywhere(&nff.scene);
             }
         }
     }
-    // Some mangled files are still valid scenes: the renderers are reached.
+    // Some mangled files are still valid scenes: the renderers are reached,
+    // and nearly all of those render (a mangled scene may still be refused
+    // at render time, say for a resolution too large).
     assert!(parsed > 100, "{parsed}");
+    assert!(
+        rendered * 10 >= parsed * 8 * 9,
+        "{rendered} of {parsed} × 8"
+    );
 }
