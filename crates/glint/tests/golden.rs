@@ -1,8 +1,15 @@
-//! A small golden image: the example scene rendered at 160 × 120 and
-//! compared with the stored picture, allowing for the last-bit differences
-//! that a different compiler or CPU may produce. `GLINT_BLESS=1` rewrites
-//! the stored picture after a deliberate change to the renderer (look at it
-//! before committing).
+//! A regression test, not a check of correctness: the example scene rendered
+//! at 160 × 120 is compared with a picture glint itself made earlier, so it
+//! says only that the picture has not changed, not that it was ever right
+//! (shading.rs and render.rs check values worked out from the spec). It
+//! allows for the last-bit differences a different compiler or CPU may
+//! produce: ±1 level anywhere, and up to 57 bytes (one in a thousand) off
+//! by up to 8.
+//!
+//! `GLINT_BLESS=1` rewrites the stored picture after a deliberate change to
+//! the renderer (look at it before committing) and then fails on purpose:
+//! a run that wrote the picture it compares against proves nothing, so it
+//! must never count as a pass.
 
 use glint::accel::AccelKind;
 use glint::accel::AccelOptions;
@@ -17,7 +24,7 @@ const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/glint.nff
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/glint-160x120.png");
 
 #[test]
-fn example_scene_matches_the_golden_image() {
+fn example_scene_is_unchanged_since_its_picture_was_blessed() {
     let scene = read_path(Path::new(SCENE), &NffOptions::default())
         .unwrap()
         .scene;
@@ -37,6 +44,7 @@ fn example_scene_matches_the_golden_image() {
     let image = p.render(&settings, None, &NoProgress).unwrap().image;
     if std::env::var_os("GLINT_BLESS").is_some() {
         write_image(&image, Path::new(GOLDEN)).unwrap();
+        panic!("blessed {GOLDEN}: look at it, then run again without GLINT_BLESS");
     }
     let golden = ::image::open(GOLDEN).expect("golden image").to_rgb8();
     assert_eq!(golden.dimensions(), (160, 120));
