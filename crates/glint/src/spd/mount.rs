@@ -68,6 +68,16 @@ fn gaussian(seed: i64) -> f64 {
 #[allow(clippy::approx_constant)]
 const CENTRE_FACTOR: f64 = 1.4142136;
 
+/// The mountain's fractal dimension (spd-generators.md §3.3).
+const FRACTAL_DIMENSION: f64 = 2.2;
+
+/// Displacement per unit of square width for a surface of fractal
+/// `dimension`: ratio = 2 / exp(ln 2 / (D − 1)), roughness = √(ratio² − 1).
+fn roughness(dimension: f64) -> f64 {
+    let ratio = 2.0 / (2f64.ln() / (dimension - 1.0)).exp();
+    (ratio * ratio - 1.0).sqrt()
+}
+
 struct Mountain {
     size: u32,
     /// Cells per side, 2^size.
@@ -149,12 +159,10 @@ pub(crate) fn emit(e: &mut Emitter, size: u32) {
     }
 
     e.surface(&MOUNTAIN);
-    let dimension = 2.2;
-    let ratio = 2.0 / (2f64.ln() / (dimension - 1.0)).exp();
     let mountain = Mountain {
         size,
         cells: 1 << size,
-        roughness: (ratio * ratio - 1.0).sqrt(),
+        roughness: roughness(FRACTAL_DIMENSION),
     };
     mountain.square(e, 0, 0, mountain.cells, [0.0; 4]);
 }
@@ -172,9 +180,54 @@ mod tests {
     use super::*;
 
     #[test]
-    fn roughness_matches_the_fractal_dimension() {
-        let ratio = 2.0 / (2f64.ln() / 1.2).exp();
-        assert!(((ratio * ratio - 1.0f64).sqrt() - 0.509824528534).abs() < 1e-12);
+    fn roughness_is_the_one_of_spd_generators_for_the_mountains_dimension() {
+        // spd-generators.md §3.3 gives roughness ≈ 0.509824528534 for D = 2.2.
+        assert!((roughness(FRACTAL_DIMENSION) - 0.509824528534).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_first_subdivision_displaces_the_centre_by_the_roughness() {
+        // Size 1: one square of width 2 split once, h = 1, s = 1·2/2 = 1,
+        // e = roughness. The corners are at height 0, so the centre (shared
+        // by all four triangles' corners at (0, 0)) is at
+        // 1.4142136 (CENTRE_FACTOR) · roughness · g(1, 1), an edge midpoint at
+        // roughness · g(its cell), with g the seeded Gaussian.
+        let options = crate::spd::GenOptions {
+            size: 1,
+            ..Default::default()
+        };
+        let scene = crate::spd::find("mount")
+            .unwrap()
+            .generate(&options)
+            .unwrap();
+        let text = crate::formats::nff_write::to_string(&scene);
+        let centre = CENTRE_FACTOR * 0.509824528534 * gaussian(21 + hash(1, 1, 1) as i64);
+        let lower = 0.509824528534 * gaussian(21 + hash(1, 0, 1) as i64);
+        let heights_at = |x: f64, y: f64| -> Vec<f64> {
+            text.lines()
+                .filter_map(|l| {
+                    // A vertex line is three numbers and nothing else.
+                    let v: Vec<f64> = l
+                        .split_whitespace()
+                        .map(|w| w.parse().ok())
+                        .collect::<Option<_>>()?;
+                    (v.len() == 3 && (v[0] - x).abs() < 1e-9 && (v[1] - y).abs() < 1e-9)
+                        .then(|| v[2])
+                })
+                .collect()
+        };
+        let at_centre = heights_at(0.0, 0.0);
+        assert!(!at_centre.is_empty(), "{text}");
+        assert!(
+            at_centre.iter().all(|z| (z - centre).abs() < 1e-5),
+            "{at_centre:?} vs {centre}"
+        );
+        let at_lower = heights_at(0.0, -1.0);
+        assert!(!at_lower.is_empty(), "{text}");
+        assert!(
+            at_lower.iter().all(|z| (z - lower).abs() < 1e-5),
+            "{at_lower:?} vs {lower}"
+        );
     }
 
     #[test]
