@@ -1,5 +1,5 @@
-//! The SPD testing procedure on the reference scenes: ray counts against the
-//! table of spd-procedure.md (a difference above 2 % is a bug), and the
+//! The SPD testing procedure on the reference scenes: the ray counts of all
+//! seven original databases against the table of spd-procedure.md, and the
 //! hierarchy against the plain list on many random rays.
 
 mod common;
@@ -26,53 +26,102 @@ fn spd_counts(scene: &Scene, two_sided: bool) -> Counters {
     p.render(&settings, None, &NoProgress).unwrap().counters
 }
 
-fn assert_within_2_percent(what: &str, got: u64, reference: u64) {
-    let diff = (got as f64 - reference as f64).abs() / reference.max(1) as f64;
-    assert!(
-        diff <= 0.02,
-        "{what}: {got} vs reference {reference} ({:.2} %)",
-        diff * 100.0
-    );
+/// spd-procedure.md's reference figures: eye rays that hit, reflection,
+/// refraction and shadow rays, at default size under the procedure.
+fn reference(name: &str) -> [u64; 4] {
+    match name {
+        "balls" => [263_169, 175_095, 0, 954_368],
+        "gears" => [245_086, 304_643, 207_564, 2_246_955],
+        "mount" => [173_125, 354_769, 354_769, 412_922],
+        "rings" => [263_169, 315_236, 0, 1_085_002],
+        "teapot" => [161_120, 225_248, 0, 407_656],
+        "tetra" => [49_788, 0, 0, 46_112],
+        "tree" => [169_836, 0, 0, 1_097_419],
+        _ => unreachable!("{name} is not in the table"),
+    }
 }
 
-#[test]
-fn tetra_counts_match_the_reference_table() {
-    let scene = common::spd_scene("tetra");
-    let c = spd_counts(&scene, false);
-    assert_eq!(c.eye, 513 * 513);
-    assert_within_2_percent("eye hits", c.eye_hit, 49_788);
-    assert_within_2_percent("shadow rays", c.shadow, 46_112);
-    assert_eq!((c.reflect, c.refract), (0, 0));
+/// Renders `name` at default size under the SPD procedure and compares
+/// its counts with the table, each within `allowance` (a fraction).
+///
+/// The reference counts a refraction ray at every transmitter hit below
+/// the depth limit, total internal reflection included; glint spawns none
+/// under total internal reflection (spd-procedure.md, rule 9) and counts
+/// those apart, so the two are compared summed.
+fn assert_counts_match_the_table(name: &str, allowance: f64) -> Counters {
+    let scene = common::spd_scene(name);
+    let c = spd_counts(&scene, name == "teapot");
+    assert_eq!(c.eye, 513 * 513, "{name}: eye rays");
+    let got = [c.eye_hit, c.reflect, c.refract + c.total_internal, c.shadow];
+    let what = [
+        "eye hits",
+        "reflection rays",
+        "refraction rays",
+        "shadow rays",
+    ];
+    let table: Vec<String> = what
+        .iter()
+        .zip(got)
+        .zip(reference(name))
+        .map(|((what, got), want)| {
+            let diff = (got as f64 - want as f64).abs() / want.max(1) as f64;
+            format!("{what} {got} vs {want} ({:.3} %)", diff * 100.0)
+        })
+        .collect();
+    let worst = got
+        .iter()
+        .zip(reference(name))
+        .map(|(&got, want)| (got as f64 - want as f64).abs() / want.max(1) as f64)
+        .fold(0.0, f64::max);
+    assert!(worst <= allowance, "{name}: {}", table.join(", "));
+    c
 }
+
+/// A careful implementation lands close to the consensus of independent
+/// ones (spd-procedure.md): 0.5 % here, a quarter of the 2 % that the spec
+/// calls a bug to explain. (glint lands within 0.1 % on all six.)
+const ALLOWANCE: f64 = 0.005;
+
+/// The table's teapot was tessellated more finely than today's default
+/// (spd-procedure.md), so close agreement there is partly luck: 1 %.
+/// (glint lands within 0.4 %: 0.05 % eye hits, 0.35 % reflection rays,
+/// 0.37 % shadow rays.)
+const TEAPOT_ALLOWANCE: f64 = 0.01;
 
 #[test]
 fn balls_counts_match_the_reference_table() {
-    let scene = common::spd_scene("balls");
-    let c = spd_counts(&scene, false);
-    assert_eq!(c.eye, 513 * 513);
-    assert_within_2_percent("eye hits", c.eye_hit, 263_169);
-    assert_within_2_percent("reflection rays", c.reflect, 175_095);
-    assert_within_2_percent("shadow rays", c.shadow, 954_368);
-    assert_eq!(c.refract, 0);
+    assert_counts_match_the_table("balls", ALLOWANCE);
 }
 
 #[test]
 fn gears_counts_match_the_reference_table() {
-    let scene = common::spd_scene("gears");
-    let c = spd_counts(&scene, false);
-    assert_within_2_percent("eye hits", c.eye_hit, 245_086);
-    assert_within_2_percent("reflection rays", c.reflect, 304_643);
-    assert_within_2_percent("shadow rays", c.shadow, 2_246_955);
-    // The reference counts a refraction ray at every transmitter hit below
-    // the depth limit, total internal reflection included; glint spawns
-    // none under total internal reflection (spd-procedure.md, rule 9) and
-    // counts those apart.
-    assert_within_2_percent(
-        "refraction rays + total internal reflections",
-        c.refract + c.total_internal,
-        207_564,
-    );
+    let c = assert_counts_match_the_table("gears", ALLOWANCE);
     assert!(c.total_internal > 0);
+}
+
+#[test]
+fn mount_counts_match_the_reference_table() {
+    assert_counts_match_the_table("mount", ALLOWANCE);
+}
+
+#[test]
+fn rings_counts_match_the_reference_table() {
+    assert_counts_match_the_table("rings", ALLOWANCE);
+}
+
+#[test]
+fn teapot_counts_match_the_reference_table_within_the_tessellation_allowance() {
+    assert_counts_match_the_table("teapot", TEAPOT_ALLOWANCE);
+}
+
+#[test]
+fn tetra_counts_match_the_reference_table() {
+    assert_counts_match_the_table("tetra", ALLOWANCE);
+}
+
+#[test]
+fn tree_counts_match_the_reference_table() {
+    assert_counts_match_the_table("tree", ALLOWANCE);
 }
 
 #[test]
