@@ -1,9 +1,13 @@
 //! Shadow caches on every reference SPD scene: every mode, on the grid,
-//! finds what the hierarchy finds without a cache (the same SPD ray counts
-//! and the same image within one level), and the caches do succeed where
-//! the source text says they should.
+//! gives exactly the image of the grid without a cache, and finds what the
+//! hierarchy finds without a cache (the same SPD ray counts and the same
+//! image within one level); at full size on balls, exactly the uncached
+//! image too; and the caches do succeed where the source text says they
+//! should.
 
 mod common;
+
+use common::small_scenes::{ray_counts, run};
 
 use glint::accel::{AccelKind, AccelOptions};
 use glint::render::{quantize, NoProgress, RenderSettings, ShadowCacheMode};
@@ -20,31 +24,6 @@ fn spd_settings(name: &str, scene: &Scene, shadow_cache: ShadowCacheMode) -> Ren
         shadow_cache,
         ..RenderSettings::for_scene(scene)
     }
-}
-
-fn run(scene: &Scene, accel: AccelKind, settings: &RenderSettings) -> (Image, Counters) {
-    let p = PreparedScene::from_scene(
-        scene,
-        accel,
-        PolygonMode::Triangulate,
-        &AccelOptions::default(),
-    )
-    .unwrap();
-    let out = p.render(settings, None, &NoProgress).unwrap();
-    (out.image, out.counters)
-}
-
-/// The SPD procedure's ray counts (items 12–14).
-fn ray_counts(c: &Counters) -> [u64; 7] {
-    [
-        c.eye,
-        c.eye_hit,
-        c.shadow,
-        c.shadow_blocked,
-        c.reflect,
-        c.refract,
-        c.total_internal,
-    ]
 }
 
 /// The largest difference of one 8-bit channel between two images.
@@ -67,23 +46,53 @@ fn every_cache_mode_on_the_grid_finds_what_the_bvh_finds_on_every_spd_scene() {
         let scene = common::spd_scene(name);
         let (want_image, want) = run(
             &scene,
-            AccelKind::Bvh,
             &spd_settings(name, &scene, ShadowCacheMode::Off),
+            AccelKind::Bvh,
+        );
+        let (grid_image, _) = run(
+            &scene,
+            &spd_settings(name, &scene, ShadowCacheMode::Off),
+            AccelKind::Grid,
         );
         for mode in ShadowCacheMode::ALL {
-            let (image, got) = run(&scene, AccelKind::Grid, &spd_settings(name, &scene, mode));
+            let (image, got) = run(&scene, &spd_settings(name, &scene, mode), AccelKind::Grid);
             assert_eq!(ray_counts(&got), ray_counts(&want), "{name}, grid, {mode}");
+            // A cache only changes which blocker is found first, never
+            // whether one is: the image of the grid without a cache, exactly.
+            assert!(
+                image == grid_image,
+                "{name}, grid, {mode}: not the uncached image"
+            );
+            // Grid and hierarchy may pick different primitives where two touch.
             let diff = max_level_difference(&image, &want_image);
             assert!(diff <= 1, "{name}, grid, {mode}: {diff} levels apart");
         }
         // The object cache works on the hierarchy too.
         let (image, got) = run(
             &scene,
-            AccelKind::Bvh,
             &spd_settings(name, &scene, ShadowCacheMode::Object),
+            AccelKind::Bvh,
         );
         assert_eq!(ray_counts(&got), ray_counts(&want), "{name}, bvh, object");
         assert_eq!(image, want_image, "{name}, bvh, object");
+    }
+}
+
+#[test]
+fn every_cache_mode_gives_exactly_the_uncached_image_of_balls_at_full_size() {
+    let scene = common::spd_scene("balls");
+    let full = |mode| RenderSettings {
+        width: 512,
+        height: 512,
+        ..spd_settings("balls", &scene, mode)
+    };
+    let (want_image, want) = run(&scene, &full(ShadowCacheMode::Off), AccelKind::Grid);
+    assert_eq!(want.eye, 513 * 513);
+    for mode in [ShadowCacheMode::Object, ShadowCacheMode::Voxel] {
+        let (image, got) = run(&scene, &full(mode), AccelKind::Grid);
+        assert_eq!(ray_counts(&got), ray_counts(&want), "{mode}");
+        assert!(image == want_image, "{mode}: not the uncached image");
+        assert!(got.object_hits > 0, "{mode}: the cache was never used");
     }
 }
 
@@ -93,8 +102,8 @@ fn caches_succeed_on_balls_and_save_tests() {
     let count = |mode| {
         run(
             &scene,
-            AccelKind::Grid,
             &spd_settings("balls", &scene, mode),
+            AccelKind::Grid,
         )
         .1
     };
@@ -131,8 +140,8 @@ fn cache_counts_do_not_depend_on_the_thread_count() {
         threads,
         ..spd_settings("tree", &scene, ShadowCacheMode::Voxel)
     };
-    let (a_image, a) = run(&scene, AccelKind::Grid, &settings(1));
-    let (b_image, b) = run(&scene, AccelKind::Grid, &settings(3));
+    let (a_image, a) = run(&scene, &settings(1), AccelKind::Grid);
+    let (b_image, b) = run(&scene, &settings(3), AccelKind::Grid);
     assert_eq!(a_image, b_image);
     assert_eq!(a, b);
     assert!(a.object_hits > 0);
@@ -166,7 +175,7 @@ fn every_scanline_starts_with_empty_caches() {
             shadow_cache: ShadowCacheMode::Voxel,
             ..RenderSettings::for_scene(&scene)
         };
-        run(&scene, AccelKind::Grid, &settings).1
+        run(&scene, &settings, AccelKind::Grid).1
     };
     // One pixel per row: no shadow ray ever finds an entry of its own row.
     let one = columns(1);

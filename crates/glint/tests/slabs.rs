@@ -4,6 +4,8 @@
 
 mod common;
 
+use common::small_scenes::ray_counts;
+
 use glint::accel::AccelOptions;
 use glint::accel::{Accel, AccelKind, Accelerator, Scratch};
 use glint::render::{NoProgress, RenderSettings};
@@ -78,20 +80,6 @@ fn spd_counts(name: &str, accel: AccelKind) -> Counters {
     .unwrap();
     let out = p.render(&settings, None, &NoProgress).unwrap();
     out.counters
-}
-
-/// Every ray count of the SPD procedure, which must not depend on the
-/// scheme.
-fn ray_counts(c: &Counters) -> [u64; 7] {
-    [
-        c.eye,
-        c.eye_hit,
-        c.reflect,
-        c.refract,
-        c.total_internal,
-        c.shadow,
-        c.shadow_blocked,
-    ]
 }
 
 #[test]
