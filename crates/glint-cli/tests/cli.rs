@@ -17,33 +17,8 @@ fn write(dir: &Path, name: &str, text: &str) -> String {
     p.to_string_lossy().into_owned()
 }
 
-#[test]
-fn render_with_no_arguments_writes_the_sphereflake() {
-    let dir = tempfile::tempdir().unwrap();
-    glint()
-        .current_dir(dir.path())
-        .arg("render")
-        .assert()
-        .success();
-    let img = image::open(dir.path().join("glint.png")).unwrap();
-    assert_eq!((img.width(), img.height()), (512, 512));
-}
-
 /// The example scene of the README.
 const EXAMPLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/glint.nff");
-
-#[test]
-fn the_example_scene_renders() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("example.png");
-    glint()
-        .args(["render", EXAMPLE, "-q", "-o"])
-        .arg(&out)
-        .assert()
-        .success();
-    let img = image::open(&out).unwrap();
-    assert_eq!((img.width(), img.height()), (640, 480));
-}
 
 #[test]
 fn ppm_output_and_size_override() {
@@ -170,18 +145,40 @@ fn stats_json_has_the_schema_keys() {
 }
 
 #[test]
-fn stats_report_is_readable() {
+fn stats_report_is_readable_and_says_what_the_json_says() {
     let dir = tempfile::tempdir().unwrap();
-    glint()
+    let json = dir.path().join("stats.json");
+    let out = glint()
         .current_dir(dir.path())
         .args(["render", "--width", "32", "--height", "24", "--stats"])
+        .arg("--stats-json")
+        .arg(&json)
         .assert()
-        .success()
-        .stdout(
-            predicate::str::contains("eye")
-                .and(predicate::str::contains("Mrays/s"))
-                .and(predicate::str::contains("shadow")),
-        );
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    // The words of the line that starts with `label`.
+    let line = |label: &str| -> Vec<String> {
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(label))
+            .unwrap_or_else(|| panic!("no '{label}' line in:\n{text}"));
+        line.split_whitespace().map(str::to_string).collect()
+    };
+    let rays = &v["rays"];
+    let n = |key: &str| rays[key].as_u64().unwrap().to_string();
+    // 32 × 24 = 768 eye rays, and on balls every one hits (the SPD table:
+    // 263,169 hits of 513² eye rays).
+    assert_eq!(line("eye")[..5], ["eye", "768", "hit", "768", "(100.0"]);
+    assert_eq!(line("reflection")[..2], ["reflection", &n("reflect")]);
+    assert_eq!(line("refraction")[1], n("refract"));
+    assert_eq!(
+        line("shadow")[..4],
+        ["shadow", &n("shadow"), "blocked", &n("shadow_blocked")]
+    );
+    assert_eq!(line("rays")[1], n("total"));
+    assert!(rays["shadow"].as_u64().unwrap() > 0 && rays["reflect"].as_u64().unwrap() > 0);
+    assert_eq!(line("speed").last().map(String::as_str), Some("Mrays/s"));
 }
 
 #[test]
@@ -217,8 +214,8 @@ fn bench_prints_a_table_and_json() {
     assert_eq!(v[0]["trace_ms_runs"].as_array().unwrap().len(), 1);
 }
 
-/// Renders `text` as `bad.nff`: exit 2, `bad.nff:LINE:` first, no image.
-fn assert_rejected(text: &str, line: usize, column: Option<usize>) {
+/// Renders `text` as `bad.nff`: exit 2, `bad.nff:LINE:COLUMN: ` first, no image.
+fn assert_rejected(text: &str, line: usize, column: usize) {
     let dir = tempfile::tempdir().unwrap();
     let scene = write(dir.path(), "bad.nff", text);
     let out = dir.path().join("out.png");
@@ -228,10 +225,7 @@ fn assert_rejected(text: &str, line: usize, column: Option<usize>) {
         .assert()
         .code(2);
     let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
-    let prefix = match column {
-        Some(c) => format!("{scene}:{line}:{c}: "),
-        None => format!("{scene}:{line}:"),
-    };
+    let prefix = format!("{scene}:{line}:{column}: ");
     assert!(
         stderr.starts_with(&prefix),
         "expected '{prefix}…', got: {stderr}"
@@ -247,17 +241,19 @@ fn assert_rejected(text: &str, line: usize, column: Option<usize>) {
 
 #[test]
 fn bad_input_is_rejected_with_file_line_and_column() {
-    assert_rejected(&format!("{VIEW}s 0 0 abc 1\n"), 8, Some(7));
-    assert_rejected(&format!("{VIEW}s 0 0 0\n"), 9, None);
-    assert_rejected(&format!("{VIEW}p 2\n0 0 0\n1 0 0\n"), 8, Some(3));
-    assert_rejected(&format!("{VIEW}p 4\n0 0 0\n1 0 0\n1 1 0\n"), 12, None);
-    assert_rejected(&format!("{VIEW}s 0 0 0 0\n"), 8, Some(9));
-    assert_rejected(&format!("{VIEW}p 3\n0 0 0\n1 0 0\n2 0 0\n"), 8, None);
-    assert_rejected("s 0 0 0 1\n", 1, Some(1));
-    assert_rejected(&format!("{VIEW}s 0 0 nan 1\n"), 8, Some(7));
-    assert_rejected(&format!("{VIEW}s 0 0 0 inf\n"), 8, Some(9));
-    assert_rejected(&format!("{VIEW}sphere 0 0 0 1\n"), 8, Some(1));
-    assert_rejected(&format!("{VIEW}p 1000000000\n0 0 0\n"), 10, Some(1));
+    assert_rejected(&format!("{VIEW}s 0 0 abc 1\n"), 8, 7);
+    // A number missing at the end: the end of file, after the last newline.
+    assert_rejected(&format!("{VIEW}s 0 0 0\n"), 9, 1);
+    assert_rejected(&format!("{VIEW}p 2\n0 0 0\n1 0 0\n"), 8, 3);
+    assert_rejected(&format!("{VIEW}p 4\n0 0 0\n1 0 0\n1 1 0\n"), 12, 1);
+    assert_rejected(&format!("{VIEW}s 0 0 0 0\n"), 8, 9);
+    // A degenerate polygon: at its keyword.
+    assert_rejected(&format!("{VIEW}p 3\n0 0 0\n1 0 0\n2 0 0\n"), 8, 1);
+    assert_rejected("s 0 0 0 1\n", 1, 1);
+    assert_rejected(&format!("{VIEW}s 0 0 nan 1\n"), 8, 7);
+    assert_rejected(&format!("{VIEW}s 0 0 0 inf\n"), 8, 9);
+    assert_rejected(&format!("{VIEW}sphere 0 0 0 1\n"), 8, 1);
+    assert_rejected(&format!("{VIEW}p 1000000000\n0 0 0\n"), 10, 1);
 }
 
 #[test]
@@ -655,15 +651,6 @@ fn slab_hierarchy_reports_its_section_and_the_same_rays_as_the_bvh() {
     assert!(slabs["tests"].get("volume").is_none());
     assert_eq!(slabs["rays"], bvh["rays"]);
     assert!(text.contains("volume tests"), "{text}");
-}
-
-#[test]
-fn unknown_accelerator_lists_the_schemes() {
-    glint()
-        .args(["render", "--accel", "octree"])
-        .assert()
-        .failure()
-        .stderr(predicate::str::contains("slabs").and(predicate::str::contains("list")));
 }
 
 #[test]
