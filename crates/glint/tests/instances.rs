@@ -130,7 +130,10 @@ fn every_scheme_agrees_with_the_list_through_three_levels_of_instances() {
             match (want, got) {
                 (None, None) => {}
                 (Some(a), Some(b)) => {
-                    assert!((a.hit.t - b.hit.t).abs() <= 1e-4 * a.hit.t.max(1.0), "{kind} ray {i}");
+                    assert!(
+                        (a.hit.t - b.hit.t).abs() <= 1e-4 * a.hit.t.max(1.0),
+                        "{kind} ray {i}"
+                    );
                     let sa = list.root().geometry.surface(&a, ray);
                     let sb = p.root().geometry.surface(&b, ray);
                     assert_eq!(sa.surface, sb.surface, "{kind} ray {i}");

@@ -113,7 +113,9 @@ impl CsgPrim {
             if boundary {
                 let mut hit = here.hit;
                 hit.csg_entering = Some(entering);
-                hit.path = s.paths.push_outer(PathStep::operand(index, pick == 1), hit.path);
+                hit.path = s
+                    .paths
+                    .push_outer(PathStep::operand(index, pick == 1), hit.path);
                 s.counters.csg_hits += 1;
                 return Some(hit);
             }

@@ -284,7 +284,10 @@ fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
     let hit = g
         .intersect(boxes[0].id, &inside, f32::INFINITY, &mut scratch)
         .unwrap();
-    assert_eq!(g.surface(&SceneHit::flat(hit), &inside).geometric_normal, -Vec3::Y);
+    assert_eq!(
+        g.surface(&SceneHit::flat(hit), &inside).geometric_normal,
+        -Vec3::Y
+    );
     let past = Ray::new(Vec3::new(3.0, 3.0, 3.0), Vec3::X);
     assert!(g
         .intersect(boxes[0].id, &past, f32::INFINITY, &mut scratch)
