@@ -86,6 +86,7 @@ impl ReadOptions {
             defines: self.define.iter().map(|d| split_define(d)).collect(),
             include_dirs: self.include.clone(),
             strict: self.strict,
+            ..LoadOptions::default()
         }
     }
 }

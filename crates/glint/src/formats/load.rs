@@ -8,6 +8,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use super::file_access::FileAccess;
 use super::nff::{self, NffOptions};
 use crate::error::Error;
 use crate::scene::Scene;
@@ -22,6 +23,9 @@ pub struct LoadOptions {
     pub include_dirs: Vec<PathBuf>,
     /// Refuse glint's extensions to the formats.
     pub strict: bool,
+    /// Which files a Rayshade scene may have the reader open (`#include`,
+    /// heightfields, colour maps, images).
+    pub file_access: FileAccess,
 }
 
 pub struct Loaded {

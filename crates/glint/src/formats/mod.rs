@@ -1,6 +1,7 @@
 //! Scene readers and writers, and image writers.
 
 pub mod atomic;
+pub mod file_access;
 pub mod heightfield;
 pub mod image;
 pub mod load;

@@ -36,6 +36,8 @@ mod transforms;
 mod tests;
 #[cfg(test)]
 mod tests_diagnostics;
+#[cfg(test)]
+mod tests_file_access;
 
 use std::path::Path;
 
@@ -57,6 +59,7 @@ fn preprocess_options(options: &LoadOptions) -> PreprocessOptions {
         defines: options.defines.clone(),
         undefines: Vec::new(),
         include_dirs: options.include_dirs.clone(),
+        file_access: options.file_access.clone(),
     }
 }
 

@@ -372,7 +372,11 @@ impl Pp<'_> {
             }
             dirs.extend(self.options.include_dirs.iter().cloned());
         }
-        let Some(found) = dirs.iter().map(|d| d.join(name)).find(|p| p.is_file()) else {
+        let Some(found) = dirs
+            .iter()
+            .map(|d| d.join(name))
+            .find(|p| p.is_file() && self.options.file_access.allows(p))
+        else {
             let searched: Vec<String> = dirs
                 .iter()
                 .map(|d| match d.as_os_str().is_empty() {

@@ -42,6 +42,7 @@ pub use super::pp_map::Location;
 use super::pp_map::{Runs, SourceMap};
 use super::pp_reader::Pp;
 use crate::error::Error;
+use crate::formats::file_access::FileAccess;
 
 #[derive(Clone, Debug, Default)]
 pub struct PreprocessOptions {
@@ -52,6 +53,9 @@ pub struct PreprocessOptions {
     pub undefines: Vec<String>,
     /// `-I DIR`, searched after the including file's directory.
     pub include_dirs: Vec<PathBuf>,
+    /// Which files `#include` (and, through `Preprocessed::may_open`, the
+    /// parser) may open; others are not found.
+    pub file_access: FileAccess,
 }
 
 impl PreprocessOptions {
@@ -97,6 +101,7 @@ pub struct Preprocessed {
     runs: Runs,
     files: Vec<PathBuf>,
     warnings: Vec<String>,
+    file_access: FileAccess,
 }
 
 impl Preprocessed {
@@ -122,6 +127,12 @@ impl Preprocessed {
         self.map
             .file(self.runs.origin(offset).unit)
             .map_or(Path::new(""), |f| &f.path)
+    }
+
+    /// Whether the text may make its reader open `path` (the options'
+    /// `file_access`).
+    pub fn may_open(&self, path: &Path) -> bool {
+        self.file_access.allows(path)
     }
 
     /// Warnings (e.g. a redefined macro), as "FILE:LINE:COLUMN: warning: …"
@@ -203,6 +214,7 @@ fn run(input: Input, options: &PreprocessOptions, limits: Limits) -> crate::Resu
         runs,
         files,
         warnings,
+        file_access: options.file_access.clone(),
     })
 }
 

@@ -44,7 +44,7 @@ impl Parser<'_> {
         let at = self.offset();
         let name = self.file_name(what)?;
         let given = PathBuf::from(&name);
-        if given.is_file() {
+        if given.is_file() && self.src.may_open(&given) {
             return Ok(given);
         }
         let dir = self
@@ -54,7 +54,7 @@ impl Parser<'_> {
             .unwrap_or(Path::new(""))
             .to_path_buf();
         let beside = dir.join(&name);
-        if given.is_relative() && beside.is_file() {
+        if given.is_relative() && beside.is_file() && self.src.may_open(&beside) {
             return Ok(beside);
         }
         let tried = if given.is_relative() && dir != Path::new("") {
