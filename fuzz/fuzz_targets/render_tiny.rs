@@ -1,0 +1,66 @@
+//! Whatever parses is rendered at 4 × 4 pixels, one sample, depth 2, with
+//! every acceleration scheme. The first byte picks the reader (even: NFF,
+//! odd: Rayshade); the rest is the scene.
+//!
+//! The schemes must agree on which eye rays hit something: they run the
+//! same primitive tests on the same rays (tests/grid.rs asserts the same
+//! of random rays on the SPD scenes). Pixel colours are not compared: at a
+//! tie between coincident surfaces — common in made-up input — each
+//! scheme may legitimately shade a different one of them.
+#![no_main]
+
+use glint::accel::AccelOptions;
+use glint::render::{NoProgress, RenderSettings};
+use glint::{AccelKind, PolygonMode, PreparedScene};
+use glint_fuzz::{read_nff, read_rayshade, text};
+use libfuzzer_sys::fuzz_target;
+
+const SCHEMES: [AccelKind; 4] = [
+    AccelKind::Bvh,
+    AccelKind::List,
+    AccelKind::Slabs,
+    AccelKind::Grid,
+];
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&pick, scene)) = data.split_first() else {
+        return;
+    };
+    let text = text(scene);
+    let parsed = match pick % 2 {
+        0 => read_nff(&text, &Default::default()),
+        _ => read_rayshade(&text),
+    };
+    let Ok(scene) = parsed else {
+        return;
+    };
+    let settings = RenderSettings {
+        width: 4,
+        height: 4,
+        samples: 1,
+        max_depth: 2,
+        threads: 1,
+        ..RenderSettings::for_scene(&scene)
+    };
+    let mut eye_hits = Vec::new();
+    for scheme in SCHEMES {
+        let prepared = match PreparedScene::from_scene(
+            &scene,
+            scheme,
+            PolygonMode::Triangulate,
+            &AccelOptions::default(),
+        ) {
+            Ok(p) => p,
+            Err(_) => return,
+        };
+        let Ok(out) = prepared.render(&settings, None, &NoProgress) else {
+            return;
+        };
+        assert_eq!(out.image.pixels.len(), 16);
+        eye_hits.push(out.counters.eye_hit);
+    }
+    assert!(
+        eye_hits.iter().all(|&n| n == eye_hits[0]),
+        "eye hits differ between {SCHEMES:?}: {eye_hits:?}"
+    );
+});
