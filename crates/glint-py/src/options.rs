@@ -163,6 +163,7 @@ pub fn load_options(
         defines,
         include_dirs: include.unwrap_or_default(),
         strict,
+        ..LoadOptions::default()
     })
 }
 
