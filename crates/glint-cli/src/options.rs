@@ -2,9 +2,9 @@
 
 use clap::Args;
 use glint::accel::AccelOptions;
-use glint::formats::load::LoadOptions;
+use glint::formats::load::{parse_define, LoadOptions};
 use glint::formats::nff::NffOptions;
-use glint::render::ShadowCacheMode;
+use glint::render::{SettingsOverrides, ShadowCacheMode};
 use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 
 #[derive(Args, Clone, Debug)]
@@ -83,7 +83,7 @@ impl ReadOptions {
     pub fn load(&self) -> LoadOptions {
         LoadOptions {
             nff: self.nff(),
-            defines: self.define.iter().map(|d| split_define(d)).collect(),
+            defines: self.define.iter().map(|d| parse_define(d)).collect(),
             include_dirs: self.include.clone(),
             strict: self.strict,
             ..LoadOptions::default()
@@ -92,13 +92,6 @@ impl ReadOptions {
 }
 
 /// `NAME=VALUE`, or `NAME` for the value 1 (as cpp's -D).
-fn split_define(d: &str) -> (String, String) {
-    match d.split_once('=') {
-        Some((name, value)) => (name.to_string(), value.to_string()),
-        None => (d.to_string(), "1".to_string()),
-    }
-}
-
 fn parse_accel(s: &str) -> Result<AccelKind, String> {
     s.parse().map_err(|e: glint::Error| e.to_string())
 }
@@ -258,21 +251,20 @@ impl TraceOptions {
     }
 
     pub fn settings(&self, scene: &Scene, scheme: Scheme) -> RenderSettings {
-        let mut s = RenderSettings::for_scene(scene);
-        s.width = self.width.unwrap_or(s.width);
-        s.height = self.height.unwrap_or(s.height);
-        s.spd = self.spd;
-        s.max_depth = self.max_depth.unwrap_or(s.max_depth);
-        s.samples = if self.spd {
-            1
-        } else {
-            self.samples.unwrap_or(s.samples)
-        };
-        s.seed = self.seed;
-        s.two_sided = self.two_sided;
-        s.threads = self.threads.unwrap_or(0) as usize;
-        s.shadow_cache = scheme.shadow_cache;
-        s
+        RenderSettings::for_scene_with(
+            scene,
+            &SettingsOverrides {
+                width: self.width,
+                height: self.height,
+                spd: self.spd,
+                max_depth: self.max_depth,
+                samples: self.samples,
+                seed: self.seed,
+                two_sided: self.two_sided,
+                threads: self.threads,
+                shadow_cache: scheme.shadow_cache,
+            },
+        )
     }
 }
 

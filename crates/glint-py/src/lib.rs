@@ -69,20 +69,22 @@ fn render<'py>(
         }
     }
     let trace = TraceOptions {
-        spd,
-        threads: bounded("threads", threads, 1..=1024)?,
-        width: bounded("width", width, 1..=65536)?,
-        height: bounded("height", height, 1..=65536)?,
-        samples: bounded("samples", samples, 1..=4096)?,
-        max_depth: bounded("max_depth", max_depth, 1..=64)?,
-        seed,
+        overrides: glint::render::SettingsOverrides {
+            width: bounded("width", width, 1..=65536)?,
+            height: bounded("height", height, 1..=65536)?,
+            spd,
+            max_depth: bounded("max_depth", max_depth, 1..=64)?,
+            samples: bounded("samples", samples, 1..=4096)?,
+            seed,
+            two_sided,
+            threads: bounded("threads", threads, 1..=1024)?,
+            shadow_cache: named("shadow_cache", shadow_cache)?,
+        },
         accel: named("accel", accel)?,
-        shadow_cache: named("shadow_cache", shadow_cache)?,
         accel_options: glint::accel::AccelOptions {
             grid_resolution: grid_resolution(grid_res)?,
             grid_density,
         },
-        two_sided,
         compile: compile_options(polygons, triangle_test)?,
         window: window.map(|(x0, y0, x1, y1)| [x0, y0, x1, y1]),
     };

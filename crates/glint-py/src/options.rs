@@ -4,9 +4,9 @@
 //! its option.
 
 use glint::accel::AccelOptions;
-use glint::formats::load::LoadOptions;
+use glint::formats::load::{parse_define, LoadOptions};
 use glint::formats::nff::NffOptions;
-use glint::render::ShadowCacheMode;
+use glint::render::{SettingsOverrides, ShadowCacheMode};
 use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest, Window};
 use pyo3::prelude::*;
 
@@ -14,17 +14,10 @@ use crate::errors::bad_option;
 
 /// How to trace: everything but where the scene comes from.
 pub struct TraceOptions {
-    pub spd: bool,
-    pub threads: Option<u32>,
-    pub width: Option<u32>,
-    pub height: Option<u32>,
-    pub samples: Option<u32>,
-    pub max_depth: Option<u32>,
-    pub seed: u64,
+    /// Size, sampling, depth, threads, shadow cache: the scene's own unless set.
+    pub overrides: SettingsOverrides,
     pub accel: AccelKind,
-    pub shadow_cache: ShadowCacheMode,
     pub accel_options: AccelOptions,
-    pub two_sided: bool,
     pub compile: CompileOptions,
     pub window: Option<[u32; 4]>,
 }
@@ -85,7 +78,7 @@ impl TraceOptions {
                     format!("apply to accel='grid', not '{}'", self.accel),
                 ));
             }
-            if self.shadow_cache == ShadowCacheMode::Voxel {
+            if self.overrides.shadow_cache == ShadowCacheMode::Voxel {
                 return Err(bad_option(
                     "shadow_cache",
                     format!(
@@ -100,21 +93,7 @@ impl TraceOptions {
 
     /// The render settings for `scene`: its own, then these options.
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
-        let mut s = RenderSettings::for_scene(scene);
-        s.width = self.width.unwrap_or(s.width);
-        s.height = self.height.unwrap_or(s.height);
-        s.spd = self.spd;
-        s.max_depth = self.max_depth.unwrap_or(s.max_depth);
-        s.samples = if self.spd {
-            1
-        } else {
-            self.samples.unwrap_or(s.samples)
-        };
-        s.seed = self.seed;
-        s.two_sided = self.two_sided;
-        s.threads = self.threads.unwrap_or(0) as usize;
-        s.shadow_cache = self.shadow_cache;
-        s
+        RenderSettings::for_scene_with(scene, &self.overrides)
     }
 
     pub fn window(&self) -> Option<Window> {
@@ -148,13 +127,7 @@ pub fn load_options(
                         "defines: expected a dict of NAME: value or a list of NAME or NAME=VALUE strings",
                     )
                 })?;
-                names
-                    .iter()
-                    .map(|n| match n.split_once('=') {
-                        Some((name, value)) => (name.to_string(), value.to_string()),
-                        None => (n.clone(), "1".to_string()),
-                    })
-                    .collect()
+                names.iter().map(|n| parse_define(n)).collect()
             }
         }
     };

@@ -28,6 +28,15 @@ pub struct LoadOptions {
     pub file_access: FileAccess,
 }
 
+/// A `-D` argument, `NAME` or `NAME=VALUE`, as cpp reads it: a bare name
+/// is defined as 1.
+pub fn parse_define(arg: &str) -> (String, String) {
+    match arg.split_once('=') {
+        Some((name, value)) => (name.to_string(), value.to_string()),
+        None => (arg.to_string(), "1".to_string()),
+    }
+}
+
 pub struct Loaded {
     pub scene: Scene,
     /// `FILE:LINE:COLUMN: warning: ...` lines for what was skipped or

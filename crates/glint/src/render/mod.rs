@@ -88,6 +88,27 @@ impl RenderSettings {
         }
     }
 
+    /// The scene's own settings with a front end's overrides (the command
+    /// line's flags, Python's keywords): the same rule for both.
+    pub fn for_scene_with(scene: &Scene, o: &SettingsOverrides) -> RenderSettings {
+        let mut s = RenderSettings::for_scene(scene);
+        s.width = o.width.unwrap_or(s.width);
+        s.height = o.height.unwrap_or(s.height);
+        s.spd = o.spd;
+        s.max_depth = o.max_depth.unwrap_or(s.max_depth);
+        // The SPD procedure's corner rays are one sample each.
+        s.samples = if o.spd {
+            1
+        } else {
+            o.samples.unwrap_or(s.samples)
+        };
+        s.seed = o.seed;
+        s.two_sided = o.two_sided;
+        s.threads = o.threads.unwrap_or(0) as usize;
+        s.shadow_cache = o.shadow_cache;
+        s
+    }
+
     /// The number of threads a render will use.
     pub fn thread_count(&self) -> usize {
         if self.threads == 0 {
@@ -96,6 +117,20 @@ impl RenderSettings {
             self.threads
         }
     }
+}
+
+/// What a front end may set of a render; `None` keeps the scene's own.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SettingsOverrides {
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+    pub spd: bool,
+    pub max_depth: Option<u32>,
+    pub samples: Option<u32>,
+    pub seed: u64,
+    pub two_sided: bool,
+    pub threads: Option<u32>,
+    pub shadow_cache: ShadowCacheMode,
 }
 
 /// The largest image rendered in one piece (12 bytes a pixel in memory).
