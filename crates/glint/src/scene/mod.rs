@@ -11,6 +11,7 @@ mod light;
 mod material;
 mod node;
 mod options;
+pub mod primitive_rules;
 mod surface;
 pub mod texture;
 pub mod transform;

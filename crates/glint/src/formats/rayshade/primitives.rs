@@ -17,20 +17,9 @@ use super::lexer::{Kw, Tok};
 use super::parser::{Item, PResult, Parser};
 use crate::formats::heightfield::read_heightfield;
 use crate::math::Vec3;
-use crate::scene::{Node, SurfaceId, EPS};
-use crate::shapes::{
-    uv, AxisBox, Blob, Cone, Disc, Heightfield, Hyperboloid, InfinitePlane, Metaball, Patch,
-    Polygon, Shape, Sphere, Torus,
-};
-
-/// What a primitive statement made: a shape, several (capped), or nothing.
-enum Made {
-    One(Shape),
-    Capped(Vec<Shape>),
-    Dropped(String),
-    /// Dropped with an advisory (suppressed by `report quiet`, 20).
-    Advised(String),
-}
+use crate::scene::primitive_rules::{self as rules, Degenerate, Made};
+use crate::scene::SurfaceId;
+use crate::shapes::{Heightfield, Metaball, Shape};
 
 impl Parser<'_> {
     /// A primitive; `k` is its keyword (`None`: the extension word).
@@ -53,53 +42,42 @@ impl Parser<'_> {
             Some(Kw::Heightfield) => explicit,
             _ => explicit.or_else(|| self.current_surface()),
         };
-        let made = match k {
+        let made: Result<Made, Degenerate> = match k {
             Some(Kw::Sphere) => {
                 let r = self.real32("sphere radius")?;
                 let c = self.vec3("sphere centre")?;
-                if r < EPS {
-                    Made::Dropped(format!("radius {r} is below 1e-5"))
-                } else {
-                    Made::One(Shape::Sphere(Sphere::new(c, r, false)))
-                }
+                rules::sphere(r, c)
             }
             Some(Kw::Box) => {
                 let a = self.vec3("box corner")?;
                 let b = self.vec3("box opposite corner")?;
-                match AxisBox::new(a, b) {
-                    Some(x) => Made::One(Shape::AxisBox(x)),
-                    None => Made::Dropped("it is thinner than 1e-5 along an axis".into()),
-                }
+                rules::axis_box(a, b)
             }
             Some(Kw::Plane) => {
                 let p = self.vec3("plane point")?;
                 let n = self.vec3("plane normal")?;
-                match InfinitePlane::new(p, n) {
-                    Some(x) => Made::One(Shape::InfinitePlane(x)),
-                    None => Made::Dropped("its normal is zero".into()),
-                }
+                rules::plane(p, n)
             }
             Some(Kw::Disc) => {
                 let r = self.real32("disc radius")?;
                 let c = self.vec3("disc centre")?;
                 let n = self.vec3("disc normal")?;
-                match Disc::new(r, c, n) {
-                    Some(x) => Made::One(Shape::Disc(x)),
-                    None => Made::Dropped("its radius is below 1e-5 or its normal is zero".into()),
-                }
+                rules::disc(r, c, n)
             }
             Some(Kw::Cylinder) => {
                 let r = self.real32("cylinder radius")?;
                 let bottom = self.vec3("cylinder bottom")?;
                 let top = self.vec3("cylinder top")?;
-                self.cone(bottom, r, top, r, true)?
+                let capped = self.capped()?;
+                rules::cylinder(r, bottom, top, capped)
             }
             Some(Kw::Cone) => {
                 let rb = self.real32("cone bottom radius")?;
                 let bottom = self.vec3("cone bottom")?;
                 let rt = self.real32("cone top radius")?;
                 let top = self.vec3("cone top")?;
-                self.cone(bottom, rb, top, rt, false)?
+                let capped = self.capped()?;
+                rules::cone(rb, bottom, rt, top, capped)
             }
             Some(Kw::Triangle) => self.triangle(at, false)?,
             Some(Kw::Triangleuv) => self.triangle(at, true)?,
@@ -112,66 +90,38 @@ impl Parser<'_> {
                 let top = self.vec3("hyperboloid top")?;
                 let w = self.real32("hyperboloid waist radius")?;
                 let capped = self.capped()?;
-                match Hyperboloid::new(rb, bottom, rt, top, w) {
-                    None => Made::Dropped(format!(
-                        "radii {rb}, {rt} and waist {w} need 0 < waist <= both end radii, and the ends must differ"
-                    )),
-                    Some(h) if capped => {
-                        let mut shapes = vec![Shape::Hyperboloid(Box::new(h))];
-                        shapes.extend(caps(bottom, rb, top, rt));
-                        Made::Capped(shapes)
-                    }
-                    Some(h) => Made::One(Shape::Hyperboloid(Box::new(h))),
-                }
+                rules::hyperboloid(rb, bottom, rt, top, w, capped)
             }
             Some(Kw::Torus) => {
                 let swept = self.real32("torus swept radius")?;
                 let tube = self.real32("torus tube radius")?;
                 let centre = self.vec3("torus centre")?;
                 let axis = self.vec3("torus axis")?;
-                match Torus::new(centre, axis, swept, tube) {
-                    Some(t) => Made::One(Shape::Torus(Box::new(t))),
-                    None => Made::Dropped(format!(
-                        "radii {swept} and {tube} must be at least 1e-5 and the axis not zero"
-                    )),
-                }
+                rules::torus(swept, tube, centre, axis)
             }
             Some(Kw::Blob) => self.blob()?,
             Some(_) => return Err(self.unexpected("an object")),
         };
         let open = !matches!(k, Some(Kw::Sphere | Kw::Box | Kw::Torus | Kw::Blob));
-        let node = match made {
-            Made::Dropped(why) => {
-                self.warn_at(at, format!("degenerate {name} dropped: {why}"));
-                return Ok(None);
+        match made {
+            Err(Degenerate { why, advisory }) => {
+                let message = format!("degenerate {name} dropped: {why}");
+                if advisory {
+                    self.advise_at(at, message);
+                } else {
+                    self.warn_at(at, message);
+                }
+                Ok(None)
             }
-            Made::Advised(why) => {
-                self.advise_at(at, format!("degenerate {name} dropped: {why}"));
-                return Ok(None);
-            }
-            Made::One(shape) => {
-                return Ok(Some(Item {
-                    node: Node::primitive(shape, surface),
-                    depth: 1,
-                    open,
+            Ok(made) => {
+                let capped = matches!(made, Made::Capped(_));
+                Ok(Some(Item {
+                    node: made.into_node(surface),
+                    depth: if capped { 2 } else { 1 },
+                    open: open && !capped,
                 }))
             }
-            Made::Capped(shapes) => {
-                let mut list = Node::list(
-                    shapes
-                        .into_iter()
-                        .map(|s| Node::primitive(s, None::<SurfaceId>))
-                        .collect(),
-                );
-                list.set_surface(surface);
-                list
-            }
-        };
-        Ok(Some(Item {
-            node,
-            depth: 2,
-            open: false,
-        }))
+        }
     }
 
     /// `heightfield`'s optional surface: a first identifier is a surface
@@ -198,7 +148,7 @@ impl Parser<'_> {
 
     /// `blob [s] threshold {strength radius centre}` (11.2): groups of five
     /// numbers until the next statement.
-    fn blob(&mut self) -> PResult<Made> {
+    fn blob(&mut self) -> PResult<Result<Made, Degenerate>> {
         let threshold = self.real32("blob threshold")?;
         let mut balls = Vec::new();
         while self.at_real() {
@@ -212,17 +162,11 @@ impl Parser<'_> {
                 centre,
             });
         }
-        if balls.is_empty() {
-            return Ok(Made::Dropped("it has no metaballs".into()));
-        }
-        Ok(match Blob::new(threshold, balls) {
-            Some(b) => Made::One(Shape::Blob(Box::new(b))),
-            None => Made::Dropped("a metaball's strength or radius is below 1e-5".into()),
-        })
+        Ok(rules::blob(threshold, balls))
     }
 
     /// `heightfield [s] file` (15): the file is read now.
-    fn heightfield(&mut self) -> PResult<Made> {
+    fn heightfield(&mut self) -> PResult<Result<Made, Degenerate>> {
         let at = self.offset();
         let path = self.existing_file("heightfield file")?;
         let samples = read_heightfield(&path).map_err(|e| {
@@ -232,8 +176,11 @@ impl Parser<'_> {
             )
         })?;
         Ok(match Heightfield::new(samples) {
-            Some(h) => Made::One(Shape::Heightfield(Box::new(h))),
-            None => Made::Dropped("every triangle is a hole".into()),
+            Some(h) => Ok(Made::One(Shape::Heightfield(Box::new(h)))),
+            None => Err(Degenerate {
+                why: "every triangle is a hole".into(),
+                advisory: false,
+            }),
         })
     }
 
@@ -247,40 +194,7 @@ impl Parser<'_> {
         Ok(false)
     }
 
-    /// A cone or cylinder (equal radii within EPS make a cylinder, 11.2),
-    /// ends ordered narrow first as Rayshade does; with `capped`, its end
-    /// discs too.
-    fn cone(&mut self, bottom: Vec3, rb: f32, top: Vec3, rt: f32, cylinder: bool) -> PResult<Made> {
-        let capped = self.capped()?;
-        let axis = top - bottom;
-        let why = if cylinder && rb <= 0.0 {
-            Some(format!("radius {rb} is not positive"))
-        } else if !cylinder && (rb < 0.0 || rt < 0.0 || (rb < EPS && rt < EPS)) {
-            Some(format!("radii {rb} and {rt} (negative, or both zero)"))
-        } else if axis.length() < EPS || !axis.is_finite() {
-            Some("its ends coincide".to_string())
-        } else {
-            None
-        };
-        if let Some(why) = why {
-            return Ok(Made::Dropped(why));
-        }
-        let shape = if (rb - rt).abs() < EPS {
-            Cone::new(bottom, rb, top, rb, false)
-        } else {
-            let (a, ra, b, rb2) = uv::narrow_first(bottom, rb, top, rt);
-            Cone::new(a, ra, b, rb2, false)
-        };
-        if !capped {
-            return Ok(Made::One(Shape::Cone(shape)));
-        }
-        let rt = if (rb - rt).abs() < EPS { rb } else { rt };
-        let mut shapes = vec![Shape::Cone(shape)];
-        shapes.extend(caps(bottom, rb, top, rt));
-        Ok(Made::Capped(shapes))
-    }
-
-    fn triangle(&mut self, at: usize, with_uv: bool) -> PResult<Made> {
+    fn triangle(&mut self, at: usize, with_uv: bool) -> PResult<Result<Made, Degenerate>> {
         let mut p = [Vec3::ZERO; 3];
         let mut n = [Vec3::ZERO; 3];
         let mut uvs = [Vec2::ZERO; 3];
@@ -311,39 +225,20 @@ impl Parser<'_> {
                 false
             }
         };
-        let geometric = (p[1] - p[0]).cross(p[2] - p[1]);
-        if !(geometric.length() > 0.0 && geometric.is_finite()) {
-            return Ok(Made::Advised("it has zero area".into()));
-        }
-        if !phong {
-            return Ok(Made::One(Shape::Polygon(Polygon::new(p.to_vec()))));
-        }
-        if n.iter().any(|v| !(v.length() > 0.0 && v.is_finite())) {
-            return Ok(Made::Dropped("a vertex normal is zero".into()));
-        }
-        let mut order = [0usize, 1, 2];
-        if n[0].dot(geometric) < 0.0 {
-            // Trust the vertex normals: reverse the order, so that the
-            // geometric normal (from the order) agrees with them.
-            self.advise_at(
-                at,
-                "triangle's vertex normals disagree with its vertex order: the order is reversed",
-            );
-            order = [0, 2, 1];
-            if !with_uv {
-                // Keep the as-written uv at the vertices (11.2: p1 (0, 0),
-                // p2 (1, 0), p3 (0, 1)), now interpolated.
-                uvs = [Vec2::ZERO, Vec2::X, Vec2::Y];
+        let normals = phong.then_some(n);
+        let uvs = with_uv.then_some(uvs);
+        Ok(rules::triangle(p, normals, uvs).map(|t| {
+            if t.reversed {
+                self.advise_at(
+                    at,
+                    "triangle's vertex normals disagree with its vertex order: the order is reversed",
+                );
             }
-        }
-        let mut patch = Patch::new(order.map(|i| p[i]).to_vec(), order.map(|i| n[i]).to_vec());
-        if with_uv || order != [0, 1, 2] {
-            patch.uvs = Some(Box::new(order.map(|i| uvs[i]).to_vec()));
-        }
-        Ok(Made::One(Shape::Patch(patch)))
+            t.made
+        }))
     }
 
-    fn polygon(&mut self) -> PResult<Made> {
+    fn polygon(&mut self) -> PResult<Result<Made, Degenerate>> {
         let mut v = Vec::new();
         while self.at_real() {
             let k = v.len() + 1;
@@ -352,36 +247,6 @@ impl Parser<'_> {
             let z = self.real32(&format!("polygon vertex {k} z"))?;
             v.push(Vec3::new(x, y, z));
         }
-        if v.len() < 3 {
-            return Ok(Made::Dropped(format!(
-                "{} vertices (it needs at least 3)",
-                v.len()
-            )));
-        }
-        // Newell's normal: zero for a polygon without area.
-        let mut normal = Vec3::ZERO;
-        for (i, a) in v.iter().enumerate() {
-            let b = v[(i + 1) % v.len()];
-            normal += Vec3::new(
-                (a.y - b.y) * (a.z + b.z),
-                (a.z - b.z) * (a.x + b.x),
-                (a.x - b.x) * (a.y + b.y),
-            );
-        }
-        if !(normal.length() > 0.0 && normal.is_finite()) {
-            return Ok(Made::Dropped("it has no area".into()));
-        }
-        Ok(Made::One(Shape::Polygon(Polygon::new(v))))
+        Ok(rules::polygon(v))
     }
-}
-
-/// The end discs of a capped solid around the axis from `bottom` to `top`,
-/// normals outward; a pointed end (radius below EPS) needs none.
-fn caps(bottom: Vec3, rb: f32, top: Vec3, rt: f32) -> Vec<Shape> {
-    let axis = top - bottom;
-    [(rb, bottom, -axis), (rt, top, axis)]
-        .into_iter()
-        .filter(|(r, _, _)| *r >= EPS)
-        .filter_map(|(r, c, n)| Disc::new(r, c, n).map(Shape::Disc))
-        .collect()
 }
