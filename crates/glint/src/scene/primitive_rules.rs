@@ -62,8 +62,7 @@ fn dropped<T>(why: impl Into<String>) -> Result<T, Degenerate> {
 }
 
 pub fn sphere(radius: f32, centre: Vec3) -> Result<Made, Degenerate> {
-    // `!(r >= EPS)` also refuses NaN.
-    if !(radius >= EPS) {
+    if radius.is_nan() || radius < EPS {
         return dropped(format!("radius {radius} is below 1e-5"));
     }
     Ok(Made::One(Shape::Sphere(Sphere::new(centre, radius, false))))
@@ -116,10 +115,10 @@ fn cone_or_cylinder(
     capped: bool,
 ) -> Result<Made, Degenerate> {
     let axis = top - bottom;
-    if cylinder && !(rb > 0.0) {
+    if cylinder && (rb.is_nan() || rb <= 0.0) {
         return dropped(format!("radius {rb} is not positive"));
     }
-    if !cylinder && (!(rb >= 0.0) || !(rt >= 0.0) || (rb < EPS && rt < EPS)) {
+    if !cylinder && (rb.is_nan() || rt.is_nan() || rb < 0.0 || rt < 0.0 || (rb < EPS && rt < EPS)) {
         return dropped(format!("radii {rb} and {rt} (negative, or both zero)"));
     }
     if axis.length() < EPS || !axis.is_finite() {
