@@ -4,25 +4,39 @@
 # one after the other. Exits non-zero if any target crashed, hung or ran
 # out of memory; the input that did it is in fuzz/artifacts/TARGET/.
 # Extra arguments go to libFuzzer (e.g. -jobs=2). Needs the nightly
-# toolchain and cargo-fuzz (README.md).
+# toolchain only: the targets are built here with the instrumentation
+# flags cargo-fuzz passes (cargo-fuzz 0.13's defaults), so a machine
+# without cargo-fuzz (CI) does not spend minutes installing it;
+# `cargo fuzz run TARGET` works the same for one target by hand.
 #
 # No sanitizer: glint forbids unsafe code, so AddressSanitizer would find
 # little and halve the executions; overflow checks and debug assertions
-# stay on (cargo fuzz's default).
+# stay on (cargo fuzz's default). FUZZ_OPT_LEVEL (default 3) trades
+# executions per second for build time: CI's ten seconds a target use 1.
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds=${1:-30}
 shift || true
 targets=(nff rayshade_preprocess rayshade heightfield render_tiny)
+triple=$(rustc +nightly -vV | sed -n 's/^host: //p')
 
 ./seed-corpora.sh
-cargo +nightly fuzz build --sanitizer none
+RUSTFLAGS="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4 \
+-Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table \
+-Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing \
+-Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Cllvm-args=-sanitizer-coverage-stack-depth \
+-Cdebug-assertions -Coverflow-checks" \
+CARGO_PROFILE_RELEASE_OPT_LEVEL="${FUZZ_OPT_LEVEL:-3}" \
+    cargo +nightly build --release --target "$triple" --bins \
+    --config 'profile.release.debug="line-tables-only"'
 failed=()
 for target in "${targets[@]}"; do
     echo "== $target: ${seconds}s"
-    # cargo fuzz run exits non-zero on a crash, a timeout (-timeout) or an
+    mkdir -p "artifacts/$target"
+    # libFuzzer exits non-zero on a crash, a timeout (-timeout) or an
     # out-of-memory (-rss_limit_mb, also -malloc_limit_mb by default).
-    if ! cargo +nightly fuzz run --sanitizer none "$target" "corpus/$target" -- \
+    if ! "target/$triple/release/$target" "corpus/$target" \
+        -artifact_prefix="artifacts/$target/" \
         -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
         -print_final_stats=1 "$@"; then
         failed+=("$target")
