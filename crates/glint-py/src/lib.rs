@@ -6,10 +6,15 @@
 //! image: `to_uint8` of it is byte for byte the PNG's pixels. The GIL is
 //! released while the render runs.
 
+mod build_shapes;
+mod build_tree;
+mod build_world;
 mod errors;
+mod handles;
 mod options;
 mod progress;
 mod scene;
+mod values;
 
 use std::time::Instant;
 
@@ -95,7 +100,7 @@ fn render<'py>(
         None => read(py, DEFAULT_SCENE, &reading)?,
         Some(s) => {
             if let Ok(held) = s.cast::<PyScene>() {
-                (held.borrow().scene.clone(), 0.0)
+                (held.borrow().to_scene(), 0.0)
             } else if let Ok(name) = s.extract::<std::path::PathBuf>() {
                 read(py, &name.to_string_lossy(), &reading)?
             } else {
@@ -197,7 +202,7 @@ fn load(
         .detach(|| glint::formats::load::load(&name, &options))
         .map_err(|e| to_py(py, e))?;
     scene::warn_all(py, &loaded.warnings)?;
-    Ok(PyScene::new(loaded.scene, loaded.warnings))
+    Ok(PyScene::loaded(loaded.scene, loaded.warnings))
 }
 
 #[pymodule]
@@ -206,6 +211,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(to_uint8, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_class::<PyScene>()?;
+    m.add_class::<handles::PyNode>()?;
+    m.add_class::<handles::PySurface>()?;
+    m.add_class::<handles::PyObjectDef>()?;
     m.add("SceneError", m.py().get_type::<SceneError>())?;
     Ok(())
 }

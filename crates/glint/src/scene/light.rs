@@ -60,6 +60,48 @@ impl Light {
     /// Where shadow rays go and the lighting direction is taken from, for
     /// lights at a finite position (the centre for extended and area
     /// lights); `None` for directional lights.
+    /// Rayshade's area light (7.7) as the lights glint traces: `nu` × `nv`
+    /// cells of the parallelogram with corners `p1`, `p2` (along u) and
+    /// `p3` (along v), each with its share of `color`, rows of u first.
+    pub fn area_cells(
+        p1: Vec3,
+        p2: Vec3,
+        p3: Vec3,
+        (nu, nv): (u32, u32),
+        color: Color,
+        casts_shadows: bool,
+    ) -> Vec<Light> {
+        let (cu, cv) = ((p2 - p1) / nu as f32, (p3 - p1) / nv as f32);
+        let cell_color = color / (nu as f32 * nv as f32);
+        let mut cells = Vec::with_capacity(nu as usize * nv as usize);
+        for j in 0..nv {
+            for i in 0..nu {
+                cells.push(Light {
+                    kind: LightKind::AreaCell {
+                        corner: p1 + cu * i as f32 + cv * j as f32,
+                        u: cu,
+                        v: cv,
+                    },
+                    color: cell_color,
+                    casts_shadows,
+                });
+            }
+        }
+        cells
+    }
+
+    /// Rayshade's light for a scene that defines none (7.8): white,
+    /// directional, from (1, -1, 1).
+    pub fn rayshade_default() -> Light {
+        Light {
+            kind: LightKind::Directional {
+                direction: Vec3::new(1.0, -1.0, 1.0).normalize(),
+            },
+            color: Color::ONE,
+            casts_shadows: true,
+        }
+    }
+
     pub fn position(&self) -> Option<Vec3> {
         match self.kind {
             LightKind::Point { position }

@@ -28,7 +28,7 @@ impl Parser<'_> {
         };
         self.bump();
         let mut kinds = Vec::new();
-        let mut cell_color = color;
+        let mut area = None;
         match k {
             Kw::Ambient => {
                 self.b.ambient(color);
@@ -106,18 +106,7 @@ impl Parser<'_> {
                     ));
                 }
                 self.warn_once("area", at, "area lights are parsed but rendered as the centres of their cells (no soft shadows yet)");
-                let (cu, cv) = (u / nu as f32, v / nv as f32);
-                for j in 0..nv {
-                    for i in 0..nu {
-                        let corner = p1 + cu * i as f32 + cv * j as f32;
-                        kinds.push(LightKind::AreaCell {
-                            corner,
-                            u: cu,
-                            v: cv,
-                        });
-                    }
-                }
-                cell_color = color / (nu * nv) as f32;
+                area = Some((p1, p2, p3, (nu as u32, nv as u32)));
             }
             _ => {
                 self.pos -= 1;
@@ -126,15 +115,21 @@ impl Parser<'_> {
                 ));
             }
         }
-        if self.lights.len() + kinds.len() > MAX_LIGHTS {
+        let count = area.map_or(kinds.len(), |(_, _, _, (nu, nv))| nu as usize * nv as usize);
+        if self.lights.len() + count > MAX_LIGHTS {
             return Err(self.error_at(at, format!("more than {MAX_LIGHTS} lights in all")));
         }
         let casts_shadows = !self.eat(Kw::Noshadow);
-        self.lights.extend(kinds.into_iter().map(|kind| Light {
-            kind,
-            color: cell_color,
-            casts_shadows,
-        }));
+        match area {
+            Some((p1, p2, p3, cells)) => self
+                .lights
+                .extend(Light::area_cells(p1, p2, p3, cells, color, casts_shadows)),
+            None => self.lights.extend(kinds.into_iter().map(|kind| Light {
+                kind,
+                color,
+                casts_shadows,
+            })),
+        }
         Ok(())
     }
 }

@@ -45,6 +45,11 @@ use super::load::LoadOptions;
 use crate::scene::{Scene, TreeBuilder};
 use preprocess::{PreprocessOptions, Preprocessed};
 
+/// The reader's limits, which other builders of scene trees keep too.
+pub use lights::MAX_AREA_CELLS;
+pub use objects::MAX_GRID_CELLS;
+pub use parser::MAX_NESTING;
+
 #[derive(Debug)]
 pub struct RayshadeScene {
     pub scene: Scene,

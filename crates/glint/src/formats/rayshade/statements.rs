@@ -7,7 +7,7 @@
 use super::lexer::{Kw, Tok};
 use super::parser::{PResult, Parser};
 use crate::math::{Color, Vec3};
-use crate::scene::{Atmosphere, AtmosphereEffect, Camera, Filter, Light, LightKind, Projection};
+use crate::scene::{Atmosphere, AtmosphereEffect, Camera, Filter, Light, Projection};
 
 /// The largest `screen` size accepted (checked before anything is sized
 /// from it).
@@ -426,13 +426,7 @@ impl Parser<'_> {
         self.b.background(background);
         if self.lights.is_empty() {
             // 7.8: the ambient light does not count.
-            self.lights.push(Light {
-                kind: LightKind::Directional {
-                    direction: Vec3::new(1.0, -1.0, 1.0).normalize(),
-                },
-                color: Color::ONE,
-                casts_shadows: true,
-            });
+            self.lights.push(Light::rayshade_default());
         }
         for light in self.lights.iter().rev() {
             self.b.light(light);
