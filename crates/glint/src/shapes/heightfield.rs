@@ -149,6 +149,15 @@ impl Heightfield {
         self.size as u32
     }
 
+    /// The heights as `new` kept them (non-finite ones made holes): what a
+    /// heightfield file must hold to be read back as this field.
+    pub fn samples(&self) -> HeightSamples {
+        HeightSamples {
+            size: self.size as u32,
+            heights: self.heights.clone(),
+        }
+    }
+
     /// Bytes held on the heap (heights and pyramid).
     pub fn heap_bytes(&self) -> usize {
         self.heights.capacity() * std::mem::size_of::<f32>()

@@ -26,6 +26,9 @@ pub struct Torus {
     centre: Vec3,
     /// Unit axis.
     axis: Vec3,
+    /// The axis as given: `local` is worked out from it in f64, so a scene
+    /// writer needs it (not the rounded unit axis) to make the same torus.
+    given_axis: Vec3,
     swept_radius: f32,
     tube_radius: f32,
     /// Where u = 0 and u = ¼ (`axis_frame`), for `turn_around`.
@@ -62,6 +65,7 @@ impl Torus {
         Some(Torus {
             centre,
             axis: unit,
+            given_axis: axis,
             swept_radius,
             tube_radius,
             frame,
@@ -75,6 +79,11 @@ impl Torus {
 
     pub fn axis(&self) -> Vec3 {
         self.axis
+    }
+
+    /// The axis exactly as passed to `new` (any length).
+    pub fn given_axis(&self) -> Vec3 {
+        self.given_axis
     }
 
     pub fn swept_radius(&self) -> f32 {

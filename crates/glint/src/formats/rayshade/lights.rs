@@ -8,6 +8,7 @@
 
 use super::lexer::Kw;
 use super::parser::{PResult, Parser};
+use crate::math::Vec3;
 use crate::scene::{Light, LightKind};
 
 /// The most cells an area light may be split into (refused before any is
@@ -16,6 +17,25 @@ pub const MAX_AREA_CELLS: i64 = 65536;
 
 /// The most lights a scene may have in all (area cells counted).
 pub const MAX_LIGHTS: usize = 1 << 20;
+
+/// The cells of `area p1 p2 nu p3 nv`, u fastest (each gets the colour
+/// divided by `nu · nv`).
+pub(crate) fn area_cells(p1: Vec3, p2: Vec3, nu: u32, p3: Vec3, nv: u32) -> Vec<LightKind> {
+    let (u, v) = (p2 - p1, p3 - p1);
+    let (cu, cv) = (u / nu as f32, v / nv as f32);
+    let mut cells = Vec::with_capacity(nu as usize * nv as usize);
+    for j in 0..nv {
+        for i in 0..nu {
+            let corner = p1 + cu * i as f32 + cv * j as f32;
+            cells.push(LightKind::AreaCell {
+                corner,
+                u: cu,
+                v: cv,
+            });
+        }
+    }
+    cells
+}
 
 impl Parser<'_> {
     pub(super) fn light_statement(&mut self) -> PResult<()> {
@@ -106,17 +126,7 @@ impl Parser<'_> {
                     ));
                 }
                 self.warn_once("area", at, "area lights are parsed but rendered as the centres of their cells (no soft shadows yet)");
-                let (cu, cv) = (u / nu as f32, v / nv as f32);
-                for j in 0..nv {
-                    for i in 0..nu {
-                        let corner = p1 + cu * i as f32 + cv * j as f32;
-                        kinds.push(LightKind::AreaCell {
-                            corner,
-                            u: cu,
-                            v: cv,
-                        });
-                    }
-                }
+                kinds.extend(area_cells(p1, p2, nu as u32, p3, nv as u32));
                 cell_color = color / (nu * nv) as f32;
             }
             _ => {

@@ -13,10 +13,10 @@
 //! start time known from the first pass.
 
 mod expr;
-mod lexer;
-mod lights;
-mod objects;
-mod parser;
+pub(crate) mod lexer;
+pub(crate) mod lights;
+pub(crate) mod objects;
+pub(crate) mod parser;
 mod pp_define;
 mod pp_directives;
 mod pp_expr;
@@ -26,8 +26,8 @@ mod pp_map;
 mod pp_reader;
 mod pp_token;
 pub mod preprocess;
-mod primitives;
-mod statements;
+pub(crate) mod primitives;
+pub(crate) mod statements;
 mod surfaces;
 mod textures;
 mod transforms;

@@ -252,24 +252,9 @@ impl Parser<'_> {
     /// discs too.
     fn cone(&mut self, bottom: Vec3, rb: f32, top: Vec3, rt: f32, cylinder: bool) -> PResult<Made> {
         let capped = self.capped()?;
-        let axis = top - bottom;
-        let why = if cylinder && rb <= 0.0 {
-            Some(format!("radius {rb} is not positive"))
-        } else if !cylinder && (rb < 0.0 || rt < 0.0 || (rb < EPS && rt < EPS)) {
-            Some(format!("radii {rb} and {rt} (negative, or both zero)"))
-        } else if axis.length() < EPS || !axis.is_finite() {
-            Some("its ends coincide".to_string())
-        } else {
-            None
-        };
-        if let Some(why) = why {
-            return Ok(Made::Dropped(why));
-        }
-        let shape = if (rb - rt).abs() < EPS {
-            Cone::new(bottom, rb, top, rb, false)
-        } else {
-            let (a, ra, b, rb2) = uv::narrow_first(bottom, rb, top, rt);
-            Cone::new(a, ra, b, rb2, false)
+        let shape = match cone_as_read(bottom, rb, top, rt, cylinder) {
+            Ok(c) => c,
+            Err(why) => return Ok(Made::Dropped(why)),
         };
         if !capped {
             return Ok(Made::One(Shape::Cone(shape)));
@@ -311,36 +296,27 @@ impl Parser<'_> {
                 false
             }
         };
-        let geometric = (p[1] - p[0]).cross(p[2] - p[1]);
-        if !(geometric.length() > 0.0 && geometric.is_finite()) {
-            return Ok(Made::Advised("it has zero area".into()));
-        }
+        let (p, n, uvs) = (p, n, if with_uv { Some(uvs) } else { None });
         if !phong {
+            let geometric = (p[1] - p[0]).cross(p[2] - p[1]);
+            if !(geometric.length() > 0.0 && geometric.is_finite()) {
+                return Ok(Made::Advised("it has zero area".into()));
+            }
             return Ok(Made::One(Shape::Polygon(Polygon::new(p.to_vec()))));
         }
-        if n.iter().any(|v| !(v.length() > 0.0 && v.is_finite())) {
-            return Ok(Made::Dropped("a vertex normal is zero".into()));
-        }
-        let mut order = [0usize, 1, 2];
-        if n[0].dot(geometric) < 0.0 {
-            // Trust the vertex normals: reverse the order, so that the
-            // geometric normal (from the order) agrees with them.
-            self.advise_at(
-                at,
-                "triangle's vertex normals disagree with its vertex order: the order is reversed",
-            );
-            order = [0, 2, 1];
-            if !with_uv {
-                // Keep the as-written uv at the vertices (11.2: p1 (0, 0),
-                // p2 (1, 0), p3 (0, 1)), now interpolated.
-                uvs = [Vec2::ZERO, Vec2::X, Vec2::Y];
+        Ok(match smooth_triangle(p, n, uvs) {
+            SmoothTriangle::ZeroArea => Made::Advised("it has zero area".into()),
+            SmoothTriangle::ZeroNormal => Made::Dropped("a vertex normal is zero".into()),
+            SmoothTriangle::Made { patch, reversed } => {
+                if reversed {
+                    self.advise_at(
+                        at,
+                        "triangle's vertex normals disagree with its vertex order: the order is reversed",
+                    );
+                }
+                Made::One(Shape::Patch(patch))
             }
-        }
-        let mut patch = Patch::new(order.map(|i| p[i]).to_vec(), order.map(|i| n[i]).to_vec());
-        if with_uv || order != [0, 1, 2] {
-            patch.uvs = Some(Box::new(order.map(|i| uvs[i]).to_vec()));
-        }
-        Ok(Made::One(Shape::Patch(patch)))
+        })
     }
 
     fn polygon(&mut self) -> PResult<Made> {
@@ -358,26 +334,107 @@ impl Parser<'_> {
                 v.len()
             )));
         }
-        // Newell's normal: zero for a polygon without area.
-        let mut normal = Vec3::ZERO;
-        for (i, a) in v.iter().enumerate() {
-            let b = v[(i + 1) % v.len()];
-            normal += Vec3::new(
-                (a.y - b.y) * (a.z + b.z),
-                (a.z - b.z) * (a.x + b.x),
-                (a.x - b.x) * (a.y + b.y),
-            );
-        }
-        if !(normal.length() > 0.0 && normal.is_finite()) {
+        if !polygon_has_area(&v) {
             return Ok(Made::Dropped("it has no area".into()));
         }
         Ok(Made::One(Shape::Polygon(Polygon::new(v))))
     }
 }
 
+/// The cone or cylinder a `cone` (`cylinder`: the radii are equal) statement
+/// makes, or why it is dropped: equal radii within EPS make a cylinder,
+/// ends are ordered narrow first as Rayshade does (11.2).
+pub(crate) fn cone_as_read(
+    bottom: Vec3,
+    rb: f32,
+    top: Vec3,
+    rt: f32,
+    cylinder: bool,
+) -> Result<Cone, String> {
+    let axis = top - bottom;
+    if cylinder && rb <= 0.0 {
+        return Err(format!("radius {rb} is not positive"));
+    }
+    if !cylinder && (rb < 0.0 || rt < 0.0 || (rb < EPS && rt < EPS)) {
+        return Err(format!("radii {rb} and {rt} (negative, or both zero)"));
+    }
+    if axis.length() < EPS || !axis.is_finite() {
+        return Err("its ends coincide".to_string());
+    }
+    Ok(if (rb - rt).abs() < EPS {
+        Cone::new(bottom, rb, top, rb, false)
+    } else {
+        let (a, ra, b, rb2) = uv::narrow_first(bottom, rb, top, rt);
+        Cone::new(a, ra, b, rb2, false)
+    })
+}
+
+/// What a Phong-shaded `triangle` (uv `None`) or `triangleuv` statement
+/// with these vertices and normals makes.
+pub(crate) enum SmoothTriangle {
+    ZeroArea,
+    ZeroNormal,
+    /// `reversed`: the vertex normals disagreed with the vertex order, which
+    /// was reversed to agree with them.
+    Made {
+        patch: Patch,
+        reversed: bool,
+    },
+}
+
+/// The Phong triangle of 11.2 as the reader builds it (the scene writer
+/// asks the same question to find the statement that makes a patch).
+pub(crate) fn smooth_triangle(
+    p: [Vec3; 3],
+    n: [Vec3; 3],
+    uvs: Option<[Vec2; 3]>,
+) -> SmoothTriangle {
+    let geometric = (p[1] - p[0]).cross(p[2] - p[1]);
+    if !(geometric.length() > 0.0 && geometric.is_finite()) {
+        return SmoothTriangle::ZeroArea;
+    }
+    if n.iter().any(|v| !(v.length() > 0.0 && v.is_finite())) {
+        return SmoothTriangle::ZeroNormal;
+    }
+    let mut order = [0usize, 1, 2];
+    let with_uv = uvs.is_some();
+    let mut uvs = uvs.unwrap_or([Vec2::ZERO; 3]);
+    if n[0].dot(geometric) < 0.0 {
+        // Trust the vertex normals: reverse the order, so that the
+        // geometric normal (from the order) agrees with them.
+        order = [0, 2, 1];
+        if !with_uv {
+            // Keep the as-written uv at the vertices (11.2: p1 (0, 0),
+            // p2 (1, 0), p3 (0, 1)), now interpolated.
+            uvs = [Vec2::ZERO, Vec2::X, Vec2::Y];
+        }
+    }
+    let reversed = order != [0, 1, 2];
+    let mut patch = Patch::new(order.map(|i| p[i]).to_vec(), order.map(|i| n[i]).to_vec());
+    if with_uv || reversed {
+        patch.uvs = Some(Box::new(order.map(|i| uvs[i]).to_vec()));
+    }
+    SmoothTriangle::Made { patch, reversed }
+}
+
+/// Whether `poly` keeps these vertices: Newell's normal is zero for a
+/// polygon without area.
+pub(crate) fn polygon_has_area(v: &[Vec3]) -> bool {
+    let mut normal = Vec3::ZERO;
+    for (i, a) in v.iter().enumerate() {
+        let b = v[(i + 1) % v.len()];
+        normal += Vec3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
+    }
+    normal.length() > 0.0 && normal.is_finite()
+}
+
 /// The end discs of a capped solid around the axis from `bottom` to `top`,
 /// normals outward; a pointed end (radius below EPS) needs none.
-fn caps(bottom: Vec3, rb: f32, top: Vec3, rt: f32) -> Vec<Shape> {
+pub(crate) fn caps(bottom: Vec3, rb: f32, top: Vec3, rt: f32) -> Vec<Shape> {
     let axis = top - bottom;
     [(rb, bottom, -axis), (rt, top, axis)]
         .into_iter()

@@ -31,6 +31,18 @@ pub struct View {
     shutter: Option<(f64, usize)>,
 }
 
+/// `crop` as kept: clamped to 0..1 and each pair sorted, as Rayshade does
+/// (5.5).
+pub(crate) fn crop_as_read(c: [f64; 4]) -> [f64; 4] {
+    let c = c.map(|x| x.clamp(0.0, 1.0));
+    [
+        c[0].min(c[1]),
+        c[0].max(c[1]),
+        c[2].min(c[3]),
+        c[2].max(c[3]),
+    ]
+}
+
 impl Parser<'_> {
     pub(super) fn view_statement(&mut self, k: Kw) -> PResult<()> {
         let at = self.offset();
@@ -137,15 +149,9 @@ impl Parser<'_> {
                     .iter()
                     .enumerate()
                 {
-                    c[i] = self.real(what)?.clamp(0.0, 1.0);
+                    c[i] = self.real(what)?;
                 }
-                // Sorted and clamped as Rayshade does (5.5).
-                let c = [
-                    c[0].min(c[1]),
-                    c[0].max(c[1]),
-                    c[2].min(c[3]),
-                    c[2].max(c[3]),
-                ];
+                let c = crop_as_read(c);
                 self.b.options().crop = Some(c);
             }
             _ => {}
