@@ -10,3 +10,4 @@ mod nff_tokens;
 pub mod nff_write;
 pub mod printf_g;
 pub mod rayshade;
+pub mod rayshade_write;
