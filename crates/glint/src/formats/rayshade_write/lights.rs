@@ -67,7 +67,7 @@ fn single_kind(kind: &LightKind) -> Result<String, String> {
             inner,
             outer,
         } => {
-            if !(inner <= outer) {
+            if inner > outer {
                 return Err(format!(
                     "the spotlight's inner angle {inner} exceeds its outer angle {outer}"
                 ));

@@ -155,6 +155,21 @@ impl<'a, 'h> TreeWriter<'a, 'h> {
         Ok(depth)
     }
 
+    /// `head`, the members of its block, `end`; the depth of it all. `at`:
+    /// the indent, nesting level and place of the head.
+    fn block_statement(
+        &mut self,
+        head: &str,
+        members: &[Node],
+        labels: &dyn Fn(usize) -> String,
+        (indent, level, place): (usize, u32, &str),
+    ) -> Result<u32, Error> {
+        self.line(indent, head);
+        let d = self.block(members, labels, indent + 1, level + 1, place)?;
+        self.line(indent, "end");
+        Ok(1 + d)
+    }
+
     /// Writes one node (after `prefix` on its first line); its depth as the
     /// reader counts it.
     fn item(
@@ -205,29 +220,15 @@ impl<'a, 'h> TreeWriter<'a, 'h> {
                             format!("grid {x} {y} {z}")
                         }
                     };
-                    self.line(indent, &format!("{prefix}{head}"));
-                    let d = self.block(
-                        &a.children,
-                        &|j| format!("child {j}"),
-                        indent + 1,
-                        level + 1,
-                        place,
-                    )?;
-                    self.line(indent, "end");
-                    1 + d
+                    let head = format!("{prefix}{head}");
+                    let at = (indent, level, place);
+                    self.block_statement(&head, &a.children, &|j| format!("child {j}"), at)?
                 }
             }
             Node::Csg(c) => {
-                self.line(indent, &format!("{prefix}{}", c.op.name()));
-                let d = self.block(
-                    &c.operands,
-                    &|j| format!("operand {}", ["A", "B"][j.min(1)]),
-                    indent + 1,
-                    level + 1,
-                    place,
-                )?;
-                self.line(indent, "end");
-                1 + d
+                let head = format!("{prefix}{}", c.op.name());
+                let label = |j: usize| format!("operand {}", ["A", "B"][j.min(1)]);
+                self.block_statement(&head, &c.operands, &label, (indent, level, place))?
             }
             Node::Instance(i) => {
                 let k = i.object.0 as usize;

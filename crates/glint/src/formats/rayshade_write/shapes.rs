@@ -59,7 +59,7 @@ pub(super) fn primitive_statement(
                 triple(n, "normal")?
             )
         }
-        Shape::Cone(c) => format!("{}", ConeForm::of(c)?.text(&s)?),
+        Shape::Cone(c) => ConeForm::of(c)?.text(&s)?,
         Shape::Torus(t) => {
             let made = Torus::new(
                 t.centre(),
@@ -116,7 +116,7 @@ fn sphere(x: &Sphere) -> Result<String, String> {
     if x.inside_only {
         return Err("an inside-only sphere (NFF's negative radius) has no Rayshade form".into());
     }
-    if !(x.radius >= EPS) {
+    if x.radius.is_nan() || x.radius < EPS {
         return Err(format!(
             "a sphere of radius {} (the reader drops it)",
             x.radius

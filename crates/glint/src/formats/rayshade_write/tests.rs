@@ -182,8 +182,22 @@ fn numbers_are_the_shortest_text_that_reads_back() {
     assert_eq!(f32_text(1e-30), "1e-30");
     assert_eq!(f64_text(0.1), "0.1");
     assert_eq!(f64_text(1e300), "1e300");
-    // Some f32s read wrongly through f64 from their shortest f32 text
-    // (double rounding); those get the f64 text of their exact value.
+    // One positive f32 (and its negative) reads wrongly through f64 from
+    // its shortest f32 text, by double rounding (found by trying all of
+    // them); it gets the f64 text of its exact value.
+    let odd = 7.038531e-26f32;
+    assert_ne!(
+        (("7.038531e-26".parse::<f64>().unwrap()) as f32).to_bits(),
+        odd.to_bits()
+    );
+    for v in [odd, -odd] {
+        let text = f32_text(v);
+        assert_eq!(
+            (text.parse::<f64>().unwrap() as f32).to_bits(),
+            v.to_bits(),
+            "{text}"
+        );
+    }
     let mut bits = 0x3f80_0000u32;
     let mut checked = 0;
     while checked < 200_000 {

@@ -20,10 +20,10 @@ pub(super) fn camera_lines(c: &Camera, window: Option<[u32; 4]>) -> Result<Vec<S
         ));
     }
     let d = c.at - c.from;
-    if !(d.length() >= 1e-5) {
+    if d.length() < 1e-5 {
         return Err("eyep and lookp are the same point".into());
     }
-    if !(d.normalize().cross(c.up).length() >= 1e-5) {
+    if d.normalize().cross(c.up).length() < 1e-5 {
         return Err("the up vector is zero or parallel to the viewing direction".into());
     }
     let mut lines = vec![
@@ -56,13 +56,13 @@ pub(super) fn camera_lines(c: &Camera, window: Option<[u32; 4]>) -> Result<Vec<S
     }
     lines.push(format!("screen {} {}", c.width, c.height));
     if c.aperture.to_bits() != 0 {
-        if !(c.aperture >= 0.0) {
+        if c.aperture < 0.0 {
             return Err(format!("the aperture {} is negative", c.aperture));
         }
         lines.push(format!("aperture {}", real32(c.aperture, "aperture")?));
     }
     if let Some(f) = c.focal_distance {
-        if !(f > 0.0) {
+        if f.is_nan() || f <= 0.0 {
             return Err(format!("the focal distance {f} is not positive"));
         }
         lines.push(format!("focaldist {}", real32(f, "focaldist")?));
@@ -194,7 +194,7 @@ pub(super) fn atmosphere_line(a: &Atmosphere) -> Result<Option<String>, String> 
     if *a == Atmosphere::default() {
         return Ok(None);
     }
-    if !(a.index > 0.0) {
+    if a.index.is_nan() || a.index <= 0.0 {
         return Err(format!("the atmosphere index {} is not positive", a.index));
     }
     let mut text = format!("atmosphere {}", real(a.index, "atmosphere index")?);
