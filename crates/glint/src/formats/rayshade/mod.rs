@@ -13,10 +13,10 @@
 //! start time known from the first pass.
 
 mod expr;
-mod lexer;
-mod lights;
-mod objects;
-mod parser;
+pub(crate) mod lexer;
+pub(crate) mod lights;
+pub(crate) mod objects;
+pub(crate) mod parser;
 mod pp_define;
 mod pp_directives;
 mod pp_expr;
@@ -26,8 +26,8 @@ mod pp_map;
 mod pp_reader;
 mod pp_token;
 pub mod preprocess;
-mod primitives;
-mod statements;
+pub(crate) mod primitives;
+pub(crate) mod statements;
 mod surfaces;
 mod textures;
 mod transforms;
@@ -46,7 +46,7 @@ use crate::scene::{Scene, TreeBuilder};
 use preprocess::{PreprocessOptions, Preprocessed};
 
 /// The reader's limits, which other builders of scene trees keep too.
-pub use lights::MAX_AREA_CELLS;
+pub use lights::{MAX_AREA_CELLS, MAX_LIGHTS};
 pub use objects::MAX_GRID_CELLS;
 pub use parser::MAX_NESTING;
 
