@@ -1,17 +1,50 @@
-//! Image writers, chosen by the output's extension: PNG (through the
-//! `image` crate) and binary PPM (P6, written here). Both are 8 bits per
-//! channel, quantised by `Image::to_rgb8` (clamp, `round(255 v)`, no gamma).
+//! Images in and out, the format chosen by the file's extension: PNG (8 or
+//! 16 bits, through the `image` crate), the netpbm formats PPM and PGM,
+//! PFM and OpenEXR (32-bit float, the linear values unclamped), and the
+//! Utah Raster Toolkit's RLE. Integer formats are quantised by clamping to
+//! [0, 1] and rounding (`round(255 v)`, `round(65535 v)`), with no gamma;
+//! greyscale files hold each pixel's luminance (`render::luminance`).
+//! Reading gives the linear values back: an integer sample `k` of maximum
+//! `m` is `k / m`, so an 8-bit file read and written again is unchanged.
 
 use std::path::Path;
 
 use super::atomic::write_atomically;
-use crate::render::Image;
+use super::{exr, netpbm, pfm, png, rle};
+use crate::render::{Channels, Image};
 use crate::{Error, Result};
+
+/// The most pixels an image read from a file may have: 8192 × 8192. A
+/// header is checked against it before anything is allocated, so a
+/// corrupt or hostile size costs nothing.
+pub const MAX_PIXELS: u64 = 1 << 26;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ImageFormat {
     Png,
+    /// Binary PPM (P6) when written; P3 and P6 read.
     Ppm,
+    /// Binary PGM (P5) when written, always grey; P2 and P5 read.
+    Pgm,
+    Pfm,
+    Exr,
+    Rle,
+}
+
+/// Bits per sample of the integer formats.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BitDepth {
+    #[default]
+    Eight,
+    Sixteen,
+}
+
+/// How an image is written, beyond its format.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct WriteOptions {
+    /// Luminance in one channel instead of colour.
+    pub grey: bool,
+    pub bit_depth: BitDepth,
 }
 
 impl ImageFormat {
@@ -24,92 +57,174 @@ impl ImageFormat {
         match ext.as_str() {
             "png" => Ok(ImageFormat::Png),
             "ppm" | "pnm" => Ok(ImageFormat::Ppm),
+            "pgm" => Ok(ImageFormat::Pgm),
+            "pfm" => Ok(ImageFormat::Pfm),
+            "exr" => Ok(ImageFormat::Exr),
+            "rle" => Ok(ImageFormat::Rle),
             _ => Err(Error::Invalid(format!(
-                "{}: unknown image format '{}' (expected .png or .ppm)",
+                "{}: unknown image format '{}' (expected .png, .ppm, .pgm, .pfm, .exr or .rle)",
                 path.display(),
                 ext
             ))),
         }
     }
-}
 
-/// The file's bytes in `format`.
-pub fn encode(image: &Image, format: ImageFormat) -> Result<Vec<u8>> {
-    let rgb = image.to_rgb8();
-    match format {
-        ImageFormat::Ppm => {
-            let mut out = format!("P6\n{} {}\n255\n", image.width, image.height).into_bytes();
-            out.extend_from_slice(&rgb);
-            Ok(out)
+    pub fn name(self) -> &'static str {
+        match self {
+            ImageFormat::Png => "PNG",
+            ImageFormat::Ppm => "PPM",
+            ImageFormat::Pgm => "PGM",
+            ImageFormat::Pfm => "PFM",
+            ImageFormat::Exr => "OpenEXR",
+            ImageFormat::Rle => "Utah RLE",
         }
-        ImageFormat::Png => {
-            let mut out = Vec::new();
-            let encoder = ::image::codecs::png::PngEncoder::new(&mut out);
-            ::image::ImageEncoder::write_image(
-                encoder,
-                &rgb,
-                image.width,
-                image.height,
-                ::image::ExtendedColorType::Rgb8,
-            )
-            .map_err(|e| Error::Invalid(format!("PNG encoding failed: {e}")))?;
-            Ok(out)
+    }
+
+    /// Refuses what the format cannot hold: 16 bits in RLE (8 only) or
+    /// in the float formats.
+    pub fn check(self, options: &WriteOptions) -> Result<()> {
+        let sixteen = matches!(self, ImageFormat::Png | ImageFormat::Ppm | ImageFormat::Pgm);
+        if options.bit_depth == BitDepth::Sixteen && !sixteen {
+            let why = match self {
+                ImageFormat::Rle => "8 bits a channel only",
+                _ => "32-bit floating point, keeping the unclamped values",
+            };
+            return Err(Error::Invalid(format!(
+                "--bit-depth 16 needs .png, .ppm or .pgm: {} is {why}",
+                self.name()
+            )));
+        }
+        Ok(())
+    }
+
+    fn channels(self, options: &WriteOptions) -> Channels {
+        if options.grey || self == ImageFormat::Pgm {
+            Channels::Grey
+        } else {
+            Channels::Rgb
         }
     }
 }
 
-/// Writes `image` to `path` in the format its extension names, atomically.
+/// The file's bytes in `format`, 8-bit colour.
+pub fn encode(image: &Image, format: ImageFormat) -> Result<Vec<u8>> {
+    encode_with(image, format, &WriteOptions::default())
+}
+
+/// The file's bytes in `format` as `options` say.
+pub fn encode_with(image: &Image, format: ImageFormat, options: &WriteOptions) -> Result<Vec<u8>> {
+    format.check(options)?;
+    let channels = format.channels(options);
+    let sixteen = options.bit_depth == BitDepth::Sixteen;
+    match format {
+        ImageFormat::Png => png::encode(image, channels, sixteen),
+        ImageFormat::Ppm | ImageFormat::Pgm => Ok(netpbm::encode(image, channels, sixteen)),
+        ImageFormat::Pfm => Ok(pfm::encode(image, channels)),
+        ImageFormat::Exr => exr::encode(image, channels),
+        ImageFormat::Rle => rle::encode(&rle_raster(image, channels)),
+    }
+}
+
+/// Writes `image` to `path` in the format its extension names, 8-bit
+/// colour, atomically.
 pub fn write_image(image: &Image, path: &Path) -> Result<()> {
+    write_image_with(image, path, &WriteOptions::default())
+}
+
+/// Writes `image` to `path` as `options` say, atomically: a failure leaves
+/// no file.
+pub fn write_image_with(image: &Image, path: &Path, options: &WriteOptions) -> Result<()> {
     let format = ImageFormat::from_path(path)?;
-    let bytes = encode(image, format).map_err(|e| Error::Image {
+    let bytes = encode_with(image, format, options).map_err(|e| Error::Image {
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
     write_atomically(path, &bytes)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::math::Color;
+/// Reads an image of any format glint writes, chosen by the extension.
+/// Grey files give grey colours; alpha is dropped (as `rletopnm` drops it).
+pub fn read_image(path: &Path) -> Result<Image> {
+    let format = ImageFormat::from_path(path)?;
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    decode(&bytes, format, path)
+}
 
-    fn sample() -> Image {
-        let mut img = Image::new(3, 2);
-        img.pixels[0] = Color::new(1.0, 0.5, 0.0);
-        img.pixels[5] = Color::new(2.0, -1.0, 0.2);
-        img
-    }
-
-    #[test]
-    fn ppm_header_and_bytes() {
-        let bytes = encode(&sample(), ImageFormat::Ppm).unwrap();
-        let header = b"P6\n3 2\n255\n";
-        assert_eq!(&bytes[..header.len()], header);
-        let body = &bytes[header.len()..];
-        assert_eq!(body.len(), 18);
-        assert_eq!(&body[..3], &[255, 128, 0]);
-        assert_eq!(&body[15..], &[255, 0, 51]);
-    }
-
-    #[test]
-    fn png_decodes_to_the_same_pixels() {
-        let bytes = encode(&sample(), ImageFormat::Png).unwrap();
-        let back = ::image::load_from_memory(&bytes).unwrap().to_rgb8();
-        assert_eq!(back.dimensions(), (3, 2));
-        assert_eq!(back.into_raw(), sample().to_rgb8());
-    }
-
-    #[test]
-    fn format_follows_the_extension() {
-        assert_eq!(
-            ImageFormat::from_path(Path::new("a/b.PNG")).unwrap(),
-            ImageFormat::Png
-        );
-        assert_eq!(
-            ImageFormat::from_path(Path::new("b.ppm")).unwrap(),
-            ImageFormat::Ppm
-        );
-        assert!(ImageFormat::from_path(Path::new("b.gif")).is_err());
-        assert!(ImageFormat::from_path(Path::new("noext")).is_err());
+/// Decodes a file's bytes; `name` is the file, for messages.
+pub fn decode(bytes: &[u8], format: ImageFormat, name: &Path) -> Result<Image> {
+    match format {
+        ImageFormat::Png => png::decode(bytes, name),
+        ImageFormat::Ppm | ImageFormat::Pgm => netpbm::decode(bytes, name),
+        ImageFormat::Pfm => pfm::decode(bytes, name),
+        ImageFormat::Exr => exr::decode(bytes, name),
+        ImageFormat::Rle => {
+            let raster = rle::decode(bytes, name)?;
+            let channels = if raster.channels == 1 {
+                Channels::Grey
+            } else {
+                Channels::Rgb
+            };
+            let values: Vec<f32> = raster.samples.iter().map(|&v| v as f32 / 255.0).collect();
+            Image::from_samples(raster.width, raster.height, channels, &values)
+                .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
+        }
     }
 }
+
+/// The 8-bit raster of `image` for the RLE writer. Its background is the
+/// commonest colour, so that the writer skips most pixels of a render.
+fn rle_raster(image: &Image, channels: Channels) -> rle::Raster {
+    let samples: Vec<u8> = image
+        .samples(channels)
+        .into_iter()
+        .map(crate::render::quantize)
+        .collect();
+    let n = channels.count();
+    let mut counts = std::collections::HashMap::new();
+    for p in samples.chunks_exact(n) {
+        *counts.entry(p).or_insert(0usize) += 1;
+    }
+    let background = counts
+        .into_iter()
+        .max_by_key(|&(p, count)| (count, std::cmp::Reverse(p)))
+        .map(|(p, _)| p.to_vec());
+    rle::Raster {
+        width: image.width,
+        height: image.height,
+        channels: n as u8,
+        samples,
+        alpha: None,
+        background,
+        comments: Vec::new(),
+    }
+}
+
+/// A decoding error naming the file.
+pub(crate) fn image_error(name: &Path, message: impl Into<String>) -> Error {
+    Error::Image {
+        path: name.to_path_buf(),
+        message: message.into(),
+    }
+}
+
+/// Refuses an image of no pixels or of more than `MAX_PIXELS`, before its
+/// pixels are allocated.
+pub(crate) fn check_size(name: &Path, width: u32, height: u32) -> Result<()> {
+    let pixels = width as u64 * height as u64;
+    if pixels == 0 {
+        return Err(image_error(
+            name,
+            format!("the image is {width}x{height}: no pixels"),
+        ));
+    }
+    if pixels > MAX_PIXELS {
+        return Err(image_error(
+            name,
+            format!("the image is {width}x{height}, more than the {MAX_PIXELS} pixels glint reads"),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,12 +1,17 @@
-//! Scene readers and writers, and image writers.
+//! Scene readers and writers, and image readers and writers.
 
 pub mod atomic;
+mod exr;
 pub mod file_access;
 pub mod heightfield;
 pub mod image;
 pub mod load;
+mod netpbm;
 pub mod nff;
 mod nff_tokens;
 pub mod nff_write;
+mod pfm;
+mod png;
 pub mod printf_g;
 pub mod rayshade;
+pub mod rle;

@@ -17,7 +17,7 @@ mod trace_state;
 mod tracer;
 
 pub use camera::EyeRays;
-pub use image::{quantize, Image};
+pub use image::{luminance, quantize, quantize16, Channels, Image};
 pub use rayshade_tracer::{spot_factor, RayshadeTracer};
 pub use sampling::{random_pair, sample_offset, strata};
 pub use shadow_cache::ShadowCacheMode;
