@@ -15,12 +15,14 @@ macro_rules! outln {
 }
 
 mod bench_cmd;
+mod convert_cmd;
 mod gen_cmd;
 mod info_cmd;
 mod options;
 mod progress;
 mod render_cmd;
 mod source;
+mod stereo_cmd;
 
 use std::process::ExitCode;
 
@@ -47,6 +49,10 @@ enum Command {
     Bench(bench_cmd::BenchArgs),
     /// Print what a scene holds: primitives, bounds, camera, lights, materials
     Info(info_cmd::InfoArgs),
+    /// Convert an image to another format (.png, .ppm, .pgm, .pfm, .exr, .rle)
+    Convert(convert_cmd::ConvertArgs),
+    /// Combine a left and a right eye's images into an anaglyph
+    Stereo(stereo_cmd::StereoArgs),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +62,8 @@ fn main() -> ExitCode {
         Command::Gen(a) => gen_cmd::run(a),
         Command::Bench(a) => bench_cmd::run(a),
         Command::Info(a) => info_cmd::run(a),
+        Command::Convert(a) => convert_cmd::run(a),
+        Command::Stereo(a) => stereo_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

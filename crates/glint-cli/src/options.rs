@@ -1,9 +1,13 @@
 //! Options shared by `render` and `bench`: how to trace, not where to write.
 
+use std::path::Path;
+
 use clap::Args;
 use glint::accel::AccelOptions;
+use glint::formats::image::{BitDepth, ImageFormat, WriteOptions};
 use glint::formats::load::{parse_define, LoadOptions};
 use glint::formats::nff::NffOptions;
+use glint::render::stereo::{Anaglyph, StereoColors};
 use glint::render::{SettingsOverrides, ShadowCacheMode};
 use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 
@@ -88,6 +92,75 @@ impl ReadOptions {
             strict: self.strict,
             ..LoadOptions::default()
         }
+    }
+}
+
+/// How images are written (render, convert, stereo).
+#[derive(Args, Clone, Debug)]
+pub struct ImageOptions {
+    /// Write luminance in one channel (0.30 R + 0.59 G + 0.11 B, as the Utah Raster Toolkit); a .pgm output is always grey
+    #[arg(long)]
+    pub grey: bool,
+    /// Bits a sample of PNG, PPM and PGM outputs: 8 or 16 (RLE has 8 only; EXR and PFM are 32-bit float)
+    #[arg(long, value_name = "8|16", default_value = "8", value_parser = parse_bit_depth)]
+    pub bit_depth: BitDepth,
+}
+
+impl ImageOptions {
+    pub fn write_options(&self) -> WriteOptions {
+        WriteOptions {
+            grey: self.grey,
+            bit_depth: self.bit_depth,
+        }
+    }
+
+    /// Refuses an output whose format is unknown or cannot hold what was
+    /// asked, before any work is done.
+    pub fn check(&self, path: &Path) -> glint::Result<()> {
+        ImageFormat::from_path(path)?.check(&self.write_options())
+    }
+}
+
+fn parse_bit_depth(s: &str) -> Result<BitDepth, String> {
+    match s {
+        "8" => Ok(BitDepth::Eight),
+        "16" => Ok(BitDepth::Sixteen),
+        _ => Err(format!("'{s}' is not a bit depth (expected 8 or 16)")),
+    }
+}
+
+/// How two eyes make an anaglyph (render --anaglyph, stereo).
+#[derive(Args, Clone, Debug)]
+pub struct AnaglyphOptions {
+    /// The glasses: red-blue (as rlestereo), red-green (rlestereo -g) or red-cyan
+    #[arg(long, default_value = "red-blue", value_parser = parse_colors)]
+    pub colors: StereoColors,
+    /// Factor of the left eye's luminance (rlestereo's -l)
+    #[arg(long, default_value_t = 0.7, value_parser = parse_scale)]
+    pub left_scale: f32,
+    /// Factor of the right eye's luminance (rlestereo's -r)
+    #[arg(long, default_value_t = 1.0, value_parser = parse_scale)]
+    pub right_scale: f32,
+}
+
+impl AnaglyphOptions {
+    pub fn anaglyph(&self) -> Anaglyph {
+        Anaglyph {
+            colors: self.colors,
+            left_scale: self.left_scale,
+            right_scale: self.right_scale,
+        }
+    }
+}
+
+fn parse_colors(s: &str) -> Result<StereoColors, String> {
+    s.parse().map_err(|e: glint::Error| e.to_string())
+}
+
+fn parse_scale(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("'{s}' is not a factor (a number from 0)")),
     }
 }
 

@@ -1,15 +1,18 @@
-//! `glint render`: one scene to one image, with optional statistics.
+//! `glint render`: one scene to one image, with optional statistics; or,
+//! with `--stereo`, to both eyes of a stereo pair (written as
+//! OUT-left.EXT and OUT-right.EXT) and, with `--anaglyph`, their anaglyph.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args;
 use glint::formats::atomic::write_atomically;
-use glint::formats::image::{write_image, ImageFormat};
+use glint::formats::image::write_image_with;
+use glint::render::RenderOutput;
 use glint::stats::Times;
 use glint::{Error, PreparedScene};
 
-use crate::options::TraceOptions;
+use crate::options::{AnaglyphOptions, ImageOptions, TraceOptions};
 use crate::progress::Bar;
 use crate::source;
 
@@ -17,9 +20,22 @@ use crate::source;
 pub struct RenderArgs {
     /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
-    /// Output image; the format follows the extension (.png, .ppm)
-    #[arg(short, long, default_value = "glint.png")]
-    pub output: PathBuf,
+    /// Output image; the format follows the extension (.png, .ppm, .pgm, .pfm, .exr, .rle; default glint.png). With --stereo the eyes go to OUT-left.EXT and OUT-right.EXT
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub image: ImageOptions,
+    /// Render a stereo pair: the eye moved half the eye separation left and right, looking at the same point (Rayshade's -l and -r)
+    #[arg(long)]
+    pub stereo: bool,
+    /// With --stereo: also write the pair's anaglyph to OUT (the eyes are then written only if -o is given)
+    #[arg(long, value_name = "OUT", requires = "stereo")]
+    pub anaglyph: Option<PathBuf>,
+    /// With --stereo: the distance between the eyes (default: the scene's eyesep)
+    #[arg(long, value_name = "D", requires = "stereo", value_parser = parse_separation)]
+    pub eye_separation: Option<f32>,
+    #[command(flatten)]
+    pub anaglyph_options: AnaglyphOptions,
     #[command(flatten)]
     pub trace: TraceOptions,
     /// Print a statistics report after the render
@@ -37,7 +53,10 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let start = Instant::now();
     args.trace.apply_threads();
     // Refuse a bad output name or option before doing any work.
-    ImageFormat::from_path(&args.output)?;
+    let outputs = outputs(args);
+    for path in outputs.iter().chain(&args.anaglyph) {
+        args.image.check(path)?;
+    }
     let scheme = args.trace.scheme()?;
     let loaded = source::load(args.scene.as_deref(), &args.trace.reading.load())?;
     if !args.quiet {
@@ -47,7 +66,17 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     }
     let scene = loaded.scene;
     let settings = args.trace.settings(&scene, scheme);
-    let prepared = PreparedScene::new(
+    let separation = match (args.stereo, args.eye_separation) {
+        (false, _) => None,
+        (true, Some(d)) => Some(d),
+        (true, None) => Some(scene.camera.eye_separation.ok_or_else(|| {
+            Error::Invalid(
+                "--stereo needs an eye separation: the scene's eyesep or --eye-separation D"
+                    .to_string(),
+            )
+        })?),
+    };
+    let mut prepared = PreparedScene::new(
         scene,
         scheme.accel,
         args.trace.compile(),
@@ -55,15 +84,37 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     )?;
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
-    let out = prepared.render(&settings, None, &bar)?;
+    let images: Vec<RenderOutput> = match separation {
+        None => vec![prepared.render(&settings, None, &bar)?],
+        Some(d) => prepared.render_stereo(&settings, d, &bar)?.into(),
+    };
     let trace = trace_start.elapsed().as_secs_f64();
     bar.finish();
     let write_start = Instant::now();
-    write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
+    let options = args.image.write_options();
+    for (out, path) in images.iter().zip(&outputs) {
+        write_image_with(&out.image, path, &options).map_err(crate::Failure::output)?;
+    }
+    if let (Some(path), [left, right]) = (&args.anaglyph, images.as_slice()) {
+        let combined = args
+            .anaglyph_options
+            .anaglyph()
+            .combine(&left.image, &right.image)?;
+        // The anaglyph is colour whatever --grey says of the eyes.
+        let colour = glint::formats::image::WriteOptions {
+            grey: false,
+            ..options
+        };
+        write_image_with(&combined, path, &colour).map_err(crate::Failure::output)?;
+    }
     let write = write_start.elapsed().as_secs_f64();
+    let mut counters = images[0].counters.clone();
+    for out in &images[1..] {
+        counters += out.counters.clone();
+    }
     let report = prepared.stats_report(
         &settings,
-        &out.counters,
+        &counters,
         Times {
             parse: loaded.seconds,
             build: prepared.build_seconds,
@@ -82,4 +133,38 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         crate::emit(&report.to_text())?;
     }
     Ok(())
+}
+
+/// The images a render writes: OUT, or with `--stereo` OUT-left.EXT and
+/// OUT-right.EXT (none when only the anaglyph was asked for).
+fn outputs(args: &RenderArgs) -> Vec<PathBuf> {
+    let out = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("glint.png"));
+    match (args.stereo, &args.output, &args.anaglyph) {
+        (false, _, _) => vec![out],
+        (true, None, Some(_)) => Vec::new(),
+        (true, _, _) => vec![eye_path(&out, "left"), eye_path(&out, "right")],
+    }
+}
+
+/// `dir/name.ext` becomes `dir/name-EYE.ext`.
+fn eye_path(path: &Path, eye: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}-{eye}.{}", ext.to_string_lossy()),
+        None => format!("{stem}-{eye}"),
+    };
+    path.with_file_name(name)
+}
+
+fn parse_separation(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(d) if d.is_finite() && d > 0.0 => Ok(d),
+        _ => Err(format!("'{s}' is not a positive eye separation")),
+    }
 }

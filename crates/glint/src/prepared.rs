@@ -9,6 +9,7 @@ use std::time::Instant;
 
 use crate::accel::{AccelKind, AccelOptions};
 use crate::geometry::{compile_scene, CompileOptions, CompiledObject, CompiledScene};
+use crate::render::stereo::{eye_camera, Eye};
 use crate::render::{Progress, RenderOutput, RenderSettings, Window};
 use crate::scene::{PrimitiveCounts, Scene, TreeCounts};
 use crate::stats::{Counters, SettingsReport, StatsReport, Times};
@@ -162,6 +163,26 @@ impl PreparedScene {
         progress: &dyn Progress,
     ) -> crate::Result<RenderOutput> {
         crate::render::render(&self.scene, self.root(), settings, window, progress)
+    }
+
+    /// Renders both eyes of a stereo pair `separation` apart, left first
+    /// (`render::stereo::eye_camera`); the scene's camera is as it was
+    /// afterwards.
+    pub fn render_stereo(
+        &mut self,
+        settings: &RenderSettings,
+        separation: f32,
+        progress: &dyn Progress,
+    ) -> crate::Result<[RenderOutput; 2]> {
+        let centre = self.scene.camera;
+        let mut eye = |e| {
+            self.scene.camera = eye_camera(&centre, e, separation);
+            let out = self.render(settings, None, progress);
+            self.scene.camera = centre;
+            out
+        };
+        let left = eye(Eye::Left)?;
+        Ok([left, eye(Eye::Right)?])
     }
 }
 

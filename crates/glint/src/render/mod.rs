@@ -13,6 +13,7 @@ mod image;
 mod rayshade_tracer;
 mod sampling;
 pub mod shadow_cache;
+pub mod stereo;
 mod trace_state;
 mod tracer;
 
