@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 seconds=${1:-30}
 shift || true
-targets=(nff rayshade_preprocess rayshade heightfield render_tiny)
+targets=(nff rayshade_preprocess rayshade heightfield render_tiny rle)
 
 ./seed-corpora.sh
 cargo +nightly fuzz build --sanitizer none

@@ -3,12 +3,13 @@
 # files: the small SPD reference scenes (decompressed), the Rayshade
 # examples, glint's own scene, and a few heightfields written here (spec
 # rayshade.md section 15: an int32 n, then n*n float32, little- or
-# big-endian). The corpora are not committed: libFuzzer adds what it finds
+# big-endian) and Utah RLE images (rle(5): a 15-byte header, background,
+# colour map, comments, then instructions). The corpora are not committed: libFuzzer adds what it finds
 # to them, and this script only adds seeds, never deletes what is there.
 set -euo pipefail
 cd "$(dirname "$0")"
 data=../crates/glint/tests/data
-mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny}
+mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny,rle}
 
 # NFF: the size-1 and size-2 SPD scenes under 40 KB (the full-size ones
 # are hundreds of KB each) and scenes/glint.nff.
@@ -49,3 +50,19 @@ printf '\x00\x00\x00\x03' > $hf/ramp3-be.hf
 for k in 00 3e 3f 40 40 41 41 42 42; do printf "\\x$k\\x00\\x00\\x00" >> $hf/ramp3-be.hf; done
 printf '\xff\xff\xff\x7f\x00\x00\x00\x00' > $hf/bad-header.hf
 cp ../fuzz/sandbox/hf.bin $hf/sandbox.hf
+
+# Utah RLE: what pnmtorle writes of a 3 x 2 image (with a comment), a grey
+# image with a background to clear to and a long run, RGB with alpha, a
+# palette (a 3-channel colour map of 2 entries on a grey image), and a
+# header with no EOF.
+rle=corpus/rle
+printf '\x52\xcc\0\0\0\0\x03\0\x02\0\x0a\x03\x08\0\x08\0''\x04\0H=x\0' > $rle/pnmtorle.rle
+printf '\x02\0\x05\x02\xff\x01\x04\0\x02\x01\x05\x02\0\x02\x05\0\x02\x02\x05\x02\x80\x03\x06\0' >> $rle/pnmtorle.rle
+printf '\x01\x01\x02\0\x06\x02\x10\0\x02\x01\x06\x02\x20\0\x02\x02\x06\x02\x30\0\x07\0' >> $rle/pnmtorle.rle
+printf '\x52\xcc\0\0\0\0\x2c\x01\x03\0\x01\x01\x08\0\x08\x21' > $rle/grey-clear.rle
+printf '\x41\0\x01\0\x02\0\x43\0\x0a\0\x46\0\x1f\x01\x07\0\x07\0' >> $rle/grey-clear.rle
+printf '\x52\xcc\0\0\0\0\x02\0\x01\0\x06\x03\x08\0\x08\0' > $rle/alpha.rle
+printf '\x02\xff\x05\x01\xff\x80\x02\0\x06\x01\x10\0\x02\x01\x05\x01\x01\x02\x02\x02\x06\x01\x33\0\x07\0' >> $rle/alpha.rle
+printf '\x52\xcc\0\0\0\0\x02\0\x01\0\x02\x01\x08\x03\x01\0' > $rle/palette.rle
+printf '\0\x10\0\x20\0\x30\0\x40\0\x50\0\xff''\x02\0\x05\x01\0\x01\x07\0' >> $rle/palette.rle
+printf '\x52\xcc\0\0\0\0\x01\0\x01\0\x02\x03\x08\0\x08\0''\x02\0\x06\0\x05\0' > $rle/no-eof.rle

@@ -25,7 +25,7 @@ impl<'a> Bytes<'a> {
             return Err(image_error(
                 self.name,
                 format!(
-                    "the file ends at byte {} inside {what} (truncated?)",
+                    "the file ends at byte {}, in {what} (truncated?)",
                     self.data.len()
                 ),
             ));
@@ -75,7 +75,7 @@ pub fn decode(data: &[u8], name: &Path) -> Result<Raster> {
     let mut channel: Option<u8> = None;
     loop {
         let at = bytes.at;
-        let code = bytes.byte("an instruction (the file has no EOF instruction)")?;
+        let code = bytes.byte("the instructions, before their EOF")?;
         let short = bytes.byte("an instruction's operand")?;
         let operand = if code & LONG != 0 {
             bytes.word("a long instruction's operand")? as usize
@@ -203,7 +203,8 @@ fn read_header(bytes: &mut Bytes) -> Result<Header> {
         bytes.take(1, "the filler byte after the header")?;
         None
     };
-    let entries = 1usize << cmaplen;
+    // cmaplen means nothing without a map (pnmtorle writes 8 there).
+    let entries = if ncmap > 0 { 1usize << cmaplen } else { 0 };
     let mut colormap = Vec::with_capacity(ncmap as usize);
     for _ in 0..ncmap {
         let words = bytes.take(2 * entries, "the colour map")?;

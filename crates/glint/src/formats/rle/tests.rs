@@ -250,6 +250,13 @@ fn damaged_files_are_refused() {
 }
 
 #[test]
+fn a_colour_map_length_without_a_map_is_ignored() {
+    // Found by fuzzing: cmaplen 255 with no map channels once overflowed.
+    let f = [0x52, 0xcc, 0, 0, 0, 0, 1, 0, 1, 0, FLAG_NO_BACKGROUND, 1, 8, 0, 255, 0, EOF, 0];
+    assert_eq!(decode(&f, Path::new("m.rle")).unwrap().samples, [0]);
+}
+
+#[test]
 fn the_writer_refuses_what_readers_cannot_take() {
     let mut r = raster(2, 1, 3, |_, _, _| 0);
     r.width = MAX_SIDE + 1;
