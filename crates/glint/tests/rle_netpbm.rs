@@ -44,26 +44,6 @@ fn netpbm(program: &str, args: &[&str], input: &[u8]) -> Vec<u8> {
     out.stdout
 }
 
-fn raster(width: u32, height: u32, channels: u8, f: impl Fn(u32, u32, u8) -> u8) -> Raster {
-    let mut samples = Vec::new();
-    for y in 0..height {
-        for x in 0..width {
-            for c in 0..channels {
-                samples.push(f(x, y, c));
-            }
-        }
-    }
-    Raster {
-        width,
-        height,
-        channels,
-        samples,
-        alpha: None,
-        background: None,
-        comments: Vec::new(),
-    }
-}
-
 /// A netpbm file's samples (8-bit, P5 or P6), as glint reads them.
 fn pnm_samples(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
     let grey = bytes.starts_with(b"P5");
@@ -128,13 +108,13 @@ fn netpbm_bytes(r: &Raster) -> Vec<u8> {
 
 fn edge_cases() -> Vec<(&'static str, Raster)> {
     let mut cases = vec![
-        ("1x1", raster(1, 1, 3, |_, _, c| 60 * c + 7)),
-        ("1x1 grey", raster(1, 1, 1, |_, _, _| 200)),
+        ("1x1", Raster::from_fn(1, 1, 3, |_, _, c| 60 * c + 7)),
+        ("1x1 grey", Raster::from_fn(1, 1, 1, |_, _, _| 200)),
         (
             // Runs of 1 between neighbours that differ, a run of 256, one
             // of 300, and byte data longer than 255, on 700-pixel lines.
             "wide lines",
-            raster(700, 3, 3, |x, y, c| match x {
+            Raster::from_fn(700, 3, 3, |x, y, c| match x {
                 0..256 => 9 + c,
                 256..556 => 250 - y as u8,
                 _ => ((x * 7 + c as u32 * 31 + y) % 256) as u8,
@@ -142,10 +122,10 @@ fn edge_cases() -> Vec<(&'static str, Raster)> {
         ),
         (
             "single-pixel runs",
-            raster(41, 2, 1, |x, y, _| ((x + y) % 2 * 255) as u8),
+            Raster::from_fn(41, 2, 1, |x, y, _| ((x + y) % 2 * 255) as u8),
         ),
     ];
-    let mut background = raster(300, 260, 3, |x, y, c| {
+    let mut background = Raster::from_fn(300, 260, 3, |x, y, c| {
         if y % 50 == 0 && x > 100 {
             (x % 256) as u8 ^ c
         } else {
@@ -155,7 +135,7 @@ fn edge_cases() -> Vec<(&'static str, Raster)> {
     background.background = Some(vec![12, 34, 56]);
     background.comments = vec!["image_gamma=1.0".into(), "HISTORY=glint test".into()];
     cases.push(("background lines and pixels, comments", background));
-    let mut alpha = raster(270, 4, 3, |x, y, c| {
+    let mut alpha = Raster::from_fn(270, 4, 3, |x, y, c| {
         (x as u8).wrapping_mul(3) ^ (y as u8 + c)
     });
     alpha.alpha = Some(

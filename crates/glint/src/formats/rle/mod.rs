@@ -50,6 +50,33 @@ pub struct Raster {
     pub comments: Vec<String>,
 }
 
+impl Raster {
+    /// A raster of no alpha, background or comments whose sample of
+    /// channel `c` at pixel `(x, y)` (rows from the top) is `f(x, y, c)`.
+    pub fn from_fn(
+        width: u32,
+        height: u32,
+        channels: u8,
+        f: impl Fn(u32, u32, u8) -> u8,
+    ) -> Raster {
+        let mut samples = Vec::with_capacity(width as usize * height as usize * channels as usize);
+        for y in 0..height {
+            for x in 0..width {
+                samples.extend((0..channels).map(|c| f(x, y, c)));
+            }
+        }
+        Raster {
+            width,
+            height,
+            channels,
+            samples,
+            alpha: None,
+            background: None,
+            comments: Vec::new(),
+        }
+    }
+}
+
 const MAGIC: u16 = 0xCC52;
 const HEADER_LEN: usize = 15;
 

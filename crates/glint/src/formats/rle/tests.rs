@@ -6,26 +6,6 @@ use std::path::Path;
 
 use super::*;
 
-fn raster(width: u32, height: u32, channels: u8, f: impl Fn(u32, u32, u8) -> u8) -> Raster {
-    let mut samples = Vec::new();
-    for y in 0..height {
-        for x in 0..width {
-            for c in 0..channels {
-                samples.push(f(x, y, c));
-            }
-        }
-    }
-    Raster {
-        width,
-        height,
-        channels,
-        samples,
-        alpha: None,
-        background: None,
-        comments: Vec::new(),
-    }
-}
-
 fn back(r: &Raster) -> Raster {
     decode(&encode(r).unwrap(), Path::new("t.rle")).unwrap()
 }
@@ -58,7 +38,7 @@ fn reads_what_pnmtorle_writes() {
 
 #[test]
 fn round_trips_colour_grey_alpha_background_and_comments() {
-    let mut r = raster(7, 5, 3, |x, y, c| {
+    let mut r = Raster::from_fn(7, 5, 3, |x, y, c| {
         ((x * 40 + y * 7 + c as u32 * 90) % 256) as u8
     });
     assert_eq!(back(&r), r);
@@ -66,7 +46,7 @@ fn round_trips_colour_grey_alpha_background_and_comments() {
     r.comments = vec!["image_gamma=1.0".into(), "HISTORY=glint".into()];
     r.alpha = Some((0..35).map(|i| (i * 9) as u8).collect());
     assert_eq!(back(&r), r);
-    let mut g = raster(4, 3, 1, |x, y, _| (x * y) as u8);
+    let mut g = Raster::from_fn(4, 3, 1, |x, y, _| (x * y) as u8);
     g.background = Some(vec![0]);
     assert_eq!(back(&g), g);
 }
@@ -74,7 +54,7 @@ fn round_trips_colour_grey_alpha_background_and_comments() {
 #[test]
 fn background_pixels_and_lines_are_skipped() {
     // A 300 x 300 black image with one grey pixel: no pixel data but its own.
-    let mut r = raster(
+    let mut r = Raster::from_fn(
         300,
         300,
         1,
@@ -93,7 +73,7 @@ fn background_pixels_and_lines_are_skipped() {
 fn long_lines_runs_and_single_pixels() {
     // 900 wide: a run of 300, single pixels between distinct neighbours,
     // a run of exactly 256 and byte data longer than 255.
-    let r = raster(900, 2, 3, |x, y, c| match x {
+    let r = Raster::from_fn(900, 2, 3, |x, y, c| match x {
         0..300 => 7 + c,
         300..556 => 200,
         _ => ((x * 3 + y + c as u32) % 251) as u8,
@@ -115,13 +95,13 @@ fn long_lines_runs_and_single_pixels() {
         "344 bytes"
     );
     assert_eq!(back(&r), r);
-    let one = raster(1, 1, 3, |_, _, c| c * 100);
+    let one = Raster::from_fn(1, 1, 3, |_, _, c| c * 100);
     assert_eq!(back(&one), one);
 }
 
 #[test]
 fn runs_are_used_only_where_they_pay() {
-    let r = raster(
+    let r = Raster::from_fn(
         10,
         1,
         1,
@@ -130,7 +110,7 @@ fn runs_are_used_only_where_they_pay() {
     let bytes = encode(&r).unwrap();
     // No background: SetColor then one ByteData of ten.
     assert_eq!(&bytes[16..20], &[SET_COLOR, 0, BYTE_DATA, 9]);
-    let r = raster(20, 1, 1, |x, _, _| if x < 12 { 5 } else { x as u8 });
+    let r = Raster::from_fn(20, 1, 1, |x, _, _| if x < 12 { 5 } else { x as u8 });
     let bytes = encode(&r).unwrap();
     assert_eq!(&bytes[18..22], &[RUN_DATA, 11, 5, 0]);
     assert_eq!(back(&r), r);
@@ -218,7 +198,7 @@ fn clear_first_fills_with_the_background_else_zero() {
 
 #[test]
 fn damaged_files_are_refused() {
-    let good = encode(&raster(3, 2, 3, |x, _, _| x as u8 * 50)).unwrap();
+    let good = encode(&Raster::from_fn(3, 2, 3, |x, _, _| x as u8 * 50)).unwrap();
     assert!(error(b"P6").contains("shorter than its 15-byte header"));
     let mut magic = good.clone();
     magic[0] = 0;
@@ -252,16 +232,35 @@ fn damaged_files_are_refused() {
 #[test]
 fn a_colour_map_length_without_a_map_is_ignored() {
     // Found by fuzzing: cmaplen 255 with no map channels once overflowed.
-    let f = [0x52, 0xcc, 0, 0, 0, 0, 1, 0, 1, 0, FLAG_NO_BACKGROUND, 1, 8, 0, 255, 0, EOF, 0];
+    let f = [
+        0x52,
+        0xcc,
+        0,
+        0,
+        0,
+        0,
+        1,
+        0,
+        1,
+        0,
+        FLAG_NO_BACKGROUND,
+        1,
+        8,
+        0,
+        255,
+        0,
+        EOF,
+        0,
+    ];
     assert_eq!(decode(&f, Path::new("m.rle")).unwrap().samples, [0]);
 }
 
 #[test]
 fn the_writer_refuses_what_readers_cannot_take() {
-    let mut r = raster(2, 1, 3, |_, _, _| 0);
+    let mut r = Raster::from_fn(2, 1, 3, |_, _, _| 0);
     r.width = MAX_SIDE + 1;
     assert!(encode(&r).is_err());
-    let mut r = raster(2, 1, 3, |_, _, _| 0);
+    let mut r = Raster::from_fn(2, 1, 3, |_, _, _| 0);
     r.samples.pop();
     assert!(encode(&r).is_err());
 }
