@@ -17,6 +17,7 @@ macro_rules! outln {
 mod bench_cmd;
 mod gen_cmd;
 mod info_cmd;
+mod mode_args;
 mod options;
 mod progress;
 mod render_cmd;

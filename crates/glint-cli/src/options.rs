@@ -263,6 +263,8 @@ impl TraceOptions {
                 two_sided: self.two_sided,
                 threads: self.threads,
                 shadow_cache: scheme.shadow_cache,
+                // `render` sets its --mode on the settings (mode_args.rs).
+                ..SettingsOverrides::default()
             },
         )
     }

@@ -9,6 +9,7 @@ use glint::formats::image::{write_image, ImageFormat};
 use glint::stats::Times;
 use glint::{Error, PreparedScene};
 
+use crate::mode_args::ModeArgs;
 use crate::options::TraceOptions;
 use crate::progress::Bar;
 use crate::source;
@@ -22,6 +23,8 @@ pub struct RenderArgs {
     pub output: PathBuf,
     #[command(flatten)]
     pub trace: TraceOptions,
+    #[command(flatten)]
+    pub modes: ModeArgs,
     /// Print a statistics report after the render
     #[arg(long)]
     pub stats: bool,
@@ -46,22 +49,40 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         }
     }
     let scene = loaded.scene;
-    let settings = args.trace.settings(&scene, scheme);
-    let prepared = PreparedScene::new(
-        scene,
-        scheme.accel,
-        args.trace.compile(),
-        &args.trace.accel_options(),
-    )?;
+    let mut settings = args.trace.settings(&scene, scheme);
+    settings.mode = args.modes.mode;
+    let window = args.modes.window(&settings)?;
+    let compile = args.trace.compile();
+    let checkpoint = args.modes.checkpoint(
+        &scene,
+        format!(
+            "{} {} {}",
+            scheme.name(),
+            compile.polygons.name(),
+            compile.triangle_test.name()
+        ),
+    );
+    // Only the wireframe draws the tree: the others release it.
+    let prepare = if settings.mode == glint::render::RenderMode::Wireframe {
+        PreparedScene::new_keeping_tree
+    } else {
+        PreparedScene::new
+    };
+    let prepared = prepare(scene, scheme.accel, compile, &args.trace.accel_options())?;
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
-    let out = prepared.render(&settings, None, &bar)?;
+    let out = prepared.render_resuming(&settings, window, &bar, checkpoint.as_ref())?;
     let trace = trace_start.elapsed().as_secs_f64();
     bar.finish();
     let write_start = Instant::now();
     write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
     let write = write_start.elapsed().as_secs_f64();
-    let report = prepared.stats_report(
+    if let Some(spec) = &checkpoint {
+        // The image holds it all now; a stale checkpoint could only be
+        // refused or resumed into the same image.
+        let _ = std::fs::remove_file(&spec.path);
+    }
+    let mut report = prepared.stats_report(
         &settings,
         &out.counters,
         Times {
@@ -72,6 +93,22 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             total: start.elapsed().as_secs_f64(),
         },
     );
+    if let Some(w) = window {
+        report.sections.insert(
+            "crop".to_string(),
+            serde_json::json!({ "x0": w.x0, "y0": w.y0, "x1": w.x1, "y1": w.y1 }),
+        );
+    }
+    if checkpoint.is_some() {
+        report.sections.insert(
+            "checkpoint".to_string(),
+            serde_json::json!({
+                "tiles": out.tiles,
+                "from_checkpoint": out.tiles_resumed,
+                "traced": out.tiles - out.tiles_resumed,
+            }),
+        );
+    }
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;

@@ -79,6 +79,8 @@ fn render<'py>(
             two_sided,
             threads: bounded("threads", threads, 1..=1024)?,
             shadow_cache: named("shadow_cache", shadow_cache)?,
+            // Python takes the modes later; the default renders as before.
+            mode: glint::render::RenderMode::Full,
         },
         accel: named("accel", accel)?,
         accel_options: glint::accel::AccelOptions {

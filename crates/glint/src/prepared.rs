@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use crate::accel::{AccelKind, AccelOptions};
 use crate::geometry::{compile_scene, CompileOptions, CompiledObject, CompiledScene};
-use crate::render::{Progress, RenderOutput, RenderSettings, Window};
+use crate::render::{CheckpointSpec, Progress, RenderOutput, RenderSettings, Window};
 use crate::scene::{PrimitiveCounts, Scene, TreeCounts};
 use crate::stats::{Counters, SettingsReport, StatsReport, Times};
 
@@ -30,23 +30,15 @@ pub struct PreparedScene {
 impl PreparedScene {
     /// Compiles `scene` with the scheme `accel` for every object.
     pub fn new(
-        mut scene: Scene,
+        scene: Scene,
         accel: AccelKind,
         compile: impl Into<CompileOptions>,
         options: &AccelOptions,
     ) -> crate::Result<PreparedScene> {
-        let compile = compile.into();
-        let (compiled, counts, build_seconds) = compiled(&scene, accel, compile, options)?;
-        scene.world = Vec::new();
-        scene.objects = Vec::new();
-        Ok(PreparedScene {
-            scene,
-            compiled,
-            counts,
-            accel,
-            compile,
-            build_seconds,
-        })
+        let mut prepared = PreparedScene::new_keeping_tree(scene, accel, compile, options)?;
+        prepared.scene.world = Vec::new();
+        prepared.scene.objects = Vec::new();
+        Ok(prepared)
     }
 
     /// As `new`, leaving `scene` as it is (for renders of one scene with
@@ -74,6 +66,26 @@ impl PreparedScene {
                 options: scene.options.clone(),
                 atmosphere: scene.atmosphere.clone(),
             },
+            compiled,
+            counts,
+            accel,
+            compile,
+            build_seconds,
+        })
+    }
+
+    /// As `new`, keeping the scene's tree, which the wireframe mode draws
+    /// (the other modes need only the compiled form).
+    pub fn new_keeping_tree(
+        scene: Scene,
+        accel: AccelKind,
+        compile: impl Into<CompileOptions>,
+        options: &AccelOptions,
+    ) -> crate::Result<PreparedScene> {
+        let compile = compile.into();
+        let (compiled, counts, build_seconds) = compiled(&scene, accel, compile, options)?;
+        Ok(PreparedScene {
+            scene,
             compiled,
             counts,
             accel,
@@ -110,6 +122,7 @@ impl PreparedScene {
         times: Times,
     ) -> StatsReport {
         let report_settings = SettingsReport {
+            mode: settings.mode.name().to_string(),
             accel: self.accel.name().to_string(),
             spd: settings.spd,
             max_depth: settings.max_depth,
@@ -128,6 +141,7 @@ impl PreparedScene {
             counters,
             times,
         );
+        self.mode_sections(settings, counters, &mut report);
         let (name, section) = self.root().accel.stats_section(counters);
         report.sections.insert(name.to_string(), section);
         if let Some((name, section)) =
@@ -161,7 +175,60 @@ impl PreparedScene {
         window: Option<Window>,
         progress: &dyn Progress,
     ) -> crate::Result<RenderOutput> {
-        crate::render::render(&self.scene, self.root(), settings, window, progress)
+        self.render_resuming(settings, window, progress, None)
+    }
+
+    /// `render` with a checkpoint: finished tiles are saved as they come,
+    /// and those a resumed checkpoint holds are not traced again. The
+    /// wireframe mode needs the scene's tree: prepare with
+    /// `new_keeping_tree` for it.
+    pub fn render_resuming(
+        &self,
+        settings: &RenderSettings,
+        window: Option<Window>,
+        progress: &dyn Progress,
+        checkpoint: Option<&CheckpointSpec>,
+    ) -> crate::Result<RenderOutput> {
+        if settings.mode == crate::render::RenderMode::Wireframe
+            && self.scene.world.is_empty()
+            && self.counts.primitives.total > 0
+        {
+            return Err(crate::Error::Invalid(
+                "the wireframe mode draws the scene tree, which this prepared scene released (prepare it with PreparedScene::new_keeping_tree)".to_string(),
+            ));
+        }
+        crate::render::render_resuming(
+            &self.scene,
+            self.root(),
+            settings,
+            window,
+            progress,
+            checkpoint,
+        )
+    }
+
+    /// What the wireframe and hidden-line modes drew, and where the tiles
+    /// came from, as sections of the statistics.
+    fn mode_sections(
+        &self,
+        settings: &RenderSettings,
+        counters: &Counters,
+        report: &mut StatsReport,
+    ) {
+        use crate::render::RenderMode;
+        let section = match settings.mode {
+            RenderMode::Wireframe => serde_json::json!({
+                "segments": counters.segments,
+                "line_pixels": counters.line_pixels,
+            }),
+            RenderMode::HiddenLine => serde_json::json!({
+                "line_pixels": counters.line_pixels,
+            }),
+            _ => return,
+        };
+        report
+            .sections
+            .insert(settings.mode.name().replace('-', "_"), section);
     }
 }
 

@@ -60,6 +60,10 @@ pub struct Counters {
     /// `SimpleKind`.
     pub simple_tests: [u64; 16],
     pub simple_hits: [u64; 16],
+    /// Wireframe mode: projected segments drawn (after clipping).
+    pub segments: u64,
+    /// Wireframe and hidden-line modes: pixels drawn as lines.
+    pub line_pixels: u64,
 }
 
 impl AddAssign for Counters {
@@ -93,6 +97,8 @@ impl AddAssign for Counters {
         self.instance_hits += o.instance_hits;
         self.csg_tests += o.csg_tests;
         self.csg_hits += o.csg_hits;
+        self.segments += o.segments;
+        self.line_pixels += o.line_pixels;
         for k in 0..16 {
             self.simple_tests[k] += o.simple_tests[k];
             self.simple_hits[k] += o.simple_hits[k];
@@ -109,6 +115,9 @@ impl Counters {
 
 #[derive(Clone, Debug, Serialize)]
 pub struct SettingsReport {
+    /// The render mode: `full`, `no-shadows`, `quick`, `hidden-line` or
+    /// `wireframe`.
+    pub mode: String,
     pub accel: String,
     pub spd: bool,
     pub max_depth: u32,
@@ -274,7 +283,8 @@ impl StatsReport {
         );
         let _ = writeln!(
             out,
-            "settings     accel {}{}, {} triangles, {}, depth {}, {} thread(s), {} sample(s){}",
+            "settings     mode {}, accel {}{}, {} triangles, {}, depth {}, {} thread(s), {} sample(s){}",
+            s.mode,
             s.accel,
             if s.shadow_cache == "off" {
                 String::new()

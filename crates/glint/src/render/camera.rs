@@ -91,6 +91,27 @@ impl EyeRays {
             + self.up * (self.half_height - y - self.shift_y);
         Ray::new(self.origin, dir)
     }
+
+    /// How far in front of the eye `p` lies, in units of the distance to
+    /// the image plane: positive in front, 0 in the eye's plane.
+    #[inline]
+    pub fn depth(&self, p: Vec3) -> f32 {
+        (p - self.origin).dot(self.forward) / self.forward.length_squared()
+    }
+
+    /// The image point `(x, y)` where `p` appears: the inverse of `ray`,
+    /// for a `p` in front of the eye (`depth(p) > 0`). The basis vectors
+    /// are orthogonal, so each coordinate is one projection.
+    #[inline]
+    pub fn project(&self, p: Vec3) -> (f32, f32) {
+        let v = (p - self.origin) / self.depth(p);
+        let a = v.dot(self.right) / self.right.length_squared();
+        let b = v.dot(self.up) / self.up.length_squared();
+        (
+            a - self.shift_x + self.half_width,
+            self.half_height - self.shift_y - b,
+        )
+    }
 }
 
 #[cfg(test)]
@@ -122,6 +143,23 @@ mod tests {
         assert!((bottom.dir - Vec3::new(0.0, -1.0, -1.0).normalize()).length() < 1e-6);
         // Right of the image is +x when looking down -z with y up.
         assert!(eye.ray(100.5, 50.5).dir.x > 0.0);
+    }
+
+    #[test]
+    fn projection_inverts_the_eye_rays() {
+        let mut rayshade = camera();
+        rayshade.projection = Projection::Rayshade { vertical: None };
+        for cam in [camera(), rayshade] {
+            let eye = EyeRays::new(&cam, 120, 90);
+            for (x, y) in [(0.0, 0.0), (60.0, 45.0), (119.5, 3.25), (7.0, 89.0)] {
+                let ray = eye.ray(x, y);
+                let p = ray.origin + ray.dir * 13.0;
+                assert!(eye.depth(p) > 0.0);
+                let (px, py) = eye.project(p);
+                assert!((px - x).abs() < 1e-3 && (py - y).abs() < 1e-3, "{px} {py}");
+            }
+            assert!(eye.depth(cam.from - (cam.at - cam.from)) < 0.0);
+        }
     }
 
     #[test]

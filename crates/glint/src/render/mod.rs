@@ -9,15 +9,22 @@
 //! pixel corners — (w+1)·(h+1) eye rays — and averages each pixel's four.
 
 mod camera;
+pub mod checkpoint;
+mod fnv;
+mod hidden_line;
 mod image;
+mod mode;
 mod rayshade_tracer;
 mod sampling;
 pub mod shadow_cache;
 mod trace_state;
 mod tracer;
+pub mod wireframe;
 
 pub use camera::EyeRays;
+pub use checkpoint::{Checkpoint, CheckpointSpec};
 pub use image::{quantize, Image};
+pub use mode::{brightest_light, RenderMode};
 pub use rayshade_tracer::{spot_factor, RayshadeTracer};
 pub use sampling::{random_pair, sample_offset, strata};
 pub use shadow_cache::ShadowCacheMode;
@@ -55,6 +62,8 @@ pub struct RenderSettings {
     pub cutoff: Color,
     /// Rayshade scenes: shadows through transparent surfaces (6.9).
     pub transparent_shadows: bool,
+    /// Which of the five techniques renders (`mode.rs`).
+    pub mode: RenderMode,
 }
 
 impl RenderSettings {
@@ -85,6 +94,7 @@ impl RenderSettings {
             shadow_cache: ShadowCacheMode::Off,
             cutoff: o.cutoff.unwrap_or(Color::splat(0.002)),
             transparent_shadows: o.transparent_shadows(),
+            mode: RenderMode::Full,
         }
     }
 
@@ -106,6 +116,7 @@ impl RenderSettings {
         s.two_sided = o.two_sided;
         s.threads = o.threads.unwrap_or(0) as usize;
         s.shadow_cache = o.shadow_cache;
+        s.mode = o.mode;
         s
     }
 
@@ -131,6 +142,7 @@ pub struct SettingsOverrides {
     pub two_sided: bool,
     pub threads: Option<u32>,
     pub shadow_cache: ShadowCacheMode,
+    pub mode: RenderMode,
 }
 
 /// The largest image rendered in one piece (12 bytes a pixel in memory).
@@ -162,6 +174,18 @@ impl Window {
     pub fn height(&self) -> u32 {
         self.y1 - self.y0
     }
+
+    /// An error unless the window is a non-empty part of a `width` ×
+    /// `height` image.
+    pub fn check_inside(&self, width: u32, height: u32) -> crate::Result<()> {
+        if self.x1 > width || self.y1 > height || self.x0 >= self.x1 || self.y0 >= self.y1 {
+            return Err(crate::Error::Invalid(format!(
+                "window {}..{} x {}..{} is not inside the {width} x {height} image",
+                self.x0, self.x1, self.y0, self.y1
+            )));
+        }
+        Ok(())
+    }
 }
 
 /// Told about each finished tile (from worker threads).
@@ -179,9 +203,15 @@ pub struct RenderOutput {
     /// The window's pixels (the whole image unless a window was asked for).
     pub image: Image,
     pub counters: Counters,
+    /// Tiles of the render, and how many of them came from a checkpoint
+    /// instead of being traced (0 for the modes that do not tile).
+    pub tiles: usize,
+    pub tiles_resumed: usize,
 }
 
-/// Renders `window` (default: the whole image) of the scene.
+/// Renders `window` (default: the whole image) of the scene. The
+/// wireframe mode draws `scene`'s tree, which a `PreparedScene` keeps only
+/// when asked to (`PreparedScene::new_keeping_tree`).
 pub fn render(
     scene: &Scene,
     root: &CompiledObject,
@@ -189,17 +219,21 @@ pub fn render(
     window: Option<Window>,
     progress: &dyn Progress,
 ) -> crate::Result<RenderOutput> {
+    render_resuming(scene, root, settings, window, progress, None)
+}
+
+/// `render`, saving each finished tile to a checkpoint file and, when
+/// resuming, taking the tiles it already holds instead of tracing them.
+pub fn render_resuming(
+    scene: &Scene,
+    root: &CompiledObject,
+    settings: &RenderSettings,
+    window: Option<Window>,
+    progress: &dyn Progress,
+    checkpoint: Option<&CheckpointSpec>,
+) -> crate::Result<RenderOutput> {
     let window = window.unwrap_or(Window::full(settings.width, settings.height));
-    if window.x1 > settings.width
-        || window.y1 > settings.height
-        || window.x0 >= window.x1
-        || window.y0 >= window.y1
-    {
-        return Err(crate::Error::Invalid(format!(
-            "window {}..{} x {}..{} is not inside the {} x {} image",
-            window.x0, window.x1, window.y0, window.y1, settings.width, settings.height
-        )));
-    }
+    window.check_inside(settings.width, settings.height)?;
     let pixels = settings.width as u64 * settings.height as u64;
     if pixels > MAX_PIXELS {
         return Err(crate::Error::Invalid(format!(
@@ -214,10 +248,27 @@ pub fn render(
                 .to_string(),
         ));
     }
+    if checkpoint.is_some()
+        && matches!(
+            settings.mode,
+            RenderMode::Wireframe | RenderMode::HiddenLine
+        )
+    {
+        return Err(crate::Error::Invalid(format!(
+            "--mode {} does not render in tiles: there is nothing to checkpoint",
+            settings.mode
+        )));
+    }
+    if settings.mode == RenderMode::Wireframe {
+        return Ok(wireframe::draw(scene, settings, window));
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.thread_count())
         .build()
         .map_err(|e| crate::Error::Invalid(format!("cannot start render threads: {e}")))?;
+    if settings.mode == RenderMode::HiddenLine {
+        return Ok(pool.install(|| hidden_line::render(scene, root, settings, window)));
+    }
     let tracer = match scene.rules {
         ShadingRules::Nff => AnyTracer::Nff(Tracer::new(
             scene,
@@ -225,6 +276,7 @@ pub fn render(
             settings.max_depth,
             settings.two_sided,
             settings.shadow_cache,
+            settings.mode,
         )),
         ShadingRules::Rayshade => AnyTracer::Rayshade(RayshadeTracer::new(
             scene,
@@ -232,6 +284,7 @@ pub fn render(
             settings.max_depth,
             settings.cutoff,
             settings.transparent_shadows,
+            settings.mode,
         )),
     };
     let eye = EyeRays::new(&scene.camera, settings.width, settings.height);
@@ -246,13 +299,26 @@ pub fn render(
         window
     };
     let tiles = tiles_of(grid, settings.tile_size.max(1));
+    let saved = match checkpoint {
+        Some(spec) => Some(Checkpoint::open(
+            spec,
+            checkpoint::settings_key(settings, window, &spec.scheme),
+            &tiles,
+        )?),
+        None => None,
+    };
     progress.start(tiles.len());
     let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
         tiles
             .par_iter()
+            .enumerate()
             .map_init(
                 || tracer.new_state(),
-                |state, tile| {
+                |state, (index, tile)| {
+                    if let Some(colors) = saved.as_ref().and_then(|s| s.tile(index)) {
+                        progress.tile_done(0);
+                        return (colors.to_vec(), Counters::default());
+                    }
                     let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
                     for y in tile.y0..tile.y1 {
                         // A tile's row is a piece of a scanline: caches start empty.
@@ -265,6 +331,9 @@ pub fn render(
                             });
                         }
                     }
+                    if let Some(s) = &saved {
+                        s.record(index, tile, &colors);
+                    }
                     let c = std::mem::take(&mut state.scratch.counters);
                     progress.tile_done(c.total_rays());
                     (colors, c)
@@ -272,6 +341,10 @@ pub fn render(
             )
             .collect()
     });
+    let tiles_resumed = match saved {
+        Some(s) => s.finish()?,
+        None => 0,
+    };
     let mut samples = Image::new(grid.width(), grid.height());
     let mut counters = Counters::default();
     for (tile, (colors, c)) in tiles.iter().zip(results) {
@@ -287,7 +360,12 @@ pub fn render(
     } else {
         samples
     };
-    Ok(RenderOutput { image, counters })
+    Ok(RenderOutput {
+        image,
+        counters,
+        tiles: tiles.len(),
+        tiles_resumed,
+    })
 }
 
 /// The tracer of the scene's shading rules.
@@ -348,7 +426,7 @@ fn average_corners(corners: &Image) -> Image {
 }
 
 /// Tiles covering `w` in rows from the top.
-fn tiles_of(w: Window, size: u32) -> Vec<Window> {
+pub(crate) fn tiles_of(w: Window, size: u32) -> Vec<Window> {
     let mut tiles = Vec::new();
     let mut y = w.y0;
     while y < w.y1 {

@@ -13,6 +13,7 @@
 //! Extended and area lights are lit from their centres until stochastic
 //! sampling lands.
 
+use super::mode::RenderMode;
 use super::trace_state::TraceState;
 use crate::geometry::{CompiledObject, SurfacePoint};
 use crate::math::{leave, Color, Ray, Vec3};
@@ -33,6 +34,10 @@ pub struct RayshadeTracer<'a> {
     cutoff: Color,
     /// Shadows through transparent surfaces (the default), or opaque.
     transparent_shadows: bool,
+    /// The lights shaded: the scene's, or the brightest one (quick mode).
+    lights: &'a [Light],
+    /// False in `RenderMode::NoShadows`: no shadow rays, lights unoccluded.
+    shadows: bool,
 }
 
 /// The media a ray travels through, innermost last: (index, extinction).
@@ -82,14 +87,17 @@ impl<'a> RayshadeTracer<'a> {
         max_depth: u32,
         cutoff: Color,
         transparent_shadows: bool,
+        mode: RenderMode,
     ) -> RayshadeTracer<'a> {
         RayshadeTracer {
             scene,
             root,
             default_surface: Surface::default_surface(),
-            max_depth: max_depth.saturating_sub(1),
+            max_depth: mode.max_depth(max_depth).saturating_sub(1),
             cutoff,
             transparent_shadows,
+            lights: mode.lights(&scene.lights),
+            shadows: mode.shadows(),
         }
     }
 
@@ -143,7 +151,7 @@ impl<'a> RayshadeTracer<'a> {
         let mirror = d + n * (2.0 * -d.dot(n));
 
         let mut color = surf.ambient * self.scene.ambient;
-        for light in &self.scene.lights {
+        for light in self.lights {
             color += self.light(light, surf, p, n, ng, mirror, state);
         }
 
@@ -258,7 +266,7 @@ impl<'a> RayshadeTracer<'a> {
         intensity: Color,
         state: &mut TraceState,
     ) -> Color {
-        if !light.casts_shadows || surf.noshadow {
+        if !self.shadows || !light.casts_shadows || surf.noshadow {
             return intensity;
         }
         let c = &mut state.scratch.counters;

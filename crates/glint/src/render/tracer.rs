@@ -7,6 +7,7 @@
 //! Shadow rays go through the thread's shadow cache (`shadow_cache.rs`),
 //! keyed by light and position in the ray tree.
 
+use super::mode::RenderMode;
 use super::shadow_cache::{Occluders, RayTreeNode, ShadowCacheMode};
 use super::trace_state::TraceState;
 use crate::geometry::CompiledObject;
@@ -27,6 +28,9 @@ pub struct Tracer<'a> {
     intensity: f32,
     shadow_cache: ShadowCacheMode,
     occluders: Occluders<'a>,
+    /// False in `RenderMode::NoShadows`: every light reaches every point
+    /// that faces it. Fixed per render, so the branch predicts perfectly.
+    shadows: bool,
 }
 
 impl<'a> Tracer<'a> {
@@ -36,26 +40,30 @@ impl<'a> Tracer<'a> {
         max_depth: u32,
         two_sided: bool,
         shadow_cache: ShadowCacheMode,
+        mode: RenderMode,
     ) -> Self {
         Tracer {
             scene,
             root,
-            lights: scene
-                .lights
+            // Quick keeps one light, at the intensity of the scene's count:
+            // the others are switched off, not removed.
+            lights: mode
+                .lights(&scene.lights)
                 .iter()
                 .map(|l| (l.position().unwrap_or(Vec3::ZERO), l.color))
                 .collect(),
-            max_depth: max_depth.max(1),
+            max_depth: mode.max_depth(max_depth).max(1),
             two_sided,
             intensity: scene.light_intensity(),
             shadow_cache,
             occluders: Occluders::new(scene, root),
+            shadows: mode.shadows(),
         }
     }
 
     /// A render thread's state for this tracer: scratch and shadow caches.
     pub fn new_state(&self) -> TraceState {
-        TraceState::new(self.shadow_cache, self.scene.lights.len(), self.max_depth)
+        TraceState::new(self.shadow_cache, self.lights.len(), self.max_depth)
     }
 
     /// The colour seen along an eye ray (counted here).
@@ -103,21 +111,23 @@ impl<'a> Tracer<'a> {
             if n_dot_l <= 0.0 {
                 continue;
             }
-            state.scratch.counters.shadow += 1;
-            let origin = leave(p, ng, l);
-            let shadow = Ray { origin, dir: l };
-            // The light itself is at `distance`; nothing beyond blocks.
-            let t_max = (position - origin).length();
-            if state.shadow_cache.blocked(
-                light_index,
-                node,
-                &shadow,
-                t_max,
-                &self.occluders,
-                &mut state.scratch,
-            ) {
-                state.scratch.counters.shadow_blocked += 1;
-                continue;
+            if self.shadows {
+                state.scratch.counters.shadow += 1;
+                let origin = leave(p, ng, l);
+                let shadow = Ray { origin, dir: l };
+                // The light itself is at `distance`; nothing beyond blocks.
+                let t_max = (position - origin).length();
+                if state.shadow_cache.blocked(
+                    light_index,
+                    node,
+                    &shadow,
+                    t_max,
+                    &self.occluders,
+                    &mut state.scratch,
+                ) {
+                    state.scratch.counters.shadow_blocked += 1;
+                    continue;
+                }
             }
             let mut lit = m.color * (m.kd * n_dot_l);
             if m.ks > 0.0 {
