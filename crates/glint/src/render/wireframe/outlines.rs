@@ -268,7 +268,9 @@ fn polyhedron(planes: &[Plane], emit: &mut dyn FnMut(DVec3, DVec3)) {
                     t0 = t0.max(at / along);
                 }
             }
-            if t0.is_finite() && t1.is_finite() && (t1 - t0) * dd.sqrt() > 2.0 * eps {
+            // The slack `eps` lets a line through a vertex of more than
+            // three planes keep a sliver a few `eps` long: not an edge.
+            if t0.is_finite() && t1.is_finite() && (t1 - t0) * dd.sqrt() > 1e3 * eps {
                 emit(p + d * t0, p + d * t1);
             }
         }
@@ -298,6 +300,23 @@ mod tests {
                 assert!(p.abs().cmpgt(DVec3::splat(0.99999)).all(), "{p}");
             }
         }
+    }
+
+    #[test]
+    fn where_four_faces_meet_no_edge_of_zero_length_is_drawn() {
+        // A square pyramid: its apex is on four planes, and the two pairs
+        // of opposite sides meet only there.
+        let side = |x: f32, y: f32| Plane::new(Vec3::new(x, y, 1.0).normalize(), 0.5_f32.sqrt());
+        let planes = [
+            Plane::new(-Vec3::Z, 0.0),
+            side(1.0, 0.0),
+            side(-1.0, 0.0),
+            side(0.0, 1.0),
+            side(0.0, -1.0),
+        ];
+        let mut edges = Vec::new();
+        polyhedron(&planes, &mut |a, b| edges.push((a, b)));
+        assert_eq!(edges.len(), 8, "{edges:?}");
     }
 
     #[test]
