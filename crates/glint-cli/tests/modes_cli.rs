@@ -233,7 +233,7 @@ fn a_killed_render_resumes_to_the_identical_image() {
         s["checkpoint"]["traced"].as_u64().unwrap(),
     );
     assert_eq!(tiles, 256);
-    assert!(resumed >= 3 && resumed < 256, "{resumed}");
+    assert!((3..256).contains(&resumed), "{resumed}");
     assert_eq!(resumed + traced, tiles);
     // Only the missing tiles were traced: four eye rays a pixel of them.
     assert_eq!(s["rays"]["eye"].as_u64().unwrap(), traced * 16 * 16 * 4);
@@ -246,6 +246,17 @@ fn a_killed_render_resumes_to_the_identical_image() {
     );
     assert_eq!(s["checkpoint"]["from_checkpoint"], 1);
 }
+
+/// A small render of a small scene, quietly.
+const TETRA: [&str; 7] = [
+    "render",
+    "spd:tetra:1",
+    "--width",
+    "40",
+    "--height",
+    "30",
+    "-q",
+];
 
 /// A whole checkpoint of `scene`, left behind by a render whose image could
 /// not be written (a checkpoint is removed only after the image is).
@@ -276,32 +287,11 @@ fn a_complete_checkpoint_traces_nothing_again() {
     let dir = tempfile::tempdir().unwrap();
     let checkpoint = leftover_checkpoint(dir.path(), "spd:tetra:1");
     let (plain, resumed) = (dir.path().join("plain.ppm"), dir.path().join("resumed.ppm"));
-    glint()
-        .args([
-            "render",
-            "spd:tetra:1",
-            "--width",
-            "40",
-            "--height",
-            "30",
-            "-q",
-            "-o",
-        ])
-        .arg(&plain)
-        .assert()
-        .success();
+    glint().args(TETRA).arg("-o").arg(&plain).assert().success();
     let json = dir.path().join("s.json");
     glint()
-        .args([
-            "render",
-            "spd:tetra:1",
-            "--width",
-            "40",
-            "--height",
-            "30",
-            "-q",
-            "--resume",
-        ])
+        .args(TETRA)
+        .arg("--resume")
         .arg("--checkpoint")
         .arg(&checkpoint)
         .arg("--stats-json")
