@@ -77,6 +77,16 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     let write_start = Instant::now();
     write_image(&out.image, &args.output).map_err(crate::Failure::output)?;
     let write = write_start.elapsed().as_secs_f64();
+    if let (Some(spec), false) = (&checkpoint, args.quiet) {
+        if out.tiles_resumed > 0 {
+            eprintln!(
+                "resumed {} of {} tiles from {}",
+                out.tiles_resumed,
+                out.tiles,
+                spec.path.display()
+            );
+        }
+    }
     if let Some(spec) = &checkpoint {
         // The image holds it all now; a stale checkpoint could only be
         // refused or resumed into the same image.
