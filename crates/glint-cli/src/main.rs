@@ -18,6 +18,7 @@ mod bench_cmd;
 mod convert_cmd;
 mod gen_cmd;
 mod info_cmd;
+mod mode_args;
 mod options;
 mod progress;
 mod render_cmd;

@@ -12,6 +12,7 @@ use glint::render::RenderOutput;
 use glint::stats::Times;
 use glint::{Error, PreparedScene};
 
+use crate::mode_args::ModeArgs;
 use crate::options::{AnaglyphOptions, ImageOptions, TraceOptions};
 use crate::progress::Bar;
 use crate::source;
@@ -38,6 +39,8 @@ pub struct RenderArgs {
     pub anaglyph_options: AnaglyphOptions,
     #[command(flatten)]
     pub trace: TraceOptions,
+    #[command(flatten)]
+    pub modes: ModeArgs,
     /// Print a statistics report after the render
     #[arg(long)]
     pub stats: bool,
@@ -65,7 +68,9 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         }
     }
     let scene = loaded.scene;
-    let settings = args.trace.settings(&scene, scheme);
+    let mut settings = args.trace.settings(&scene, scheme);
+    settings.mode = args.modes.mode;
+    let window = args.modes.window(&settings)?;
     let separation = match (args.stereo, args.eye_separation) {
         (false, _) => None,
         (true, Some(d)) => Some(d),
@@ -76,17 +81,28 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             )
         })?),
     };
-    let mut prepared = PreparedScene::new(
-        scene,
-        scheme.accel,
-        args.trace.compile(),
-        &args.trace.accel_options(),
-    )?;
+    let compile = args.trace.compile();
+    let checkpoint = args.modes.checkpoint(
+        &scene,
+        format!(
+            "{} {} {}",
+            scheme.name(),
+            compile.polygons.name(),
+            compile.triangle_test.name()
+        ),
+    );
+    // Only the wireframe draws the tree: the others release it.
+    let prepare = if settings.mode == glint::render::RenderMode::Wireframe {
+        PreparedScene::new_keeping_tree
+    } else {
+        PreparedScene::new
+    };
+    let mut prepared = prepare(scene, scheme.accel, compile, &args.trace.accel_options())?;
     let bar = Bar::new(args.quiet);
     let trace_start = Instant::now();
     let images: Vec<RenderOutput> = match separation {
-        None => vec![prepared.render(&settings, None, &bar)?],
-        Some(d) => prepared.render_stereo(&settings, d, &bar)?.into(),
+        None => vec![prepared.render_resuming(&settings, window, &bar, checkpoint.as_ref())?],
+        Some(d) => prepared.render_stereo(&settings, window, d, &bar)?.into(),
     };
     let trace = trace_start.elapsed().as_secs_f64();
     bar.finish();
@@ -108,11 +124,27 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         write_image_with(&combined, path, &colour).map_err(crate::Failure::output)?;
     }
     let write = write_start.elapsed().as_secs_f64();
-    let mut counters = images[0].counters.clone();
+    let first = &images[0];
+    if let (Some(spec), false) = (&checkpoint, args.quiet) {
+        if first.tiles_resumed > 0 {
+            eprintln!(
+                "resumed {} of {} tiles from {}",
+                first.tiles_resumed,
+                first.tiles,
+                spec.path.display()
+            );
+        }
+    }
+    if let Some(spec) = &checkpoint {
+        // The image holds it all now; a stale checkpoint could only be
+        // refused or resumed into the same image.
+        let _ = std::fs::remove_file(&spec.path);
+    }
+    let mut counters = first.counters.clone();
     for out in &images[1..] {
         counters += out.counters.clone();
     }
-    let report = prepared.stats_report(
+    let mut report = prepared.stats_report(
         &settings,
         &counters,
         Times {
@@ -123,6 +155,22 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             total: start.elapsed().as_secs_f64(),
         },
     );
+    if let Some(w) = window {
+        report.sections.insert(
+            "crop".to_string(),
+            serde_json::json!({ "x0": w.x0, "y0": w.y0, "x1": w.x1, "y1": w.y1 }),
+        );
+    }
+    if checkpoint.is_some() {
+        report.sections.insert(
+            "checkpoint".to_string(),
+            serde_json::json!({
+                "tiles": first.tiles,
+                "from_checkpoint": first.tiles_resumed,
+                "traced": first.tiles - first.tiles_resumed,
+            }),
+        );
+    }
     if let Some(path) = &args.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;
