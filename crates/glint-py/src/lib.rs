@@ -12,6 +12,7 @@ mod build_world;
 mod errors;
 mod handles;
 mod options;
+mod persist;
 mod progress;
 mod scene;
 mod values;
@@ -212,6 +213,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render, m)?)?;
     m.add_function(wrap_pyfunction!(to_uint8, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(persist::_scene_from_text, m)?)?;
     m.add_class::<PyScene>()?;
     m.add_class::<handles::PyNode>()?;
     m.add_class::<handles::PySurface>()?;

@@ -183,17 +183,14 @@ impl PyScene {
     }
 
     /// Whether two scenes hold the same tree, camera, lights, surfaces
-    /// and options (their names aside): a scene built here equals the
-    /// scene read from its Rayshade file.
+    /// and options (their names and their definitions' names aside, which
+    /// only reports show): a scene built here equals the scene read from
+    /// its Rayshade file, and a saved scene the scene it reads back as.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         let Ok(other) = other.cast::<PyScene>() else {
             return false;
         };
-        let mut a = self.to_scene();
-        let mut b = other.borrow().to_scene();
-        a.name.clear();
-        b.name.clear();
-        a == b
+        unnamed(self.to_scene()) == unnamed(other.borrow().to_scene())
     }
 
     /// The whole tree as Rust's debug text (for finding where two scenes
@@ -208,6 +205,15 @@ impl PyScene {
         let p = self.to_scene().primitive_counts();
         format!("<glint.Scene {:?}: {} primitives>", self.base.name, p.total)
     }
+}
+
+/// `scene` without its name and its definitions' names.
+fn unnamed(mut scene: glint::Scene) -> glint::Scene {
+    scene.name.clear();
+    for o in &mut scene.objects {
+        o.name = None;
+    }
+    scene
 }
 
 /// How deeply `node` nests, with the definitions' depths known.

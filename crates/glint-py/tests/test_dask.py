@@ -69,6 +69,19 @@ def test_an_unreachable_scheduler_is_an_error_not_a_hang():
         glint.dask.render("spd:tetra", "tcp://127.0.0.1:9", tiles=2)
 
 
-def test_a_loaded_scene_is_refused_with_a_reason(client):
-    with pytest.raises(TypeError, match="path"):
-        glint.dask.render(glint.load("spd:tetra"), client)
+def test_a_scene_built_in_python_renders_on_the_workers(client):
+    from test_build import every_kind
+
+    built = every_kind()
+    local = glint.render(built, threads=1)
+    remote = glint.dask.render(built, client, tiles=6)
+    assert np.array_equal(local, remote)
+    loaded = glint.load("spd:tetra")
+    options = dict(spd=True, width=40, height=30)
+    assert np.array_equal(glint.dask.render(loaded, client, tiles=4, **options),
+                          glint.render(loaded, **options))
+
+
+def test_what_is_not_a_scene_is_refused_with_a_reason(client):
+    with pytest.raises(TypeError, match="scene: expected a path"):
+        glint.dask.render(42, client)

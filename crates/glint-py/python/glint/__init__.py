@@ -17,6 +17,25 @@ callable given ``(tiles_done, tiles_total)`` from the render's threads, and
 (the JSON schema of ``glint render --stats-json``). The GIL is released
 while rendering.
 
+``Scene`` builds a scene in Python, named after the Rayshade language, the
+same tree the readers fill (``help(glint.Scene)`` lists every method):
+
+>>> s = glint.Scene()
+>>> s.camera(eye=(0, -10, 4), look=(0, 0, 0), up=(0, 0, 1), fov=45, width=160, height=120)
+>>> s.light("point", position=(5, -5, 8), color=(1, 1, 1))
+>>> red = s.surface("red", diffuse=(.8, .1, .1), specular=(.5, .5, .5), specpow=20)
+>>> s.difference(s.box(red, (-1, -1, -1), (1, 1, 1)), s.sphere(red, 1.3, (0, 0, 0)))
+>>> ball = s.define("ball", s.sphere(red, 0.1, (0, 0, 0)))
+>>> s.instance(ball, translate=(1, 2, 0), rotate=((0, 0, 1), 30))
+>>> img = glint.render(s)
+>>> s.save("x.ray")            # Rayshade text that glint.load reads back equal
+
+A node made while building is in the scene unless it is used as an operand,
+a member or a definition. Scenes compare equal when they hold the same tree
+(names aside), pickle through their text (so ``glint.dask`` can send them),
+and ``scene.info()`` is what ``glint info`` prints. ``Node``, ``Surface``
+and ``Object`` are the handles the builder returns.
+
 A scene that cannot be read raises ``glint.SceneError`` (a ``ValueError``)
 with ``file``, ``line`` and ``column``; a bad option raises ``ValueError``
 or ``TypeError`` naming it.
@@ -25,9 +44,9 @@ or ``TypeError`` naming it.
 import numpy as _np
 
 from . import _native
-from ._native import Scene, SceneError, load, render
+from ._native import Node, Object, Scene, SceneError, Surface, load, render
 
-__all__ = ["Scene", "SceneError", "load", "render", "to_uint8"]
+__all__ = ["Node", "Object", "Scene", "SceneError", "Surface", "load", "render", "to_uint8"]
 
 
 def to_uint8(image):

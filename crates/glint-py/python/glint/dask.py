@@ -7,8 +7,11 @@ assembled image is bit for bit the image of one local render, however the
 tiles are cut and whichever workers render them; a worker that dies takes
 only its tasks with it, which Dask runs again elsewhere.
 
-The scene is named by a path (or ``spd:NAME[:SIZE]``) that every worker can
-read: workers read it themselves, so nothing but the name travels.
+The scene is a path (or ``spd:NAME[:SIZE]``) that every worker can read —
+workers read it themselves, so nothing but the name travels — or a
+``glint.Scene`` (built in Python or loaded), which is sent to every worker
+once, pickled as its Rayshade or NFF text, and read back there into the
+same scene.
 
 >>> from distributed import Client
 >>> import glint.dask
@@ -16,6 +19,7 @@ read: workers read it themselves, so nothing but the name travels.
 """
 
 import math
+import uuid
 
 import numpy as np
 
@@ -45,8 +49,11 @@ def _resolution(scene, options):
     """The image size a render of ``scene`` with ``options`` has."""
     width, height = options.get("width"), options.get("height")
     if width is None or height is None:
-        reading = {k: options[k] for k in ("defines", "include", "strict", "lenient") if k in options}
-        own = glint.load(scene, **reading).resolution
+        if isinstance(scene, glint.Scene):
+            own = scene.resolution
+        else:
+            reading = {k: options[k] for k in ("defines", "include", "strict", "lenient") if k in options}
+            own = glint.load(scene, **reading).resolution
         width = own[0] if width is None else width
         height = own[1] if height is None else height
     return width, height
@@ -69,21 +76,25 @@ def _connect(client):
 def submit(scene, client, tiles=16, **options):
     """Starts the render: returns the image's ``(height, width)`` and a list
     of ``(window, future)``, one per tile, for ``assemble``."""
-    if isinstance(scene, glint.Scene):
-        raise TypeError(
-            "scene: pass the scene's path or spd:NAME; each worker reads it itself"
-        )
+    if not isinstance(scene, (str, glint.Scene)) and not hasattr(scene, "__fspath__"):
+        raise TypeError("scene: expected a path, 'spd:NAME[:SIZE]' or a glint.Scene")
     if "window" in options or "progress" in options or "stats" in options:
         raise TypeError("window, progress and stats are not options of glint.dask.render")
     client = _connect(client)
-    size = client.submit(_resolution, scene, options, pure=False).result()
-    width, height = size
+    if isinstance(scene, glint.Scene):
+        # Pickled once (a scene that cannot be, such as one holding a
+        # heightfield, raises TypeError here) and held by every worker.
+        width, height = _resolution(scene, options)
+        held = client.scatter(scene, broadcast=True)
+        label = f"{scene.name}-{uuid.uuid4().hex}"
+    else:
+        scene = str(scene)
+        width, height = client.submit(_resolution, scene, options, pure=False).result()
+        held = scene
+        label = f"{scene}-{hash(repr(sorted(options.items())))}"
     parts = []
     for window in tile_windows(width, height, tiles):
-        future = client.submit(
-            _render_tile, scene, window, options,
-            key=f"glint-tile-{scene}-{window}-{hash(repr(sorted(options.items())))}",
-        )
+        future = client.submit(_render_tile, held, window, options, key=f"glint-tile-{label}-{window}")
         parts.append((window, future))
     return (height, width), parts
 
