@@ -16,6 +16,7 @@ macro_rules! outln {
 
 mod bench_cmd;
 mod convert_cmd;
+mod dask_render;
 mod gen_cmd;
 mod info_cmd;
 mod mode_args;

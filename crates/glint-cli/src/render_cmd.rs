@@ -50,9 +50,18 @@ pub struct RenderArgs {
     /// No progress bar and no warnings
     #[arg(short, long)]
     pub quiet: bool,
+    /// Render on the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786), through the glint Python package ($GLINT_PYTHON, else python3); the image is the local render's, bit for bit
+    #[arg(long, value_name = "ADDRESS")]
+    pub dask: Option<String>,
+    /// With --dask: about how many tiles to cut the image into
+    #[arg(long, value_name = "N", default_value_t = 16, requires = "dask", value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub tiles: u32,
 }
 
 pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
+    if let Some(address) = &args.dask {
+        return crate::dask_render::run(args, address);
+    }
     let start = Instant::now();
     args.trace.apply_threads();
     // Refuse a bad output name or option before doing any work.

@@ -11,6 +11,7 @@ mod build_tree;
 mod build_world;
 mod errors;
 mod handles;
+mod images;
 mod options;
 mod persist;
 mod progress;
@@ -214,6 +215,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(to_uint8, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(persist::_scene_from_text, m)?)?;
+    m.add_function(wrap_pyfunction!(images::write_image, m)?)?;
+    m.add_function(wrap_pyfunction!(images::read_image, m)?)?;
     m.add_class::<PyScene>()?;
     m.add_class::<handles::PyNode>()?;
     m.add_class::<handles::PySurface>()?;

@@ -85,3 +85,45 @@ def test_a_scene_built_in_python_renders_on_the_workers(client):
 def test_what_is_not_a_scene_is_refused_with_a_reason(client):
     with pytest.raises(TypeError, match="scene: expected a path"):
         glint.dask.render(42, client)
+
+
+@pytest.fixture
+def dask_cli(cli, monkeypatch):
+    """The command line, with --dask running this interpreter's glint."""
+    import sys
+
+    monkeypatch.setenv("GLINT_PYTHON", sys.executable)
+    return cli
+
+
+def test_the_command_line_renders_on_the_cluster_byte_for_byte(client, dask_cli, tmp_path):
+    address = client.scheduler.address
+    size = ["--width", "96", "--height", "80"]
+    local, remote = tmp_path / "local.png", tmp_path / "remote.png"
+    dask_cli("render", "spd:gears", "--spd", *size, "-q", "-o", local)
+    run = dask_cli("render", "spd:gears", "--spd", *size, "--dask", address, "--tiles", "12",
+                   "-o", remote)
+    assert run.returncode == 0, run.stderr
+    assert remote.read_bytes() == local.read_bytes()
+    # A Rayshade file, 16-bit: the options reach the workers.
+    ray = tmp_path / "s.ray"
+    ray.write_text("screen 40 30\nsurface r diffuse .8 .2 .2\nsphere r 1 0 0 0\n")
+    dask_cli("render", ray, "--bit-depth", "16", "-q", "-o", local)
+    dask_cli("render", ray, "--bit-depth", "16", "--dask", address, "-o", remote)
+    assert remote.read_bytes() == local.read_bytes()
+
+
+def test_the_command_line_names_what_goes_wrong_on_the_cluster(client, dask_cli, tmp_path):
+    out = tmp_path / "x.png"
+    bad = tmp_path / "bad.ray"
+    bad.write_text("sphere 1 0 0\n")
+    run = dask_cli("render", bad, "--dask", client.scheduler.address, "-o", out, check=False)
+    assert run.returncode == 2, run.stderr
+    assert "bad.ray:2:1" in run.stderr or "bad.ray:1:" in run.stderr, run.stderr
+    run = dask_cli("render", "spd:tetra", "--dask", "tcp://127.0.0.1:9", "-o", out, check=False)
+    assert run.returncode == 1, run.stderr
+    assert "127.0.0.1:9" in run.stderr, run.stderr
+    run = dask_cli("render", "spd:tetra", "--dask", "tcp://127.0.0.1:9", "--stereo", "-o", out,
+                   check=False)
+    assert run.returncode == 2 and "--stereo cannot be combined with --dask" in run.stderr
+    assert not out.exists()

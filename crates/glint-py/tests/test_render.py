@@ -181,3 +181,36 @@ def test_to_uint8_rounds_and_clamps_as_the_writers_do():
     img = np.array([[[-1.0, 0.0, 0.5], [1.0 / 255 * 0.49, 0.999, 7.0]]], dtype=np.float32)
     assert glint.to_uint8(img).tolist() == [[[0, 0, 128], [0, 255, 255]]]
     assert glint.to_uint8(img.astype(np.float64)).dtype == np.uint8
+
+
+@pytest.mark.parametrize("ext, extra", [
+    ("png", []), ("ppm", []), ("pgm", []), ("pfm", []), ("exr", []), ("rle", []),
+    ("png", ["--bit-depth", "16"]), ("png", ["--grey"]),
+])
+def test_written_images_are_the_command_lines_bytes(cli, tmp_path, ext, extra):
+    options = dict(width=40, height=30, spd=True)
+    ours, theirs = tmp_path / f"py.{ext}", tmp_path / f"cli.{ext}"
+    image = glint.render("spd:gears", **options)
+    keywords = {}
+    if "--bit-depth" in extra:
+        keywords["bit_depth"] = 16
+    if "--grey" in extra:
+        keywords["grey"] = True
+    glint.write_image(str(ours), image, **keywords)
+    cli("render", "spd:gears", "--spd", "--width", "40", "--height", "30", "-q", *extra,
+        "-o", theirs)
+    assert ours.read_bytes() == theirs.read_bytes()
+    back = glint.read_image(str(ours))
+    assert back.shape == (30, 40, 3) and back.dtype == np.float32
+    if ext in ("pfm", "exr"):
+        assert np.array_equal(back, image), "float formats keep the values"
+
+
+def test_write_image_refuses_what_is_not_an_image(tmp_path):
+    with pytest.raises(ValueError, match="height x width x 3"):
+        glint.write_image(str(tmp_path / "x.png"), np.zeros((4, 4)))
+    with pytest.raises(ValueError, match="bit_depth"):
+        glint.write_image(str(tmp_path / "x.png"), np.zeros((4, 4, 3)), bit_depth=12)
+    with pytest.raises(ValueError):
+        glint.write_image(str(tmp_path / "x.gif"), np.zeros((4, 4, 3)))
+    assert list(tmp_path.iterdir()) == []

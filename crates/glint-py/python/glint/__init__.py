@@ -36,6 +36,10 @@ a member or a definition. Scenes compare equal when they hold the same tree
 and ``scene.info()`` is what ``glint info`` prints. ``Node``, ``Surface``
 and ``Object`` are the handles the builder returns.
 
+``write_image(path, img, grey=False, bit_depth=8)`` writes an image file
+by its extension (.png, .ppm, .pgm, .pfm, .exr, .rle) with the bytes
+``glint render -o path`` writes; ``read_image(path)`` reads one back.
+
 A scene that cannot be read raises ``glint.SceneError`` (a ``ValueError``)
 with ``file``, ``line`` and ``column``; a bad option raises ``ValueError``
 or ``TypeError`` naming it.
@@ -44,9 +48,21 @@ or ``TypeError`` naming it.
 import numpy as _np
 
 from . import _native
-from ._native import Node, Object, Scene, SceneError, Surface, load, render
+from ._native import (
+    Node,
+    Object,
+    Scene,
+    SceneError,
+    Surface,
+    load,
+    read_image,
+    render,
+)
 
-__all__ = ["Node", "Object", "Scene", "SceneError", "Surface", "load", "render", "to_uint8"]
+__all__ = [
+    "Node", "Object", "Scene", "SceneError", "Surface",
+    "load", "read_image", "render", "to_uint8", "write_image",
+]
 
 
 def to_uint8(image):
@@ -54,3 +70,14 @@ def to_uint8(image):
     (any float array): each value clamped to [0, 1] and rounded from
     255·v, no gamma curve."""
     return _native.to_uint8(_np.ascontiguousarray(image, dtype=_np.float32))
+
+
+def write_image(path, image, *, grey=False, bit_depth=8):
+    """Writes ``image`` (height × width × 3, any float array, linear) to
+    ``path`` in the format its extension names (.png, .ppm, .pgm, .pfm,
+    .exr, .rle) with the bytes ``glint render -o path`` writes: ``grey``
+    for luminance only, ``bit_depth=16`` for PNG and PPM. Written
+    atomically: a failure leaves no file."""
+    _native.write_image(
+        path, _np.ascontiguousarray(image, dtype=_np.float32), grey=grey, bit_depth=bit_depth
+    )

@@ -114,3 +114,42 @@ def render(scene, client, tiles=16, **options):
     tiles, with the options of ``glint.render``; returns the float32 image,
     identical to ``glint.render(scene, **options)``."""
     return assemble(*submit(scene, client, tiles, **options))
+
+
+# `glint render --dask ADDRESS` runs ``python3 -m glint.dask`` with the job
+# as JSON on standard input (the command line parses the options); errors
+# go to stderr as one line the command line picks out by this prefix.
+_ERROR_PREFIX = "glint-dask-error "
+
+
+def _main():
+    import json
+    import sys
+
+    # Run as ``-m glint.dask``, this file is __main__: work through the
+    # package's module, so that what the workers are sent names it.
+    from glint import dask as tiles
+
+    def fail(message, code):
+        print(_ERROR_PREFIX + message.replace("\n", " "), file=sys.stderr)
+        sys.exit(code)
+
+    try:
+        job = json.load(sys.stdin)
+        options = {k: v for k, v in job["options"].items() if v is not None}
+        if options.get("grid_res") is not None:
+            options["grid_res"] = tuple(options["grid_res"])
+        image = tiles.render(job["scene"], job["scheduler"], tiles=job["tiles"], **options)
+        glint.write_image(job["output"], image, **job["image"])
+    except glint.SceneError as e:
+        fail(str(e), 2)
+    except (ValueError, TypeError, KeyError) as e:
+        fail(f"{e}", 2)
+    except OSError as e:
+        fail(str(e), 1)
+    except Exception as e:  # a cluster's own failure, reported, not a traceback
+        fail(f"--dask: {type(e).__name__}: {e}", 1)
+
+
+if __name__ == "__main__":
+    _main()
