@@ -28,10 +28,7 @@ const ERROR_PREFIX: &str = "glint-dask-error ";
 pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
     refuse_what_tiles_cannot_do(args)?;
     let scheme = args.trace.scheme()?;
-    let output = args
-        .output
-        .clone()
-        .unwrap_or_else(|| "glint.png".into());
+    let output = args.output.clone().unwrap_or_else(|| "glint.png".into());
     args.image.check(&output)?;
     let trace = &args.trace;
     let grid_res = trace.grid_res.map(|[x, y, z]| json!([x, y, z]));
@@ -126,13 +123,18 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
 fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
     let refused = [
         (args.stereo, "--stereo"),
-        (args.stats || args.stats_json.is_some(), "--stats and --stats-json"),
+        (
+            args.stats || args.stats_json.is_some(),
+            "--stats and --stats-json",
+        ),
         (args.modes.mode != glint::render::RenderMode::Full, "--mode"),
         (args.modes.crop.is_some(), "--crop"),
         (args.modes.checkpoint.is_some(), "--checkpoint"),
     ];
     match refused.iter().find(|(used, _)| *used) {
-        Some((_, what)) => Err(Error::Invalid(format!("{what} cannot be combined with --dask")).into()),
+        Some((_, what)) => {
+            Err(Error::Invalid(format!("{what} cannot be combined with --dask")).into())
+        }
         None => Ok(()),
     }
 }

@@ -44,40 +44,85 @@ impl PyScene {
 #[pymethods]
 impl PyScene {
     #[pyo3(signature = (surface, radius, centre))]
-    fn sphere(&mut self, surface: Option<&PySurface>, radius: f64, centre: &Any) -> PyResult<PyNode> {
+    fn sphere(
+        &mut self,
+        surface: Option<&PySurface>,
+        radius: f64,
+        centre: &Any,
+    ) -> PyResult<PyNode> {
         let made = rules::sphere(real("radius", radius)?, vec3("centre", centre)?);
         self.made("sphere", surface, made)
     }
 
     /// An axis-aligned box between two opposite corners.
     #[pyo3(name = "box", signature = (surface, corner1, corner2))]
-    fn axis_box(&mut self, surface: Option<&PySurface>, corner1: &Any, corner2: &Any) -> PyResult<PyNode> {
+    fn axis_box(
+        &mut self,
+        surface: Option<&PySurface>,
+        corner1: &Any,
+        corner2: &Any,
+    ) -> PyResult<PyNode> {
         let made = rules::axis_box(vec3("corner1", corner1)?, vec3("corner2", corner2)?);
         self.made("box", surface, made)
     }
 
     #[pyo3(signature = (surface, point, normal))]
-    fn plane(&mut self, surface: Option<&PySurface>, point: &Any, normal: &Any) -> PyResult<PyNode> {
+    fn plane(
+        &mut self,
+        surface: Option<&PySurface>,
+        point: &Any,
+        normal: &Any,
+    ) -> PyResult<PyNode> {
         let made = rules::plane(vec3("point", point)?, vec3("normal", normal)?);
         self.made("plane", surface, made)
     }
 
     #[pyo3(signature = (surface, radius, centre, normal))]
-    fn disc(&mut self, surface: Option<&PySurface>, radius: f64, centre: &Any, normal: &Any) -> PyResult<PyNode> {
-        let made = rules::disc(real("radius", radius)?, vec3("centre", centre)?, vec3("normal", normal)?);
+    fn disc(
+        &mut self,
+        surface: Option<&PySurface>,
+        radius: f64,
+        centre: &Any,
+        normal: &Any,
+    ) -> PyResult<PyNode> {
+        let made = rules::disc(
+            real("radius", radius)?,
+            vec3("centre", centre)?,
+            vec3("normal", normal)?,
+        );
         self.made("disc", surface, made)
     }
 
     /// An open cylinder from `bottom` to `top`; `capped=True` closes it
     /// with discs (glint's extension `capped`).
     #[pyo3(signature = (surface, radius, bottom, top, *, capped = false))]
-    fn cylinder(&mut self, surface: Option<&PySurface>, radius: f64, bottom: &Any, top: &Any, capped: bool) -> PyResult<PyNode> {
-        let made = rules::cylinder(real("radius", radius)?, vec3("bottom", bottom)?, vec3("top", top)?, capped);
+    fn cylinder(
+        &mut self,
+        surface: Option<&PySurface>,
+        radius: f64,
+        bottom: &Any,
+        top: &Any,
+        capped: bool,
+    ) -> PyResult<PyNode> {
+        let made = rules::cylinder(
+            real("radius", radius)?,
+            vec3("bottom", bottom)?,
+            vec3("top", top)?,
+            capped,
+        );
         self.made("cylinder", surface, made)
     }
 
     #[pyo3(signature = (surface, bottom_radius, bottom, top_radius, top, *, capped = false))]
-    fn cone(&mut self, surface: Option<&PySurface>, bottom_radius: f64, bottom: &Any, top_radius: f64, top: &Any, capped: bool) -> PyResult<PyNode> {
+    fn cone(
+        &mut self,
+        surface: Option<&PySurface>,
+        bottom_radius: f64,
+        bottom: &Any,
+        top_radius: f64,
+        top: &Any,
+        capped: bool,
+    ) -> PyResult<PyNode> {
         let made = rules::cone(
             real("bottom_radius", bottom_radius)?,
             vec3("bottom", bottom)?,
@@ -91,7 +136,16 @@ impl PyScene {
     /// glint's extension: a hyperboloid of one sheet with a waist.
     #[pyo3(signature = (surface, bottom_radius, bottom, top_radius, top, waist, *, capped = false))]
     #[allow(clippy::too_many_arguments)]
-    fn hyperboloid(&mut self, surface: Option<&PySurface>, bottom_radius: f64, bottom: &Any, top_radius: f64, top: &Any, waist: f64, capped: bool) -> PyResult<PyNode> {
+    fn hyperboloid(
+        &mut self,
+        surface: Option<&PySurface>,
+        bottom_radius: f64,
+        bottom: &Any,
+        top_radius: f64,
+        top: &Any,
+        waist: f64,
+        capped: bool,
+    ) -> PyResult<PyNode> {
         let made = rules::hyperboloid(
             real("bottom_radius", bottom_radius)?,
             vec3("bottom", bottom)?,
@@ -104,7 +158,14 @@ impl PyScene {
     }
 
     #[pyo3(signature = (surface, swept_radius, tube_radius, centre, axis))]
-    fn torus(&mut self, surface: Option<&PySurface>, swept_radius: f64, tube_radius: f64, centre: &Any, axis: &Any) -> PyResult<PyNode> {
+    fn torus(
+        &mut self,
+        surface: Option<&PySurface>,
+        swept_radius: f64,
+        tube_radius: f64,
+        centre: &Any,
+        axis: &Any,
+    ) -> PyResult<PyNode> {
         let made = rules::torus(
             real("swept_radius", swept_radius)?,
             real("tube_radius", tube_radius)?,
@@ -116,7 +177,12 @@ impl PyScene {
 
     /// Metaballs: `balls` is a sequence of (strength, radius, centre).
     #[pyo3(signature = (surface, threshold, balls))]
-    fn blob(&mut self, surface: Option<&PySurface>, threshold: f64, balls: &Any) -> PyResult<PyNode> {
+    fn blob(
+        &mut self,
+        surface: Option<&PySurface>,
+        threshold: f64,
+        balls: &Any,
+    ) -> PyResult<PyNode> {
         let items: Vec<(f64, f64, Any)> = balls.extract().map_err(|_| {
             PyTypeError::new_err("balls: expected a sequence of (strength, radius, centre)")
         })?;
@@ -137,7 +203,15 @@ impl PyScene {
     /// does), with `uvs=((u1, v1), (u2, v2), (u3, v3))` Rayshade's
     /// `triangleuv`.
     #[pyo3(signature = (surface, p1, p2, p3, *, normals = None, uvs = None))]
-    fn triangle(&mut self, surface: Option<&PySurface>, p1: &Any, p2: &Any, p3: &Any, normals: Option<&Any>, uvs: Option<&Any>) -> PyResult<PyNode> {
+    fn triangle(
+        &mut self,
+        surface: Option<&PySurface>,
+        p1: &Any,
+        p2: &Any,
+        p3: &Any,
+        normals: Option<&Any>,
+        uvs: Option<&Any>,
+    ) -> PyResult<PyNode> {
         let p = [vec3("p1", p1)?, vec3("p2", p2)?, vec3("p3", p3)?];
         let normals = match normals {
             None => None,
@@ -152,13 +226,18 @@ impl PyScene {
             None => None,
             Some(u) => {
                 if normals.is_none() {
-                    return Err(PyValueError::new_err("uvs: need normals too (Rayshade's triangleuv)"));
+                    return Err(PyValueError::new_err(
+                        "uvs: need normals too (Rayshade's triangleuv)",
+                    ));
                 }
-                let items: Vec<Any> = u.extract().map_err(|_| {
-                    PyTypeError::new_err("uvs: expected three (u, v) pairs")
-                })?;
+                let items: Vec<Any> = u
+                    .extract()
+                    .map_err(|_| PyTypeError::new_err("uvs: expected three (u, v) pairs"))?;
                 if items.len() != 3 {
-                    return Err(PyValueError::new_err(format!("uvs: expected 3, got {}", items.len())));
+                    return Err(PyValueError::new_err(format!(
+                        "uvs: expected 3, got {}",
+                        items.len()
+                    )));
                 }
                 let mut out = [Vec2::ZERO; 3];
                 for (i, item) in items.iter().enumerate() {
@@ -182,7 +261,12 @@ impl PyScene {
 
     /// A heightfield read from `path` (Rayshade 15's file format).
     #[pyo3(signature = (surface, path))]
-    fn heightfield(&mut self, py: Python<'_>, surface: Option<&PySurface>, path: std::path::PathBuf) -> PyResult<PyNode> {
+    fn heightfield(
+        &mut self,
+        py: Python<'_>,
+        surface: Option<&PySurface>,
+        path: std::path::PathBuf,
+    ) -> PyResult<PyNode> {
         let samples = read_heightfield(&path).map_err(|e| crate::errors::to_py(py, e))?;
         let made = match Heightfield::new(samples) {
             Some(h) => Ok(Made::One(Shape::Heightfield(Box::new(h)))),

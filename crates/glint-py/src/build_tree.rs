@@ -66,7 +66,10 @@ impl PyScene {
     ) -> PyResult<PyNode> {
         let what = op.name();
         if nodes.len() < 2 {
-            return Err(bad(format!("{what}: needs at least two objects, got {}", nodes.len())));
+            return Err(bad(format!(
+                "{what}: needs at least two objects, got {}",
+                nodes.len()
+            )));
         }
         let surface = self.surface_id("surface", surface)?;
         let (operands, deepest) = self.members(what, nodes, surface)?;
@@ -89,18 +92,30 @@ impl PyScene {
 #[pymethods]
 impl PyScene {
     #[pyo3(signature = (*nodes, surface = None))]
-    fn union(&mut self, nodes: &Bound<'_, PyTuple>, surface: Option<&PySurface>) -> PyResult<PyNode> {
+    fn union(
+        &mut self,
+        nodes: &Bound<'_, PyTuple>,
+        surface: Option<&PySurface>,
+    ) -> PyResult<PyNode> {
         self.csg(CsgOp::Union, nodes, surface)
     }
 
     #[pyo3(signature = (*nodes, surface = None))]
-    fn intersect(&mut self, nodes: &Bound<'_, PyTuple>, surface: Option<&PySurface>) -> PyResult<PyNode> {
+    fn intersect(
+        &mut self,
+        nodes: &Bound<'_, PyTuple>,
+        surface: Option<&PySurface>,
+    ) -> PyResult<PyNode> {
         self.csg(CsgOp::Intersection, nodes, surface)
     }
 
     /// The first node less every other.
     #[pyo3(signature = (*nodes, surface = None))]
-    fn difference(&mut self, nodes: &Bound<'_, PyTuple>, surface: Option<&PySurface>) -> PyResult<PyNode> {
+    fn difference(
+        &mut self,
+        nodes: &Bound<'_, PyTuple>,
+        surface: Option<&PySurface>,
+    ) -> PyResult<PyNode> {
         self.csg(CsgOp::Difference, nodes, surface)
     }
 
@@ -108,14 +123,23 @@ impl PyScene {
     /// members without one of their own (as `applysurf` first in the
     /// block). The same holds for `grid` and the CSG operations.
     #[pyo3(signature = (*nodes, surface = None))]
-    fn list(&mut self, nodes: &Bound<'_, PyTuple>, surface: Option<&PySurface>) -> PyResult<PyNode> {
+    fn list(
+        &mut self,
+        nodes: &Bound<'_, PyTuple>,
+        surface: Option<&PySurface>,
+    ) -> PyResult<PyNode> {
         self.aggregate(AggregateKind::List, "list", nodes, surface)
     }
 
     /// A grid of `resolution=(nx, ny, nz)` voxels over its members
     /// (Rayshade's `grid nx ny nz ... end`).
     #[pyo3(signature = (resolution, *nodes, surface = None))]
-    fn grid(&mut self, resolution: (u32, u32, u32), nodes: &Bound<'_, PyTuple>, surface: Option<&PySurface>) -> PyResult<PyNode> {
+    fn grid(
+        &mut self,
+        resolution: (u32, u32, u32),
+        nodes: &Bound<'_, PyTuple>,
+        surface: Option<&PySurface>,
+    ) -> PyResult<PyNode> {
         let (nx, ny, nz) = resolution;
         let cells = nx as i64 * ny as i64 * nz as i64;
         if nx == 0 || ny == 0 || nz == 0 || cells > MAX_GRID_CELLS {
@@ -132,7 +156,9 @@ impl PyScene {
     fn define(&mut self, name: &str, node: &PyNode) -> PyResult<PyObjectDef> {
         self.building()?;
         let mut chars = name.chars();
-        let ok = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        let ok = chars
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
             && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !ok {
             return Err(bad(format!(
@@ -169,15 +195,14 @@ impl PyScene {
         self.building()?;
         let surface = self.surface_id("surface", surface)?;
         let keywords = translate.is_some() || rotate.is_some() || scale.is_some();
-        let steps = match transform {
-            Some(_) if keywords => {
-                return Err(PyTypeError::new_err(
+        let steps =
+            match transform {
+                Some(_) if keywords => return Err(PyTypeError::new_err(
                     "transform: give either transform=[...] or translate/rotate/scale, not both",
-                ))
-            }
-            Some(list) => steps_from_list(list)?,
-            None => steps_from_keywords(translate, rotate, scale)?,
-        };
+                )),
+                Some(list) => steps_from_list(list)?,
+                None => steps_from_keywords(translate, rotate, scale)?,
+            };
         let mut total = DAffine3::IDENTITY;
         for (what, step) in steps {
             let m = step.map_err(|e| bad(format!("{what}: {e}")))?;
@@ -246,7 +271,12 @@ impl PyScene {
         self.push(node, what, deepest + 1)
     }
 
-    fn define_node(&mut self, name: Option<&str>, root: Node, depth: u32) -> glint::scene::ObjectId {
+    fn define_node(
+        &mut self,
+        name: Option<&str>,
+        root: Node,
+        depth: u32,
+    ) -> glint::scene::ObjectId {
         self.base.objects.push(ObjectDef {
             name: name.map(str::to_string),
             root,
@@ -258,7 +288,11 @@ impl PyScene {
 
 type Step = (&'static str, Result<DAffine3, String>);
 
-fn steps_from_keywords(translate: Option<&Any>, rotate: Option<&Any>, scale: Option<&Any>) -> PyResult<Vec<Step>> {
+fn steps_from_keywords(
+    translate: Option<&Any>,
+    rotate: Option<&Any>,
+    scale: Option<&Any>,
+) -> PyResult<Vec<Step>> {
     let mut steps = Vec::new();
     if let Some(s) = scale {
         steps.push(("scale", scale_step(s)?));
@@ -282,9 +316,9 @@ fn steps_from_keywords(translate: Option<&Any>, rotate: Option<&Any>, scale: Opt
 }
 
 fn steps_from_list(list: &Any) -> PyResult<Vec<Step>> {
-    let items: Vec<(String, Any)> = list.extract().map_err(|_| {
-        PyTypeError::new_err("transform: expected a list of (kind, value) pairs")
-    })?;
+    let items: Vec<(String, Any)> = list
+        .extract()
+        .map_err(|_| PyTypeError::new_err("transform: expected a list of (kind, value) pairs"))?;
     let mut steps = Vec::with_capacity(items.len());
     for (i, (kind, value)) in items.iter().enumerate() {
         let step = match kind.as_str() {
@@ -294,7 +328,10 @@ fn steps_from_list(list: &Any) -> PyResult<Vec<Step>> {
             }
             "scale" => ("scale", scale_step(value)?),
             "rotate" => ("rotate", rotation(value)?),
-            "matrix" => ("matrix", Ok(matrix(&format!("transform[{i}] matrix"), value)?)),
+            "matrix" => (
+                "matrix",
+                Ok(matrix(&format!("transform[{i}] matrix"), value)?),
+            ),
             other => {
                 return Err(bad(format!(
                     "transform[{i}]: '{other}' is not translate, rotate, scale or matrix"
@@ -340,14 +377,20 @@ fn matrix(what: &str, value: &Any) -> PyResult<DAffine3> {
         .extract()
         .map_err(|_| PyTypeError::new_err(format!("{what}: expected 3 or 4 rows of 4 numbers")))?;
     if rows.len() != 3 && rows.len() != 4 {
-        return Err(bad(format!("{what}: expected 3 or 4 rows, got {}", rows.len())));
+        return Err(bad(format!(
+            "{what}: expected 3 or 4 rows, got {}",
+            rows.len()
+        )));
     }
     let mut m = [[0.0; 4]; 3];
     for (r, row) in rows.iter().take(3).enumerate() {
         m[r] = numbers::<4>(&format!("{what} row {r}"), row)?;
     }
-    if rows.len() == 4 && numbers::<4>(&format!("{what} row 3"), &rows[3])? != [0.0, 0.0, 0.0, 1.0] {
-        return Err(bad(format!("{what}: the last row of an affine matrix is 0 0 0 1")));
+    if rows.len() == 4 && numbers::<4>(&format!("{what} row 3"), &rows[3])? != [0.0, 0.0, 0.0, 1.0]
+    {
+        return Err(bad(format!(
+            "{what}: the last row of an affine matrix is 0 0 0 1"
+        )));
     }
     let col = |j: usize| DVec3::new(m[0][j], m[1][j], m[2][j]);
     Ok(DAffine3 {

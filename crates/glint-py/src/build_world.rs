@@ -85,9 +85,7 @@ impl PyScene {
             return Err(bad("eye and look are the same point".into()));
         }
         if d.normalize().cross(c.up).length() < 1e-5 {
-            return Err(bad(
-                "up: zero or parallel to the viewing direction".into(),
-            ));
+            return Err(bad("up: zero or parallel to the viewing direction".into()));
         }
         self.base.camera = c;
         Ok(())
@@ -146,9 +144,8 @@ impl PyScene {
                 position: need("position", position)?,
                 radius: real(
                     "radius",
-                    radius.ok_or_else(|| {
-                        PyTypeError::new_err("light('extended') needs radius=")
-                    })?,
+                    radius
+                        .ok_or_else(|| PyTypeError::new_err("light('extended') needs radius="))?,
                 )?,
             },
             "spot" => {
@@ -190,7 +187,9 @@ impl PyScene {
                     )));
                 }
                 if (p2 - p1).cross(p3 - p1).length() == 0.0 {
-                    return Err(bad("corners: the area light's edges are zero or parallel".into()));
+                    return Err(bad(
+                        "corners: the area light's edges are zero or parallel".into()
+                    ));
                 }
                 self.lights.extend(Light::area_cells(
                     p1,

@@ -221,9 +221,21 @@ fn depth(node: &Node, object_depths: &[u32]) -> u32 {
     match node {
         Node::Primitive(_) => 1,
         Node::Aggregate(a) => {
-            1 + a.children.iter().map(|c| depth(c, object_depths)).max().unwrap_or(0)
+            1 + a
+                .children
+                .iter()
+                .map(|c| depth(c, object_depths))
+                .max()
+                .unwrap_or(0)
         }
-        Node::Csg(c) => 1 + c.operands.iter().map(|o| depth(o, object_depths)).max().unwrap_or(0),
+        Node::Csg(c) => {
+            1 + c
+                .operands
+                .iter()
+                .map(|o| depth(o, object_depths))
+                .max()
+                .unwrap_or(0)
+        }
         Node::Instance(i) => 1 + object_depths.get(i.object.0 as usize).copied().unwrap_or(0),
     }
 }

@@ -32,9 +32,9 @@ pub fn color(name: &str, value: &Bound<'_, PyAny>) -> PyResult<Color> {
 
 /// Exactly `N` finite numbers.
 pub fn numbers<const N: usize>(name: &str, value: &Bound<'_, PyAny>) -> PyResult<[f64; N]> {
-    let v: Vec<f64> = value.extract().map_err(|_| {
-        PyTypeError::new_err(format!("{name}: expected a sequence of {N} numbers"))
-    })?;
+    let v: Vec<f64> = value
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("{name}: expected a sequence of {N} numbers")))?;
     let Ok(a) = <[f64; N]>::try_from(v.as_slice()) else {
         return Err(PyValueError::new_err(format!(
             "{name}: expected {N} numbers, got {}",
@@ -51,9 +51,9 @@ pub fn numbers<const N: usize>(name: &str, value: &Bound<'_, PyAny>) -> PyResult
 
 /// A list of points: any sequence of 3-number sequences (an N × 3 array).
 pub fn points(name: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<Vec3>> {
-    let items: Vec<Bound<'_, PyAny>> = value.extract().map_err(|_| {
-        PyTypeError::new_err(format!("{name}: expected a sequence of points"))
-    })?;
+    let items: Vec<Bound<'_, PyAny>> = value
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("{name}: expected a sequence of points")))?;
     items
         .iter()
         .enumerate()
