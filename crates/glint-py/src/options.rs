@@ -7,7 +7,7 @@ use glint::accel::AccelOptions;
 use glint::formats::load::{parse_define, LoadOptions};
 use glint::formats::nff::NffOptions;
 use glint::render::{SettingsOverrides, ShadowCacheMode};
-use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest, Window};
+use glint::{AccelKind, CompileOptions, PolygonMode, RenderSettings, Scene, TriangleTest};
 use pyo3::prelude::*;
 
 use crate::errors::bad_option;
@@ -19,7 +19,6 @@ pub struct TraceOptions {
     pub accel: AccelKind,
     pub accel_options: AccelOptions,
     pub compile: CompileOptions,
-    pub window: Option<[u32; 4]>,
 }
 
 /// An option's value parsed by the library's own names (`"bvh"`, ...).
@@ -94,11 +93,6 @@ impl TraceOptions {
     /// The render settings for `scene`: its own, then these options.
     pub fn settings(&self, scene: &Scene) -> RenderSettings {
         RenderSettings::for_scene_with(scene, &self.overrides)
-    }
-
-    pub fn window(&self) -> Option<Window> {
-        self.window
-            .map(|[x0, y0, x1, y1]| Window { x0, y0, x1, y1 })
     }
 }
 

@@ -214,3 +214,23 @@ def test_write_image_refuses_what_is_not_an_image(tmp_path):
     with pytest.raises(ValueError):
         glint.write_image(str(tmp_path / "x.gif"), np.zeros((4, 4, 3)))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_prepared_scene_renders_what_render_renders():
+    options = dict(spd=True, width=48, height=36, samples=2)
+    prepared = glint.prepare("spd:gears", **options)
+    assert prepared.resolution == (48, 36)
+    whole = glint.render("spd:gears", **options)
+    assert np.array_equal(prepared.render(), whole)
+    part = prepared.render(window=(5, 7, 30, 20))
+    assert np.array_equal(part, glint.render("spd:gears", window=(5, 7, 30, 20), **options))
+    assert np.array_equal(part, whole[7:20, 5:30])
+    image, stats = prepared.render(stats=True)
+    assert np.array_equal(image, whole)
+    again = glint.render("spd:gears", stats=True, **options)[1]
+    for key in ("rays", "tests", "hits", "primitives"):
+        assert stats[key] == again[key], key
+    with pytest.raises(TypeError, match="progress"):
+        prepared.render(progress=3)
+    with pytest.raises(TypeError):
+        glint.prepare("spd:gears", window=(0, 0, 1, 1))

@@ -17,6 +17,12 @@ callable given ``(tiles_done, tiles_total)`` from the render's threads, and
 (the JSON schema of ``glint render --stats-json``). The GIL is released
 while rendering.
 
+``prepare(scene, **options)`` takes the options of ``render`` but the
+window, progress and stats, reads the scene and builds its accelerator
+once, and returns a ``Prepared`` whose ``render(window=, progress=,
+stats=)`` traces it as often as wanted (what ``glint.dask`` workers do for
+the tiles of a frame).
+
 ``Scene`` builds a scene in Python, named after the Rayshade language, the
 same tree the readers fill (``help(glint.Scene)`` lists every method):
 
@@ -51,17 +57,19 @@ from . import _native
 from ._native import (
     Node,
     Object,
+    Prepared,
     Scene,
     SceneError,
     Surface,
     load,
+    prepare,
     read_image,
     render,
 )
 
 __all__ = [
-    "Node", "Object", "Scene", "SceneError", "Surface",
-    "load", "read_image", "render", "to_uint8", "write_image",
+    "Node", "Object", "Prepared", "Scene", "SceneError", "Surface",
+    "load", "prepare", "read_image", "render", "to_uint8", "write_image",
 ]
 
 

@@ -59,8 +59,26 @@ def _resolution(scene, options):
     return width, height
 
 
-def _render_tile(scene, window, options):
-    return glint.render(scene, window=window, **options)
+# Each worker keeps the scene it prepared (read, compiled, the accelerator
+# built) for the last few renders it took part in, so that the tiles of one
+# frame that land on it pay for that once. Entries are per render (a fresh
+# id each), so a scene file edited between two renders is read again.
+_PREPARED = []
+_KEEP = 2
+
+
+def _prepared(job, scene, options):
+    for entry in _PREPARED:
+        if entry[0] == job:
+            return entry[1]
+    prepared = glint.prepare(scene, **options)
+    _PREPARED.insert(0, (job, prepared))
+    del _PREPARED[_KEEP:]
+    return prepared
+
+
+def _render_tile(job, scene, window, options):
+    return _prepared(job, scene, options).render(window=window)
 
 
 def _connect(client):
@@ -81,20 +99,20 @@ def submit(scene, client, tiles=16, **options):
     if "window" in options or "progress" in options or "stats" in options:
         raise TypeError("window, progress and stats are not options of glint.dask.render")
     client = _connect(client)
+    job = uuid.uuid4().hex
     if isinstance(scene, glint.Scene):
         # Pickled once (a scene that cannot be, such as one holding a
         # heightfield, raises TypeError here) and held by every worker.
         width, height = _resolution(scene, options)
         held = client.scatter(scene, broadcast=True)
-        label = f"{scene.name}-{uuid.uuid4().hex}"
     else:
-        scene = str(scene)
-        width, height = client.submit(_resolution, scene, options, pure=False).result()
-        held = scene
-        label = f"{scene}-{hash(repr(sorted(options.items())))}"
+        held = str(scene)
+        width, height = client.submit(_resolution, held, options, pure=False).result()
     parts = []
     for window in tile_windows(width, height, tiles):
-        future = client.submit(_render_tile, held, window, options, key=f"glint-tile-{label}-{window}")
+        future = client.submit(
+            _render_tile, job, held, window, options, key=f"glint-tile-{job}-{window}"
+        )
         parts.append((window, future))
     return (height, width), parts
 

@@ -1,0 +1,307 @@
+//! `glint.render` and `glint.prepare`: a scene read (or taken from a
+//! `Scene`), compiled and its accelerator built — a `glint.Prepared` —
+//! then traced. `render` does both at once; `prepare` keeps the prepared
+//! scene, so that many renders of it (the tiles of a frame on a Dask
+//! worker, windows of a big image) pay for reading and building once.
+//!
+//! Both go through the same `PreparedScene::render` as the command line,
+//! with the same defaults, so an image from Python is the CLI's image. The
+//! GIL is released while reading, building and tracing.
+
+use std::time::Instant;
+
+use glint::render::RenderSettings;
+use glint::Window;
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+
+use crate::errors::to_py;
+use crate::options::{
+    bounded, compile_options, grid_resolution, load_options, named, TraceOptions,
+};
+use crate::progress::PyProgress;
+use crate::scene::PyScene;
+use crate::{image_array, read};
+
+/// The default scene of `glint render`: the sphereflake.
+const DEFAULT_SCENE: &str = "spd:balls";
+
+/// A scene ready to trace with fixed options: `render` it as often as
+/// wanted, whole or a window at a time, from any thread.
+#[pyclass(name = "Prepared", module = "glint", frozen)]
+pub struct PyPrepared {
+    prepared: glint::PreparedScene,
+    settings: RenderSettings,
+    parse_seconds: f64,
+}
+
+/// The tracing options of the keywords `render` and `prepare` share.
+#[allow(clippy::too_many_arguments)]
+fn trace_options(
+    spd: bool,
+    threads: Option<u32>,
+    width: Option<u32>,
+    height: Option<u32>,
+    samples: Option<u32>,
+    max_depth: Option<u32>,
+    seed: u64,
+    accel: &str,
+    shadow_cache: &str,
+    grid_res: Option<&Bound<'_, PyAny>>,
+    grid_density: Option<f32>,
+    two_sided: bool,
+    polygons: &str,
+    triangle_test: &str,
+) -> PyResult<TraceOptions> {
+    let trace = TraceOptions {
+        overrides: glint::render::SettingsOverrides {
+            width: bounded("width", width, 1..=65536)?,
+            height: bounded("height", height, 1..=65536)?,
+            spd,
+            max_depth: bounded("max_depth", max_depth, 1..=64)?,
+            samples: bounded("samples", samples, 1..=4096)?,
+            seed,
+            two_sided,
+            threads: bounded("threads", threads, 1..=1024)?,
+            shadow_cache: named("shadow_cache", shadow_cache)?,
+            // Python takes the modes later; the default renders as before.
+            mode: glint::render::RenderMode::Full,
+        },
+        accel: named("accel", accel)?,
+        accel_options: glint::accel::AccelOptions {
+            grid_resolution: grid_resolution(grid_res)?,
+            grid_density,
+        },
+        compile: compile_options(polygons, triangle_test)?,
+    };
+    trace.check()?;
+    Ok(trace)
+}
+
+/// Reads (or takes) the scene and prepares it.
+fn prepare_scene(
+    py: Python<'_>,
+    scene: Option<&Bound<'_, PyAny>>,
+    trace: &TraceOptions,
+    reading: &glint::formats::load::LoadOptions,
+) -> PyResult<PyPrepared> {
+    let (scene, parse_seconds) = match scene {
+        None => read(py, DEFAULT_SCENE, reading)?,
+        Some(s) => {
+            if let Ok(held) = s.cast::<PyScene>() {
+                (held.borrow().to_scene(), 0.0)
+            } else if let Ok(name) = s.extract::<std::path::PathBuf>() {
+                read(py, &name.to_string_lossy(), reading)?
+            } else {
+                return Err(PyTypeError::new_err(
+                    "scene: expected a path, 'spd:NAME[:SIZE]' or a glint.Scene",
+                ));
+            }
+        }
+    };
+    let settings = trace.settings(&scene);
+    let prepared = py
+        .detach(|| {
+            glint::PreparedScene::new(scene, trace.accel, trace.compile, &trace.accel_options)
+        })
+        .map_err(|e| to_py(py, e))?;
+    Ok(PyPrepared {
+        prepared,
+        settings,
+        parse_seconds,
+    })
+}
+
+impl PyPrepared {
+    /// Traces `window` (all of the image for `None`); the image, or with
+    /// `stats` the image and the statistics as a dict.
+    fn trace<'py>(
+        &self,
+        py: Python<'py>,
+        window: Option<Window>,
+        progress: Option<Py<PyAny>>,
+        stats: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        check_progress(py, &progress)?;
+        let watcher = PyProgress::new(progress);
+        let begun = Instant::now();
+        let out = py
+            .detach(|| self.prepared.render(&self.settings, window, &watcher))
+            .map_err(|e| to_py(py, e))?;
+        let trace_seconds = begun.elapsed().as_secs_f64();
+        if let Some(e) = watcher.take_failure() {
+            return Err(e);
+        }
+        let image = image_array(py, &out.image)?;
+        if !stats {
+            return Ok(image.into_any());
+        }
+        let report = self.prepared.stats_report(
+            &self.settings,
+            &out.counters,
+            glint::stats::Times {
+                parse: self.parse_seconds,
+                build: self.prepared.build_seconds,
+                trace: trace_seconds,
+                write: 0.0,
+                total: self.parse_seconds + self.prepared.build_seconds + trace_seconds,
+            },
+        );
+        let json = serde_json::to_string(&report)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        let dict = py.import("json")?.call_method1("loads", (json,))?;
+        Ok((image, dict).into_pyobject(py)?.into_any())
+    }
+}
+
+fn check_progress(py: Python<'_>, progress: &Option<Py<PyAny>>) -> PyResult<()> {
+    match progress {
+        Some(p) if !p.bind(py).is_callable() => Err(PyTypeError::new_err(
+            "progress: expected a callable taking (tiles_done, tiles_total)",
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn window_of(window: Option<(u32, u32, u32, u32)>) -> Option<Window> {
+    window.map(|(x0, y0, x1, y1)| Window { x0, y0, x1, y1 })
+}
+
+#[pymethods]
+impl PyPrepared {
+    /// Traces the prepared scene, or the window `(x0, y0, x1, y1)` of its
+    /// image: the same pixels as `glint.render` with the same options.
+    #[pyo3(signature = (*, window = None, progress = None, stats = false))]
+    fn render<'py>(
+        &self,
+        py: Python<'py>,
+        window: Option<(u32, u32, u32, u32)>,
+        progress: Option<Py<PyAny>>,
+        stats: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.trace(py, window_of(window), progress, stats)
+    }
+
+    /// The image size a render gives, (width, height).
+    #[getter]
+    fn resolution(&self) -> (u32, u32) {
+        (self.settings.width, self.settings.height)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "<glint.Prepared {:?}: {} x {}>",
+            self.prepared.scene.name, self.settings.width, self.settings.height
+        )
+    }
+}
+
+/// Renders a scene (a path, `spd:NAME[:SIZE]`, or a `Scene`) into a
+/// float32 array of height × width × 3, linear and unclamped.
+#[pyfunction]
+#[pyo3(signature = (
+    scene = None, *, spd = false, threads = None, width = None, height = None,
+    samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
+    grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
+    triangle_test = "badouel", window = None, progress = None, stats = false,
+    defines = None, include = None, strict = false, lenient = false
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn render<'py>(
+    py: Python<'py>,
+    scene: Option<&Bound<'py, PyAny>>,
+    spd: bool,
+    threads: Option<u32>,
+    width: Option<u32>,
+    height: Option<u32>,
+    samples: Option<u32>,
+    max_depth: Option<u32>,
+    seed: u64,
+    accel: &str,
+    shadow_cache: &str,
+    grid_res: Option<&Bound<'py, PyAny>>,
+    grid_density: Option<f32>,
+    two_sided: bool,
+    polygons: &str,
+    triangle_test: &str,
+    window: Option<(u32, u32, u32, u32)>,
+    progress: Option<Py<PyAny>>,
+    stats: bool,
+    defines: Option<&Bound<'py, PyAny>>,
+    include: Option<Vec<std::path::PathBuf>>,
+    strict: bool,
+    lenient: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    check_progress(py, &progress)?;
+    let trace = trace_options(
+        spd,
+        threads,
+        width,
+        height,
+        samples,
+        max_depth,
+        seed,
+        accel,
+        shadow_cache,
+        grid_res,
+        grid_density,
+        two_sided,
+        polygons,
+        triangle_test,
+    )?;
+    let reading = load_options(defines, include, strict, lenient)?;
+    let prepared = prepare_scene(py, scene, &trace, &reading)?;
+    prepared.trace(py, window_of(window), progress, stats)
+}
+
+/// Reads and prepares a scene with the options of `render` (but the
+/// window, progress and stats, which are `Prepared.render`'s).
+#[pyfunction]
+#[pyo3(signature = (
+    scene = None, *, spd = false, threads = None, width = None, height = None,
+    samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
+    grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
+    triangle_test = "badouel", defines = None, include = None, strict = false, lenient = false
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn prepare(
+    py: Python<'_>,
+    scene: Option<&Bound<'_, PyAny>>,
+    spd: bool,
+    threads: Option<u32>,
+    width: Option<u32>,
+    height: Option<u32>,
+    samples: Option<u32>,
+    max_depth: Option<u32>,
+    seed: u64,
+    accel: &str,
+    shadow_cache: &str,
+    grid_res: Option<&Bound<'_, PyAny>>,
+    grid_density: Option<f32>,
+    two_sided: bool,
+    polygons: &str,
+    triangle_test: &str,
+    defines: Option<&Bound<'_, PyAny>>,
+    include: Option<Vec<std::path::PathBuf>>,
+    strict: bool,
+    lenient: bool,
+) -> PyResult<PyPrepared> {
+    let trace = trace_options(
+        spd,
+        threads,
+        width,
+        height,
+        samples,
+        max_depth,
+        seed,
+        accel,
+        shadow_cache,
+        grid_res,
+        grid_density,
+        two_sided,
+        polygons,
+        triangle_test,
+    )?;
+    let reading = load_options(defines, include, strict, lenient)?;
+    prepare_scene(py, scene, &trace, &reading)
+}
