@@ -16,7 +16,7 @@ pub struct InfoArgs {
 pub fn run(args: &InfoArgs) -> Result<(), crate::Failure> {
     let loaded = source::load(args.scene.as_deref(), &args.reading.load())?;
     for w in &loaded.warnings {
-        eprintln!("warning: {w}");
+        crate::source::print_warning(w);
     }
     crate::emit(&glint::scene::describe(&loaded.scene))
 }

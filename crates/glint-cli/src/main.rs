@@ -17,6 +17,7 @@ macro_rules! outln {
 mod bench_cmd;
 mod convert_cmd;
 mod dask_render;
+mod frame_args;
 mod gen_cmd;
 mod info_cmd;
 mod mode_args;

@@ -2,7 +2,7 @@
 //! with `--stereo`, to both eyes of a stereo pair (written as
 //! OUT-left.EXT and OUT-right.EXT) and, with `--anaglyph`, their anaglyph.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
@@ -12,6 +12,7 @@ use glint::render::RenderOutput;
 use glint::stats::Times;
 use glint::{Error, PreparedScene};
 
+use crate::frame_args::{suffixed, FrameArgs};
 use crate::mode_args::ModeArgs;
 use crate::options::{AnaglyphOptions, ImageOptions, TraceOptions};
 use crate::progress::Bar;
@@ -41,6 +42,8 @@ pub struct RenderArgs {
     pub trace: TraceOptions,
     #[command(flatten)]
     pub modes: ModeArgs,
+    #[command(flatten)]
+    pub frames: FrameArgs,
     /// Print a statistics report after the render
     #[arg(long)]
     pub stats: bool,
@@ -69,14 +72,72 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     for path in outputs.iter().chain(&args.anaglyph) {
         args.image.check(path)?;
     }
-    let scheme = args.trace.scheme()?;
+    args.trace.scheme()?;
     let loaded = source::load(args.scene.as_deref(), &args.trace.reading.load())?;
     if !args.quiet {
         for w in &loaded.warnings {
-            eprintln!("warning: {w}");
+            source::print_warning(w);
         }
     }
-    let scene = loaded.scene;
+    let frames = args.frames.list();
+    if !args.quiet && args.frames.frames.is_none() && loaded.scene.frame_count() > 1 {
+        eprintln!(
+            "note: the scene has {} frames; this renders frame {} (--frames 0..{} renders them all)",
+            loaded.scene.frame_count(),
+            frames[0],
+            loaded.scene.frame_count() - 1
+        );
+    }
+    // Every frame checked before the first is rendered: a range either
+    // renders or is refused whole.
+    let name = &loaded.scene.name;
+    for &frame in &frames {
+        loaded
+            .scene
+            .check_frame(frame)
+            .map_err(|e| Error::Invalid(format!("{name}: {e}")))?;
+    }
+    for &frame in &frames {
+        // A still scene is every frame; an animated one is evaluated at each.
+        let scene = if loaded.scene.is_animated() {
+            loaded
+                .scene
+                .at_frame(frame)
+                .map_err(|e| Error::Invalid(format!("{}: {e}", loaded.scene.name)))?
+        } else {
+            loaded.scene.clone()
+        };
+        let target = Target {
+            outputs: outputs.iter().map(|p| args.frames.path(p, frame)).collect(),
+            anaglyph: args.anaglyph.as_ref().map(|p| args.frames.path(p, frame)),
+            stats_json: args.stats_json.as_ref().map(|p| args.frames.path(p, frame)),
+        };
+        let parse = if frame == frames[0] {
+            loaded.seconds
+        } else {
+            0.0
+        };
+        render_frame(args, scene, &target, parse, start)?;
+    }
+    Ok(())
+}
+
+/// Where one frame's files go.
+struct Target {
+    outputs: Vec<PathBuf>,
+    anaglyph: Option<PathBuf>,
+    stats_json: Option<PathBuf>,
+}
+
+/// Renders one frame of `scene` (read in `parse` seconds) to `target`.
+fn render_frame(
+    args: &RenderArgs,
+    scene: glint::Scene,
+    target: &Target,
+    parse: f64,
+    start: Instant,
+) -> Result<(), crate::Failure> {
+    let scheme = args.trace.scheme()?;
     let mut settings = args.trace.settings(&scene, scheme);
     settings.mode = args.modes.mode;
     let window = args.modes.window(&settings)?;
@@ -117,10 +178,10 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     bar.finish();
     let write_start = Instant::now();
     let options = args.image.write_options();
-    for (out, path) in images.iter().zip(&outputs) {
+    for (out, path) in images.iter().zip(&target.outputs) {
         write_image_with(&out.image, path, &options).map_err(crate::Failure::output)?;
     }
-    if let (Some(path), [left, right]) = (&args.anaglyph, images.as_slice()) {
+    if let (Some(path), [left, right]) = (&target.anaglyph, images.as_slice()) {
         let combined = args
             .anaglyph_options
             .anaglyph()
@@ -157,7 +218,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         &settings,
         &counters,
         Times {
-            parse: loaded.seconds,
+            parse,
             build: prepared.build_seconds,
             trace,
             write,
@@ -180,7 +241,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             }),
         );
     }
-    if let Some(path) = &args.stats_json {
+    if let Some(path) = &target.stats_json {
         let mut json = serde_json::to_string_pretty(&report)
             .map_err(|e| Error::Invalid(format!("cannot encode statistics: {e}")))?;
         json.push('\n');
@@ -202,21 +263,8 @@ fn outputs(args: &RenderArgs) -> Vec<PathBuf> {
     match (args.stereo, &args.output, &args.anaglyph) {
         (false, _, _) => vec![out],
         (true, None, Some(_)) => Vec::new(),
-        (true, _, _) => vec![eye_path(&out, "left"), eye_path(&out, "right")],
+        (true, _, _) => vec![suffixed(&out, "left"), suffixed(&out, "right")],
     }
-}
-
-/// `dir/name.ext` becomes `dir/name-EYE.ext`.
-fn eye_path(path: &Path, eye: &str) -> PathBuf {
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let name = match path.extension() {
-        Some(ext) => format!("{stem}-{eye}.{}", ext.to_string_lossy()),
-        None => format!("{stem}-{eye}"),
-    };
-    path.with_file_name(name)
 }
 
 fn parse_separation(s: &str) -> Result<f32, String> {

@@ -10,3 +10,13 @@ pub const DEFAULT_SCENE: &str = "spd:balls";
 pub fn load(source: Option<&str>, options: &LoadOptions) -> glint::Result<Loaded> {
     glint::formats::load::load(source.unwrap_or(DEFAULT_SCENE), options)
 }
+
+/// Prints a reader's warning on standard error, marked as one once: the
+/// Rayshade reader's already say `FILE:LINE:COLUMN: warning: …`.
+pub fn print_warning(w: &str) {
+    if w.contains(": warning: ") {
+        eprintln!("{w}");
+    } else {
+        eprintln!("warning: {w}");
+    }
+}

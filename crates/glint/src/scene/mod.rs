@@ -3,6 +3,7 @@
 //! rendering: a camera, lights, surfaces, a table of object definitions and
 //! the world, a list of nodes (`node.rs`) that may refer to definitions.
 
+mod animation;
 mod atmosphere;
 mod builder;
 mod camera;
@@ -16,6 +17,7 @@ mod surface;
 pub mod texture;
 pub mod transform;
 
+pub use animation::FrameError;
 pub use atmosphere::{Atmosphere, AtmosphereEffect};
 pub(crate) use builder::white_light;
 pub use builder::{SceneBuilder, SceneSink, TreeBuilder};

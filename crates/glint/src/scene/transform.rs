@@ -9,9 +9,10 @@ use std::sync::Arc;
 
 use glam::{DAffine3, DMat3, DVec3};
 
-/// Evaluates an animated transform at a time and frame.
+/// Evaluates an animated transform at a time and frame; a value that
+/// cannot transform rays there (a scale reaching zero) is an error.
 pub trait Animated: Send + Sync + fmt::Debug {
-    fn at(&self, time: f64, frame: u32) -> DAffine3;
+    fn at(&self, time: f64, frame: u32) -> Result<DAffine3, TransformError>;
 }
 
 #[derive(Clone, Debug)]
@@ -89,10 +90,10 @@ impl Transform {
     }
 
     /// The value at `time` and `frame`.
-    pub fn at(&self, time: f64, frame: u32) -> DAffine3 {
+    pub fn at(&self, time: f64, frame: u32) -> Result<DAffine3, TransformError> {
         match &self.animated {
             Some(a) => a.at(time, frame),
-            None => self.matrix,
+            None => Ok(self.matrix),
         }
     }
 }
@@ -162,12 +163,14 @@ struct Chain {
 }
 
 impl Animated for Chain {
-    fn at(&self, time: f64, frame: u32) -> DAffine3 {
+    fn at(&self, time: f64, frame: u32) -> Result<DAffine3, TransformError> {
         let eval = |(m, a): &(DAffine3, Option<Arc<dyn Animated>>)| match a {
             Some(a) => a.at(time, frame),
-            None => *m,
+            None => Ok(*m),
         };
-        eval(&self.second) * eval(&self.first)
+        let m = eval(&self.second)? * eval(&self.first)?;
+        check(&m)?;
+        Ok(m)
     }
 }
 

@@ -413,18 +413,11 @@ impl Parser<'_> {
         if let Some((_, o)) = v.aperture.filter(|a| a.0 > 0.0) {
             self.warn_once("aperture", o, "aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used");
         }
-        if let Some((n, o)) = v.frames.filter(|f| f.0 > 1) {
-            self.warn_once(
-                "animation",
-                o,
-                format!("animation ({n} frames) is parsed but not rendered yet"),
-            );
-        }
         if let Some((s, o)) = v.shutter.filter(|s| s.0 > 0.0) {
             self.warn_once(
-                "animation",
+                "shutter",
                 o,
-                format!("animation (shutter {s}, motion blur) is parsed but not rendered yet"),
+                format!("motion blur (shutter {s}) is not rendered yet: each frame shows the scene at its start time"),
             );
         }
         let background = v.background.unwrap_or(Color::ZERO);

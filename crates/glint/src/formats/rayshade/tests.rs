@@ -231,21 +231,22 @@ fn time_varying_transforms_are_animated() {
         DVec3::new(2.0, 0.0, 0.0)
     );
     assert_eq!(
-        a.at(3.0, 2).transform_point3(DVec3::ZERO),
+        a.at(3.0, 2).unwrap().transform_point3(DVec3::ZERO),
         DVec3::new(12.0, 0.0, 4.0)
     );
-    assert_eq!(r.warnings.len(), 1);
-    assert!(r.warnings[0].starts_with("t.ray:2:16: warning: time-varying transformations"));
+    // Rendered frame by frame (Scene::at_frame): nothing to warn of.
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     // The stored matrix is at the start time, even when it comes later.
     let s = scene("sphere 1 0 0 0 translate (linear(0, 0, 10, 10)) 0 0\nstarttime 4");
     assert_eq!(
         instance(&s.world[0]).transform.matrix.translation,
         DVec3::new(4.0, 0.0, 0.0)
     );
-    let w = warnings("frames 3 shutter 0.5 frames 2");
+    assert!(warnings("frames 3 frames 2").is_empty());
+    let w = warnings("frames 3 shutter 0.5 frames 2 shutter 0.25");
     assert_eq!(
         w,
-        vec!["t.ray:1:22: warning: animation (2 frames) is parsed but not rendered yet"]
+        vec!["t.ray:1:31: warning: motion blur (shutter 0.25) is not rendered yet: each frame shows the scene at its start time"]
     );
 }
 

@@ -69,24 +69,21 @@ impl Step {
 #[derive(Debug)]
 struct Steps {
     steps: Vec<Step>,
-    /// The value at the start time: what a time gives when the list cannot
-    /// be evaluated there (a zero scale, a non-finite value).
-    start: DAffine3,
 }
 
 impl Animated for Steps {
-    fn at(&self, time: f64, frame: u32) -> DAffine3 {
+    fn at(&self, time: f64, frame: u32) -> Result<DAffine3, TransformError> {
         let mut m = DAffine3::IDENTITY;
         for s in &self.steps {
             match s.matrix(time, frame as f64, false) {
                 Ok(x) => m = x * m,
-                Err(_) => return self.start,
+                Err(StepError::Matrix(e)) => return Err(e),
+                // Unchecked evaluation gives numbers, never an error.
+                Err(StepError::Expr(_)) => return Err(TransformError::NotFinite),
             }
         }
-        if transform::check(&m).is_err() {
-            return self.start;
-        }
-        m
+        transform::check(&m)?;
+        Ok(m)
     }
 }
 
@@ -180,13 +177,9 @@ impl Parser<'_> {
             });
         }
         self.animated = true;
-        self.warn_once("animation", first, "time-varying transformations are parsed but not rendered yet (their value at the start time is used)");
         Ok(Transform {
             matrix: total,
-            animated: Some(Arc::new(Steps {
-                steps,
-                start: total,
-            }) as Arc<dyn Animated>),
+            animated: Some(Arc::new(Steps { steps }) as Arc<dyn Animated>),
         })
     }
 }
@@ -202,18 +195,17 @@ mod tests {
                 Step::Fixed(DAffine3::from_scale(DVec3::new(2.0, 1.0, 1.0))),
                 Step::Translate([Expr::Time, Expr::Num(0.0), Expr::Frame]),
             ],
-            start: DAffine3::IDENTITY,
         };
-        let p = steps.at(3.0, 2).transform_point3(DVec3::X);
+        let p = steps.at(3.0, 2).unwrap().transform_point3(DVec3::X);
         assert_eq!(p, DVec3::new(5.0, 0.0, 2.0));
-        // A zero scale at some time falls back to the start value.
+        // A zero scale at some time is an error there (the frame that
+        // needs it is refused), not a silent stand-in.
         let zero = Steps {
             steps: vec![Step::Scale([Expr::Time, Expr::Num(1.0), Expr::Num(1.0)])],
-            start: DAffine3::IDENTITY,
         };
-        assert_eq!(zero.at(0.0, 0), DAffine3::IDENTITY);
+        assert_eq!(zero.at(0.0, 0), Err(TransformError::DegenerateScale));
         assert_eq!(
-            zero.at(2.0, 0).transform_point3(DVec3::X),
+            zero.at(2.0, 0).unwrap().transform_point3(DVec3::X),
             DVec3::new(2.0, 0.0, 0.0)
         );
     }

@@ -9,7 +9,7 @@ use glam::DAffine3;
 use super::tests::{assert_round_trip, built_scene, read_in};
 use super::{object_names, to_rayshade_string, write_rayshade, write_rayshade_file};
 use crate::math::{Color, Vec3};
-use crate::scene::transform::Animated;
+use crate::scene::transform::{Animated, TransformError};
 use crate::scene::{
     Aggregate, AggregateKind, Instance, Node, ObjectDef, ObjectId, Scene, ShadingRules, Surface,
     Transform,
@@ -46,8 +46,8 @@ fn with_world_node(node: Node) -> Scene {
 struct Spin;
 
 impl Animated for Spin {
-    fn at(&self, time: f64, _frame: u32) -> DAffine3 {
-        DAffine3::from_rotation_z(time)
+    fn at(&self, time: f64, _frame: u32) -> Result<DAffine3, TransformError> {
+        Ok(DAffine3::from_rotation_z(time))
     }
 }
 
