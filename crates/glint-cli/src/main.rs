@@ -14,6 +14,7 @@ macro_rules! outln {
     }};
 }
 
+mod animate_cmd;
 mod bench_cmd;
 mod convert_cmd;
 mod dask_render;
@@ -56,6 +57,8 @@ enum Command {
     Convert(convert_cmd::ConvertArgs),
     /// Combine a left and a right eye's images into an anaglyph
     Stereo(stereo_cmd::StereoArgs),
+    /// Play frames back as one animated GIF or PNG
+    Animate(animate_cmd::AnimateArgs),
 }
 
 fn main() -> ExitCode {
@@ -67,6 +70,7 @@ fn main() -> ExitCode {
         Command::Info(a) => info_cmd::run(a),
         Command::Convert(a) => convert_cmd::run(a),
         Command::Stereo(a) => stereo_cmd::run(a),
+        Command::Animate(a) => animate_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -126,3 +126,48 @@ fn ranges_and_combinations_that_make_no_sense_are_refused() {
             .code(2);
     }
 }
+
+#[test]
+fn rendered_frames_play_back_as_one_animation_in_the_order_asked() {
+    use image::AnimationDecoder;
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("moving.ray"), MOVING).unwrap();
+    render(d, "moving.ray", &["--frames", "0..2"], "m.png");
+    glint()
+        .current_dir(d)
+        .args(["animate", "m-000.png", "m-001.png", "m-002.png", "-o", "a.png"])
+        .args(["--fps", "8", "--order", "0..2,1..0"])
+        .assert()
+        .success();
+    let file = std::fs::File::open(d.join("a.png")).unwrap();
+    let decoder = image::codecs::png::PngDecoder::new(std::io::BufReader::new(file)).unwrap();
+    let frames = decoder.apng().unwrap().into_frames().collect_frames().unwrap();
+    assert_eq!(frames.len(), 5);
+    let stills: Vec<image::RgbImage> = (0..3)
+        .map(|f| image::open(d.join(format!("m-00{f}.png"))).unwrap().to_rgb8())
+        .collect();
+    for (played, want) in frames.iter().zip([0, 1, 2, 1, 0]) {
+        let rgb = image::DynamicImage::ImageRgba8(played.buffer().clone()).to_rgb8();
+        assert!(rgb == stills[want], "frame {want} played as it was rendered");
+        assert_eq!(played.delay().numer_denom_ms(), (125, 1));
+    }
+    glint()
+        .current_dir(d)
+        .args(["animate", "m-000.png", "m-001.png", "-o", "a.gif"])
+        .assert()
+        .success();
+    assert!(std::fs::read(d.join("a.gif")).unwrap().starts_with(b"GIF89a"));
+    // Frames of other sizes, a position past the frames, a format that
+    // is no animation: refused, nothing written.
+    render(d, "moving.ray", &["--width", "16", "--height", "12"], "small.png");
+    for args in [
+        vec!["m-000.png", "small.png", "-o", "bad.png"],
+        vec!["m-000.png", "m-001.png", "--order", "0..2", "-o", "bad.png"],
+        vec!["m-000.png", "-o", "bad.mp4"],
+        vec!["missing.png", "-o", "bad.png"],
+    ] {
+        glint().current_dir(d).arg("animate").args(&args).assert().code(2);
+    }
+    assert!(!d.join("bad.png").exists() && !d.join("bad.mp4").exists());
+}

@@ -1,5 +1,6 @@
 //! Scene readers and writers, and image readers and writers.
 
+pub mod animation;
 pub mod atomic;
 mod exr;
 pub mod file_access;
