@@ -41,7 +41,7 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
             (name, json!(value))
         })
         .collect();
-    let job = json!({
+    let mut job = json!({
         "scene": scene_for_workers(args.scene.as_deref())?,
         "scheduler": address,
         "tiles": args.tiles,
@@ -74,6 +74,17 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
             "lenient": trace.reading.lenient,
         },
     });
+    // A range of frames is a task a frame (each frame whole); one frame,
+    // tiles of it.
+    if let Some((a, b)) = args.frames.frames {
+        let outputs: Vec<String> = (a..=b)
+            .map(|f| absolute(&args.frames.path(&output, f)))
+            .collect();
+        job["frames"] = json!((a..=b).collect::<Vec<u32>>());
+        job["outputs"] = json!(outputs);
+    } else if let Some(f) = args.frames.frame {
+        job["options"]["frame"] = json!(f);
+    }
     let python = std::env::var("GLINT_PYTHON").unwrap_or_else(|_| "python3".to_string());
     let mut child = Command::new(&python)
         .args(["-m", "glint.dask"])

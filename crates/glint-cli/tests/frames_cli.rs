@@ -136,20 +136,39 @@ fn rendered_frames_play_back_as_one_animation_in_the_order_asked() {
     render(d, "moving.ray", &["--frames", "0..2"], "m.png");
     glint()
         .current_dir(d)
-        .args(["animate", "m-000.png", "m-001.png", "m-002.png", "-o", "a.png"])
+        .args([
+            "animate",
+            "m-000.png",
+            "m-001.png",
+            "m-002.png",
+            "-o",
+            "a.png",
+        ])
         .args(["--fps", "8", "--order", "0..2,1..0"])
         .assert()
         .success();
     let file = std::fs::File::open(d.join("a.png")).unwrap();
     let decoder = image::codecs::png::PngDecoder::new(std::io::BufReader::new(file)).unwrap();
-    let frames = decoder.apng().unwrap().into_frames().collect_frames().unwrap();
+    let frames = decoder
+        .apng()
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
     assert_eq!(frames.len(), 5);
     let stills: Vec<image::RgbImage> = (0..3)
-        .map(|f| image::open(d.join(format!("m-00{f}.png"))).unwrap().to_rgb8())
+        .map(|f| {
+            image::open(d.join(format!("m-00{f}.png")))
+                .unwrap()
+                .to_rgb8()
+        })
         .collect();
     for (played, want) in frames.iter().zip([0, 1, 2, 1, 0]) {
         let rgb = image::DynamicImage::ImageRgba8(played.buffer().clone()).to_rgb8();
-        assert!(rgb == stills[want], "frame {want} played as it was rendered");
+        assert!(
+            rgb == stills[want],
+            "frame {want} played as it was rendered"
+        );
         assert_eq!(played.delay().numer_denom_ms(), (125, 1));
     }
     glint()
@@ -157,17 +176,29 @@ fn rendered_frames_play_back_as_one_animation_in_the_order_asked() {
         .args(["animate", "m-000.png", "m-001.png", "-o", "a.gif"])
         .assert()
         .success();
-    assert!(std::fs::read(d.join("a.gif")).unwrap().starts_with(b"GIF89a"));
+    assert!(std::fs::read(d.join("a.gif"))
+        .unwrap()
+        .starts_with(b"GIF89a"));
     // Frames of other sizes, a position past the frames, a format that
     // is no animation: refused, nothing written.
-    render(d, "moving.ray", &["--width", "16", "--height", "12"], "small.png");
+    render(
+        d,
+        "moving.ray",
+        &["--width", "16", "--height", "12"],
+        "small.png",
+    );
     for args in [
         vec!["m-000.png", "small.png", "-o", "bad.png"],
         vec!["m-000.png", "m-001.png", "--order", "0..2", "-o", "bad.png"],
         vec!["m-000.png", "-o", "bad.mp4"],
         vec!["missing.png", "-o", "bad.png"],
     ] {
-        glint().current_dir(d).arg("animate").args(&args).assert().code(2);
+        glint()
+            .current_dir(d)
+            .arg("animate")
+            .args(&args)
+            .assert()
+            .code(2);
     }
     assert!(!d.join("bad.png").exists() && !d.join("bad.mp4").exists());
 }

@@ -12,7 +12,7 @@ use std::time::Instant;
 
 use glint::render::RenderSettings;
 use glint::Window;
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::errors::to_py;
@@ -84,6 +84,7 @@ fn prepare_scene(
     scene: Option<&Bound<'_, PyAny>>,
     trace: &TraceOptions,
     reading: &glint::formats::load::LoadOptions,
+    frame: Option<u32>,
 ) -> PyResult<PyPrepared> {
     let (scene, parse_seconds) = match scene {
         None => read(py, DEFAULT_SCENE, reading)?,
@@ -98,6 +99,14 @@ fn prepare_scene(
                 ));
             }
         }
+    };
+    // Frame 0 unless asked: the scene with its transforms at that time.
+    let scene = if scene.is_animated() || frame.is_some_and(|f| f > 0) {
+        scene
+            .at_frame(frame.unwrap_or(0))
+            .map_err(|e| PyValueError::new_err(format!("frame: {}: {e}", scene.name)))?
+    } else {
+        scene
     };
     let settings = trace.settings(&scene);
     let prepared = py
@@ -204,7 +213,7 @@ impl PyPrepared {
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", window = None, progress = None, stats = false,
-    defines = None, include = None, strict = false, lenient = false
+    defines = None, include = None, strict = false, lenient = false, frame = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -231,6 +240,7 @@ pub fn render<'py>(
     include: Option<Vec<std::path::PathBuf>>,
     strict: bool,
     lenient: bool,
+    frame: Option<u32>,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_progress(py, &progress)?;
     let trace = trace_options(
@@ -250,7 +260,7 @@ pub fn render<'py>(
         triangle_test,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
-    let prepared = prepare_scene(py, scene, &trace, &reading)?;
+    let prepared = prepare_scene(py, scene, &trace, &reading, frame)?;
     prepared.trace(py, window_of(window), progress, stats)
 }
 
@@ -261,7 +271,8 @@ pub fn render<'py>(
     scene = None, *, spd = false, threads = None, width = None, height = None,
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
-    triangle_test = "badouel", defines = None, include = None, strict = false, lenient = false
+    triangle_test = "badouel", defines = None, include = None, strict = false, lenient = false,
+    frame = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn prepare(
@@ -285,6 +296,7 @@ pub fn prepare(
     include: Option<Vec<std::path::PathBuf>>,
     strict: bool,
     lenient: bool,
+    frame: Option<u32>,
 ) -> PyResult<PyPrepared> {
     let trace = trace_options(
         spd,
@@ -303,5 +315,5 @@ pub fn prepare(
         triangle_test,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
-    prepare_scene(py, scene, &trace, &reading)
+    prepare_scene(py, scene, &trace, &reading, frame)
 }

@@ -176,6 +176,13 @@ impl PyScene {
         (self.base.camera.width, self.base.camera.height)
     }
 
+    /// How many frames the scene asks for (Rayshade's `frames`, 1 for a
+    /// still scene); `glint.render(scene, frame=N)` renders frame N.
+    #[getter]
+    fn frames(&self) -> u32 {
+        self.base.frame_count()
+    }
+
     /// The reader's warnings (`FILE:LINE:COLUMN: warning: ...`).
     #[getter]
     fn warnings(&self) -> Vec<String> {

@@ -127,3 +127,53 @@ def test_the_command_line_names_what_goes_wrong_on_the_cluster(client, dask_cli,
                    check=False)
     assert run.returncode == 2 and "--stereo cannot be combined with --dask" in run.stderr
     assert not out.exists()
+
+
+MOVING = """screen 32 24
+eyep 0 -10 0 lookp 0 0 0 up 0 0 1
+frames 3 starttime 0.5 framelength 2
+light 1 point 0 -10 10
+surface r diffuse .8 .2 .2
+sphere r 1 0 0 0 translate (time - 2.5) 0 (frame * 0.5)
+"""
+
+
+def test_frames_of_an_animation_render_on_the_workers(client, tmp_path):
+    path = tmp_path / "moving.ray"
+    path.write_text(MOVING)
+    scene = glint.load(str(path))
+    assert scene.frames == 3
+    local = [glint.render(scene, frame=f) for f in range(3)]
+    assert not np.array_equal(local[0], local[1]), "the sphere moves"
+    assert np.array_equal(glint.render(scene), local[0]), "frame 0 unless asked"
+    remote = glint.dask.render_frames(str(path), client, range(3))
+    assert all(np.array_equal(a, b) for a, b in zip(local, remote))
+    # Its animated transforms are code, not text: such a scene travels by
+    # its path, and pickling it says why not.
+    with pytest.raises(TypeError, match="animated transform"):
+        glint.dask.render_frames(scene, client, range(3))
+    # A built scene travels itself.
+    from test_build import issue_example
+
+    built = issue_example()
+    assert np.array_equal(glint.dask.render_frames(built, client, [0])[0], glint.render(built))
+    # One frame in tiles is that frame too.
+    tiled = glint.dask.render(str(path), client, tiles=4, frame=2)
+    assert np.array_equal(tiled, local[2])
+    with pytest.raises(ValueError, match="frames"):
+        glint.dask.render_frames(scene, client, [-1])
+
+
+def test_the_command_line_renders_frames_on_the_cluster(client, dask_cli, tmp_path):
+    path = tmp_path / "moving.ray"
+    path.write_text(MOVING)
+    dask_cli("render", path, "--frames", "0..2", "-q", "-o", tmp_path / "local.png")
+    run = dask_cli("render", path, "--frames", "0..2", "--dask", client.scheduler.address,
+                   "-o", tmp_path / "remote.png")
+    assert run.returncode == 0, run.stderr
+    for f in range(3):
+        assert (tmp_path / f"remote-00{f}.png").read_bytes() == \
+            (tmp_path / f"local-00{f}.png").read_bytes()
+    dask_cli("render", path, "--frame", "1", "--dask", client.scheduler.address,
+             "-o", tmp_path / "one.png")
+    assert (tmp_path / "one.png").read_bytes() == (tmp_path / "local-001.png").read_bytes()

@@ -19,13 +19,14 @@ same scene.
 """
 
 import math
+import pickle
 import uuid
 
 import numpy as np
 
 import glint
 
-__all__ = ["render", "submit", "assemble", "tile_windows"]
+__all__ = ["render", "render_frames", "submit", "assemble", "tile_windows"]
 
 
 def tile_windows(width, height, tiles):
@@ -81,6 +82,16 @@ def _render_tile(job, scene, window, options):
     return _prepared(job, scene, options).render(window=window)
 
 
+def _send(client, scene):
+    """``scene`` held by every worker: a ``glint.Scene`` sent once (pickled
+    as its text; one that has no text form, such as a loaded scene with
+    animated transforms, raises TypeError saying why), a path as itself."""
+    if not isinstance(scene, glint.Scene):
+        return str(scene)
+    pickle.dumps(scene)  # the reason, rather than Dask's "could not serialize"
+    return client.scatter(scene, broadcast=True)
+
+
 def _connect(client):
     if isinstance(client, str):
         from distributed import Client
@@ -100,13 +111,10 @@ def submit(scene, client, tiles=16, **options):
         raise TypeError("window, progress and stats are not options of glint.dask.render")
     client = _connect(client)
     job = uuid.uuid4().hex
+    held = _send(client, scene)
     if isinstance(scene, glint.Scene):
-        # Pickled once (a scene that cannot be, such as one holding a
-        # heightfield, raises TypeError here) and held by every worker.
         width, height = _resolution(scene, options)
-        held = client.scatter(scene, broadcast=True)
     else:
-        held = str(scene)
         width, height = client.submit(_resolution, held, options, pure=False).result()
     parts = []
     for window in tile_windows(width, height, tiles):
@@ -140,6 +148,33 @@ def render(scene, client, tiles=16, **options):
 _ERROR_PREFIX = "glint-dask-error "
 
 
+def _render_frame(scene, frame, options):
+    return glint.render(scene, frame=frame, **options)
+
+
+def render_frames(scene, client, frames, **options):
+    """Renders the animation frames ``frames`` (an iterable of frame
+    numbers, e.g. ``range(scene.frames)``) of ``scene`` on the workers of
+    ``client``, one task a frame, with the options of ``glint.render``;
+    returns the float32 images in the order of ``frames``, each identical
+    to ``glint.render(scene, frame=f, **options)``."""
+    if not isinstance(scene, (str, glint.Scene)) and not hasattr(scene, "__fspath__"):
+        raise TypeError("scene: expected a path, 'spd:NAME[:SIZE]' or a glint.Scene")
+    if "window" in options or "progress" in options or "stats" in options or "frame" in options:
+        raise TypeError("window, progress, stats and frame are not options of render_frames")
+    frames = [int(f) for f in frames]
+    if any(f < 0 for f in frames):
+        raise ValueError(f"frames: {min(frames)} is not a frame number (they count from 0)")
+    client = _connect(client)
+    held = _send(client, scene)
+    job = uuid.uuid4().hex
+    futures = [
+        client.submit(_render_frame, held, f, options, key=f"glint-frame-{job}-{f}")
+        for f in frames
+    ]
+    return [f.result() for f in futures]
+
+
 def _main():
     import json
     import sys
@@ -157,8 +192,13 @@ def _main():
         options = {k: v for k, v in job["options"].items() if v is not None}
         if options.get("grid_res") is not None:
             options["grid_res"] = tuple(options["grid_res"])
-        image = tiles.render(job["scene"], job["scheduler"], tiles=job["tiles"], **options)
-        glint.write_image(job["output"], image, **job["image"])
+        if "frames" in job:
+            images = tiles.render_frames(job["scene"], job["scheduler"], job["frames"], **options)
+            for image, path in zip(images, job["outputs"]):
+                glint.write_image(path, image, **job["image"])
+        else:
+            image = tiles.render(job["scene"], job["scheduler"], tiles=job["tiles"], **options)
+            glint.write_image(job["output"], image, **job["image"])
     except glint.SceneError as e:
         fail(str(e), 2)
     except (ValueError, TypeError, KeyError) as e:
