@@ -68,6 +68,7 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
             "two_sided": trace.two_sided,
             "polygons": trace.polygons.name(),
             "triangle_test": trace.triangle_test.name(),
+            "mode": args.modes.mode.name(),
             "defines": defines,
             "include": trace.reading.include.iter().map(|p| absolute(p)).collect::<Vec<_>>(),
             "strict": trace.reading.strict,
@@ -138,7 +139,6 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
             args.stats || args.stats_json.is_some(),
             "--stats and --stats-json",
         ),
-        (args.modes.mode != glint::render::RenderMode::Full, "--mode"),
         (args.modes.crop.is_some(), "--crop"),
         (args.modes.checkpoint.is_some(), "--checkpoint"),
     ];

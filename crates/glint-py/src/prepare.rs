@@ -52,6 +52,7 @@ fn trace_options(
     two_sided: bool,
     polygons: &str,
     triangle_test: &str,
+    mode: &str,
 ) -> PyResult<TraceOptions> {
     let trace = TraceOptions {
         overrides: glint::render::SettingsOverrides {
@@ -64,8 +65,7 @@ fn trace_options(
             two_sided,
             threads: bounded("threads", threads, 1..=1024)?,
             shadow_cache: named("shadow_cache", shadow_cache)?,
-            // Python takes the modes later; the default renders as before.
-            mode: glint::render::RenderMode::Full,
+            mode: named("mode", mode)?,
         },
         accel: named("accel", accel)?,
         accel_options: glint::accel::AccelOptions {
@@ -109,10 +109,14 @@ fn prepare_scene(
         scene
     };
     let settings = trace.settings(&scene);
+    // Only the wireframe draws the tree: the others release it.
+    let prepare = if settings.mode == glint::render::RenderMode::Wireframe {
+        glint::PreparedScene::new_keeping_tree
+    } else {
+        glint::PreparedScene::new
+    };
     let prepared = py
-        .detach(|| {
-            glint::PreparedScene::new(scene, trace.accel, trace.compile, &trace.accel_options)
-        })
+        .detach(|| prepare(scene, trace.accel, trace.compile, &trace.accel_options))
         .map_err(|e| to_py(py, e))?;
     Ok(PyPrepared {
         prepared,
@@ -212,7 +216,7 @@ impl PyPrepared {
     scene = None, *, spd = false, threads = None, width = None, height = None,
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
-    triangle_test = "badouel", window = None, progress = None, stats = false,
+    triangle_test = "badouel", mode = "full", window = None, progress = None, stats = false,
     defines = None, include = None, strict = false, lenient = false, frame = None
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -233,6 +237,7 @@ pub fn render<'py>(
     two_sided: bool,
     polygons: &str,
     triangle_test: &str,
+    mode: &str,
     window: Option<(u32, u32, u32, u32)>,
     progress: Option<Py<PyAny>>,
     stats: bool,
@@ -258,6 +263,7 @@ pub fn render<'py>(
         two_sided,
         polygons,
         triangle_test,
+        mode,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
     let prepared = prepare_scene(py, scene, &trace, &reading, frame)?;
@@ -271,7 +277,7 @@ pub fn render<'py>(
     scene = None, *, spd = false, threads = None, width = None, height = None,
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
-    triangle_test = "badouel", defines = None, include = None, strict = false, lenient = false,
+    triangle_test = "badouel", mode = "full", defines = None, include = None, strict = false, lenient = false,
     frame = None
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -292,6 +298,7 @@ pub fn prepare(
     two_sided: bool,
     polygons: &str,
     triangle_test: &str,
+    mode: &str,
     defines: Option<&Bound<'_, PyAny>>,
     include: Option<Vec<std::path::PathBuf>>,
     strict: bool,
@@ -313,6 +320,7 @@ pub fn prepare(
         two_sided,
         polygons,
         triangle_test,
+        mode,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
     prepare_scene(py, scene, &trace, &reading, frame)

@@ -177,3 +177,7 @@ def test_the_command_line_renders_frames_on_the_cluster(client, dask_cli, tmp_pa
     dask_cli("render", path, "--frame", "1", "--dask", client.scheduler.address,
              "-o", tmp_path / "one.png")
     assert (tmp_path / "one.png").read_bytes() == (tmp_path / "local-001.png").read_bytes()
+    dask_cli("render", path, "--mode", "wireframe", "-q", "-o", tmp_path / "wl.png")
+    dask_cli("render", path, "--mode", "wireframe", "--dask", client.scheduler.address,
+             "-o", tmp_path / "wr.png")
+    assert (tmp_path / "wl.png").read_bytes() == (tmp_path / "wr.png").read_bytes()

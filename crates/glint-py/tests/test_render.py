@@ -234,3 +234,16 @@ def test_a_prepared_scene_renders_what_render_renders():
         prepared.render(progress=3)
     with pytest.raises(TypeError):
         glint.prepare("spd:gears", window=(0, 0, 1, 1))
+
+
+@pytest.mark.parametrize("mode", ["no-shadows", "quick", "hidden-line", "wireframe"])
+def test_render_modes_are_the_command_lines(cli, tmp_path, mode):
+    ours = glint.render("spd:gears:1", mode=mode, width=48, height=40)
+    path = tmp_path / "cli.ppm"
+    cli("render", "spd:gears:1", "--mode", mode, "--width", "48", "--height", "40", "-q",
+        "-o", path)
+    _, _, pixels = read_ppm(path)
+    assert glint.to_uint8(ours).tobytes() == pixels
+    assert not np.array_equal(ours, glint.render("spd:gears:1", width=48, height=40))
+    with pytest.raises(ValueError, match="mode"):
+        glint.render("spd:tetra", mode="sketchy")
