@@ -9,9 +9,8 @@
 //! scheme may legitimately shade a different one of them. Nor are hits
 //! compared in scenes more than `AGREE_EXTENT` across: geometry is f32,
 //! and far from where a shape is defined its test loses digits, so the
-//! list can report a hit that the hierarchies' boxes cull (found by this
-//! target: a cone 31 000 long and 0.05 wide, see
-//! `fuzz/regressions/render_tiny-long-cone-eye-hits`, not fixed yet).
+//! list can report a hit that the hierarchies' boxes cull (this target
+//! found one: a cone 31 000 long and 0.05 wide, since solved in f64).
 #![no_main]
 
 use glint::accel::AccelOptions;

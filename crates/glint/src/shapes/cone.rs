@@ -75,37 +75,42 @@ impl Cone {
 
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        let w = self.axis;
+        // In f64: a long thin cone seen near one end (fuzzing found one
+        // 31 000 long and 0.05 wide) needs more digits than f32 has, from
+        // any reference point, to tell its surface from a point 1 off.
+        let w = self.axis.as_dvec3();
+        let (origin, dir) = (ray.origin.as_dvec3(), ray.dir.as_dvec3());
+        let base = self.base.as_dvec3();
+        let length = f64::from(self.length);
         // Solve from the point of the ray nearest the cone's middle: from a
         // distant origin the quadratic's terms are large and nearly cancel,
-        // and the roots lose most of their digits (then reflected rays find
-        // the surface they leave). Distances are `shift + t`.
-        let middle = self.base + w * (0.5 * self.length);
-        let shift = (middle - ray.origin).dot(ray.dir);
-        let o = ray.origin + ray.dir * shift - self.base;
+        // and the roots lose digits (then reflected rays find the surface
+        // they leave). Distances are `shift + t`.
+        let middle = base + w * (0.5 * length);
+        let shift = (middle - origin).dot(dir);
+        let o = origin + dir * shift - base;
         let os = o.dot(w);
-        let ds = ray.dir.dot(w);
+        let ds = dir.dot(w);
         let o_perp = o - w * os;
-        let d_perp = ray.dir - w * ds;
-        let k = self.slope;
-        let r_at_origin = self.base_radius + k * os;
+        let d_perp = dir - w * ds;
+        let (k, r0) = (f64::from(self.slope), f64::from(self.base_radius));
+        let r_at_origin = r0 + k * os;
         let a = d_perp.length_squared() - k * k * ds * ds;
         let b = 2.0 * (o_perp.dot(d_perp) - k * r_at_origin * ds);
         let c = o_perp.length_squared() - r_at_origin * r_at_origin;
-        let on_piece = |t: f32| -> bool {
+        let t_max = f64::from(t_max);
+        let on_piece = |t: f64| -> bool {
             let s = os + t * ds;
-            t + shift > 0.0
-                && t + shift < t_max
-                && (0.0..=self.length).contains(&s)
-                && self.base_radius + k * s >= 0.0
+            t + shift > 0.0 && t + shift < t_max && (0.0..=length).contains(&s) && r0 + k * s >= 0.0
         };
+        let hit = |t: f64| Some((t + shift) as f32).filter(|&t| t > 0.0);
         if a.abs() < 1e-12 {
             // The ray runs parallel to a line of the surface: one root.
             if b == 0.0 {
                 return None;
             }
             let t = -c / b;
-            return on_piece(t).then_some(t + shift);
+            return if on_piece(t) { hit(t) } else { None };
         }
         let disc = b * b - 4.0 * a * c;
         if disc < 0.0 {
@@ -117,9 +122,9 @@ impl Cone {
             std::mem::swap(&mut t0, &mut t1);
         }
         if on_piece(t0) {
-            Some(t0 + shift)
+            hit(t0)
         } else if on_piece(t1) {
-            Some(t1 + shift)
+            hit(t1)
         } else {
             None
         }
@@ -288,5 +293,46 @@ mod tests {
                 assert!(p.cmpge(b.min - 1e-6).all() && p.cmple(b.max + 1e-6).all());
             }
         }
+    }
+
+    #[test]
+    fn a_long_thin_cone_is_hit_only_on_its_surface() {
+        // Found by fuzzing (render_tiny): 31 000 long, 0.05 wide, seen near
+        // its base, where the ray's point nearest the cone's middle is
+        // 1 500 units away and f32 roots from there land off the surface.
+        let c = Cone::new(
+            Vec3::new(0.417812, 0.0, 1.49793),
+            0.067335,
+            Vec3::new(0.588193, -0.14, 31074.893),
+            0.0451145,
+            false,
+        );
+        let eye = Vec3::new(4.5, 0.4, 2.0);
+        let mut hits = 0;
+        for j in 0..96 {
+            for i in 0..96 {
+                let target = Vec3::new(0.418, 0.0, 1.5)
+                    + Vec3::new(
+                        -0.3 + 0.6 * i as f32 / 95.0,
+                        0.0,
+                        -0.4 + 0.8 * j as f32 / 95.0,
+                    );
+                let ray = Ray::new(eye, target - eye);
+                let Some(t) = c.intersect(&ray, f32::INFINITY) else {
+                    continue;
+                };
+                hits += 1;
+                let p = ray.at(t).as_dvec3();
+                let (base, axis) = (c.base.as_dvec3(), c.axis.as_dvec3());
+                let s = (p - base).dot(axis);
+                let radius = c.base_radius as f64 + c.slope as f64 * s;
+                let off = ((p - base - axis * s).length() - radius).abs();
+                assert!(
+                    off < 1e-4,
+                    "pixel ({i}, {j}): {off} off the surface at s = {s}"
+                );
+            }
+        }
+        assert!(hits > 100, "the cone is in view: {hits} hits");
     }
 }
