@@ -91,6 +91,14 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
     // Every frame checked before the first is rendered: a range either
     // renders or is refused whole.
     let name = &loaded.scene.name;
+    let count = loaded.scene.frame_count();
+    if let Some(&last) = frames.iter().max().filter(|&&f| f >= count) {
+        return Err(Error::Invalid(format!(
+            "{name}: frame {last} is past the scene's frames (0..{}: `frames {count}`)",
+            count - 1
+        ))
+        .into());
+    }
     for &frame in &frames {
         loaded
             .scene

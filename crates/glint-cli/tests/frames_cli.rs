@@ -66,9 +66,17 @@ fn each_frame_is_the_scene_at_its_time() {
     assert_eq!(std::fs::read(d.join("two.png")).unwrap(), frames[2]);
     render(d, "moving.ray", &[], "zero.png");
     assert_eq!(std::fs::read(d.join("zero.png")).unwrap(), frames[0]);
-    // Frames past the scene's count go on in time.
-    render(d, "moving.ray", &["--frames", "3..4"], "late.png");
-    assert!(d.join("late-003.png").exists() && d.join("late-004.png").exists());
+    // Frames past the scene's count are refused, naming them.
+    for args in [["--frames", "1..3"], ["--frame", "3"]] {
+        glint()
+            .current_dir(d)
+            .args(["render", "moving.ray", "-o", "late.png"])
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains("frame 3 is past the scene's frames (0..2"));
+    }
+    assert!(!d.join("late.png").exists() && !d.join("late-001.png").exists());
 }
 
 #[test]
@@ -95,7 +103,7 @@ fn a_frame_that_cannot_be_drawn_refuses_the_whole_range() {
     // The scale reaches zero at time 2, frame 2.
     std::fs::write(
         d.join("shrink.ray"),
-        "screen 8 8\nsphere 1 0 0 0 scale (1 - time / 2) 1 1\n",
+        "screen 8 8\nframes 4\nsphere 1 0 0 0 scale (1 - time / 2) 1 1\n",
     )
     .unwrap();
     glint()

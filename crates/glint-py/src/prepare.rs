@@ -101,6 +101,13 @@ fn prepare_scene(
         }
     };
     // Frame 0 unless asked: the scene with its transforms at that time.
+    if let Some(f) = frame.filter(|&f| f >= scene.frame_count()) {
+        return Err(PyValueError::new_err(format!(
+            "frame: {f} is past the frames of {} (0..{})",
+            scene.name,
+            scene.frame_count() - 1
+        )));
+    }
     let scene = if scene.is_animated() || frame.is_some_and(|f| f > 0) {
         scene
             .at_frame(frame.unwrap_or(0))

@@ -162,6 +162,8 @@ def test_frames_of_an_animation_render_on_the_workers(client, tmp_path):
     assert np.array_equal(tiled, local[2])
     with pytest.raises(ValueError, match="frames"):
         glint.dask.render_frames(scene, client, [-1])
+    with pytest.raises(ValueError, match="frame: 3 is past the frames"):
+        glint.render(scene, frame=3)
 
 
 def test_the_command_line_renders_frames_on_the_cluster(client, dask_cli, tmp_path):
