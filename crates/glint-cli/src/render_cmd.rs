@@ -8,6 +8,7 @@ use std::time::Instant;
 use clap::Args;
 use glint::formats::atomic::write_atomically;
 use glint::formats::image::write_image_with;
+use glint::render::stereo::{eye_camera, Eye};
 use glint::render::RenderOutput;
 use glint::stats::Times;
 use glint::{Error, PreparedScene};
@@ -33,8 +34,11 @@ pub struct RenderArgs {
     /// With --stereo: also write the pair's anaglyph to OUT (the eyes are then written only if -o is given)
     #[arg(long, value_name = "OUT", requires = "stereo")]
     pub anaglyph: Option<PathBuf>,
-    /// With --stereo: the distance between the eyes (default: the scene's eyesep)
-    #[arg(long, value_name = "D", requires = "stereo", value_parser = parse_separation)]
+    /// Render one eye of a stereo pair (Rayshade's -l and -r): the eye moved half the eye separation to that side
+    #[arg(long, value_name = "left|right", conflicts_with = "stereo", value_parser = parse_eye)]
+    pub eye: Option<Eye>,
+    /// With --stereo or --eye: the distance between the eyes (default: the scene's eyesep)
+    #[arg(long, value_name = "D", value_parser = parse_separation)]
     pub eye_separation: Option<f32>,
     #[command(flatten)]
     pub anaglyph_options: AnaglyphOptions,
@@ -149,15 +153,31 @@ fn render_frame(
     let mut settings = args.trace.settings(&scene, scheme);
     settings.mode = args.modes.mode;
     let window = args.modes.window(&settings)?;
-    let separation = match (args.stereo, args.eye_separation) {
-        (false, _) => None,
+    let two_eyes = args.stereo || args.eye.is_some();
+    let separation = match (two_eyes, args.eye_separation) {
+        (false, None) => None,
+        (false, Some(_)) => {
+            return Err(Error::Invalid(
+                "--eye-separation applies to --stereo and --eye".to_string(),
+            )
+            .into())
+        }
         (true, Some(d)) => Some(d),
         (true, None) => Some(scene.camera.eye_separation.ok_or_else(|| {
             Error::Invalid(
-                "--stereo needs an eye separation: the scene's eyesep or --eye-separation D"
+                "--stereo and --eye need an eye separation: the scene's eyesep or --eye-separation D"
                     .to_string(),
             )
         })?),
+    };
+    // One eye: the scene seen from there, as a stereo pair's half.
+    let mut scene = scene;
+    let separation = match (args.eye, separation) {
+        (Some(eye), Some(d)) => {
+            scene.camera = eye_camera(&scene.camera, eye, d);
+            None
+        }
+        (_, s) => s,
     };
     let compile = args.trace.compile();
     let checkpoint = args.modes.checkpoint(
@@ -272,6 +292,14 @@ fn outputs(args: &RenderArgs) -> Vec<PathBuf> {
         (false, _, _) => vec![out],
         (true, None, Some(_)) => Vec::new(),
         (true, _, _) => vec![suffixed(&out, "left"), suffixed(&out, "right")],
+    }
+}
+
+fn parse_eye(s: &str) -> Result<Eye, String> {
+    match s {
+        "left" => Ok(Eye::Left),
+        "right" => Ok(Eye::Right),
+        _ => Err(format!("'{s}' is not an eye (left or right)")),
     }
 }
 

@@ -74,7 +74,9 @@ fn each_frame_is_the_scene_at_its_time() {
             .args(args)
             .assert()
             .code(2)
-            .stderr(predicate::str::contains("frame 3 is past the scene's frames (0..2"));
+            .stderr(predicate::str::contains(
+                "frame 3 is past the scene's frames (0..2",
+            ));
     }
     assert!(!d.join("late.png").exists() && !d.join("late-001.png").exists());
 }

@@ -246,6 +246,18 @@ fn render_stereo_writes_both_eyes_and_their_anaglyph() {
         .assert()
         .success();
     assert_ne!(read_image(&dir.path().join("wide-left.exr")).unwrap(), left);
+    // --eye renders one of the pair, the same pixels.
+    for (eye, image) in [("left", &left), ("right", &right)] {
+        let one = dir.path().join(format!("one-{eye}.exr"));
+        glint()
+            .arg("render")
+            .arg(&scene)
+            .args(["-q", "--eye", eye, "-o"])
+            .arg(&one)
+            .assert()
+            .success();
+        assert!(read_image(&one).unwrap() == *image, "{eye}");
+    }
 }
 
 #[test]
@@ -257,7 +269,21 @@ fn stereo_needs_a_separation_and_a_pair_of_one_size() {
         .arg(&ana)
         .assert()
         .code(2)
-        .stderr(predicate::str::contains("--stereo needs an eye separation"));
+        .stderr(predicate::str::contains(
+            "--stereo and --eye need an eye separation",
+        ));
+    for args in [
+        vec!["--eye", "up"],
+        vec!["--eye-separation", "1"],
+        vec!["--eye", "left", "--stereo"],
+    ] {
+        glint()
+            .args(["render", EXAMPLE, "-q", "-o"])
+            .arg(dir.path().join("never.png"))
+            .args(&args)
+            .assert()
+            .code(2);
+    }
     glint()
         .args(["render", EXAMPLE, "-q", "--eye-separation", "0", "--stereo"])
         .assert()
