@@ -16,6 +16,7 @@ pub mod scene;
 pub mod shapes;
 pub mod spd;
 pub mod stats;
+pub mod texture;
 
 pub use accel::{Accel, AccelKind};
 pub use error::{Error, Result};

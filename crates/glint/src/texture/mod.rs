@@ -1,0 +1,3 @@
+//! Rayshade's textures (spec 13) and mappings (14), evaluated at hit time.
+pub mod noise;
+pub mod sums;
