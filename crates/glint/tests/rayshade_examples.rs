@@ -128,7 +128,7 @@ fn balls() {
             position: Vec3::new(-3.0, 1.0, 5.0)
         }
     );
-    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings); // texture bump
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings); // its texture bump renders
 }
 
 #[test]

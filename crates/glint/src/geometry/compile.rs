@@ -21,6 +21,7 @@ use crate::accel::{Accel, AccelKind, AccelOptions};
 use crate::math::Aabb;
 use crate::scene::{Node, ObjectId, Scene};
 use crate::shapes::is_unbounded;
+use crate::texture::{TextureFiles, TextureList};
 
 /// A scene compiled for tracing.
 #[derive(Clone, Debug)]
@@ -49,6 +50,7 @@ pub fn compile_scene(
         definitions: vec![Definition::NotYet; scene.objects.len()],
         slots: 0,
         objects: 0,
+        files: TextureFiles::default(),
     };
     let (root, height) = c.object(&scene.world, 0)?;
     if height > MAX_NESTING {
@@ -71,6 +73,8 @@ struct Compiler<'a> {
     definitions: Vec<Definition>,
     slots: usize,
     objects: usize,
+    /// Colormaps and images, read once however many textures use them.
+    files: TextureFiles,
 }
 
 impl Compiler<'_> {
@@ -101,8 +105,11 @@ impl Compiler<'_> {
                     let (object, inner) = self.definition(i.object, depth)?;
                     height = height.max(inner + 1);
                     let surface = i.surface.unwrap_or(inherited);
+                    let textures =
+                        TextureList::prepare(&i.textures, &self.scene.surfaces, &mut self.files)?;
                     geometry.add_instance(
-                        InstancePrim::new(object, &i.transform.matrix, surface),
+                        InstancePrim::new(object, &i.transform.matrix, surface)
+                            .with_textures(textures),
                         &mut built,
                     );
                 }

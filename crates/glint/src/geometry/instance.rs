@@ -15,6 +15,7 @@ use super::object::CompiledObject;
 use crate::accel::Scratch;
 use crate::math::{Aabb, Ray, Vec3};
 use crate::shapes::SurfaceInteraction;
+use crate::texture::TextureList;
 
 #[derive(Clone, Debug)]
 pub struct InstancePrim {
@@ -26,6 +27,8 @@ pub struct InstancePrim {
     normal_to_outer: Mat3A,
     surface: u32,
     bounds: Aabb,
+    /// Applied in the holder's space (13.2).
+    textures: Option<Arc<TextureList>>,
 }
 
 impl InstancePrim {
@@ -48,7 +51,18 @@ impl InstancePrim {
             normal_to_outer,
             surface,
             bounds,
+            textures: None,
         }
+    }
+
+    /// The instance with `textures` applied to its hits.
+    pub fn with_textures(mut self, textures: Option<TextureList>) -> InstancePrim {
+        self.textures = textures.map(Arc::new);
+        self
+    }
+
+    pub fn textures(&self) -> Option<&TextureList> {
+        self.textures.as_deref()
     }
 
     pub fn object(&self) -> &CompiledObject {

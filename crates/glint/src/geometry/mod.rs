@@ -99,6 +99,9 @@ pub struct Geometry {
     simple: SimplePrims,
     /// Per simple kind, per primitive.
     simple_surface: Vec<Vec<u32>>,
+    /// Some instance here or below carries textures: hits then take the
+    /// textured path (`Geometry::textured_surface`).
+    textured: bool,
 }
 
 impl Geometry {
@@ -308,6 +311,7 @@ impl Geometry {
     /// Adds an instance or CSG primitive (built by `compile.rs`).
     pub(crate) fn add_instance(&mut self, instance: InstancePrim, out: &mut Built) {
         let b = instance.bounds();
+        self.textured |= instance.textures().is_some() || instance.object().geometry.textured;
         out.push(
             PrimId::new(PrimKind::Instance, self.instances.len() as u32),
             b,
@@ -318,12 +322,18 @@ impl Geometry {
 
     pub(crate) fn add_csg(&mut self, csg: CsgPrim, out: &mut Built) {
         let b = csg.bounds();
+        self.textured |= csg.operand(false).geometry.textured || csg.operand(true).geometry.textured;
         out.push(
             PrimId::new(PrimKind::Csg, self.csgs.len() as u32),
             b,
             &|n| crate::shapes::box_extent(&b, n),
         );
         self.csgs.push(csg);
+    }
+
+    /// Whether some hit on this geometry has textures to apply.
+    pub fn is_textured(&self) -> bool {
+        self.textured
     }
 
     /// The options the geometry was compiled with.

@@ -9,7 +9,11 @@ use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint};
 use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
+use glam::{DVec2, DVec3};
+
 use crate::math::{Ray, Vec3};
+use crate::scene::Surface;
+use crate::texture::TextureHit;
 use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
 
 impl Geometry {
@@ -113,6 +117,53 @@ impl Geometry {
     /// As `surface`, with the primitive's uv and its directions.
     pub fn surface_with_uv(&self, hit: &SceneHit, ray: &Ray) -> SurfacePoint {
         self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, true)
+    }
+
+    /// As `surface_with_uv`, with the textures on the hit's path applied
+    /// (13.2): the surface bound to the hit (from `surfaces`, else
+    /// `default`) is copied and each instance's textures change it and the
+    /// shading normal, from the primitive outwards, each with the point in
+    /// its holder's space.
+    pub fn textured_surface(
+        &self,
+        hit: &SceneHit,
+        ray: &Ray,
+        surfaces: &[Surface],
+        default: &Surface,
+    ) -> (SurfacePoint, Surface) {
+        let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
+        let (mut s, surface) = leaf.geometry.leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
+        let object_point = s.point;
+        let bound = bound_surface(surface).or(leaf.bound);
+        let mut surf = bound
+            .and_then(|id| surfaces.get(id as usize))
+            .unwrap_or(default)
+            .clone();
+        let wide = |v: Vec3| DVec3::new(v.x as f64, v.y as f64, v.z as f64);
+        let mut th = TextureHit {
+            point: wide(s.point),
+            normal: wide(s.shading_normal),
+            uv: DVec2::new(s.uv.x as f64, s.uv.y as f64),
+            dpdu: wide(s.dpdu),
+            dpdv: wide(s.dpdv),
+            ray_origin: wide(leaf.ray.origin),
+            ray_dir: wide(leaf.ray.dir),
+        };
+        for instance in leaf.frames.iter().rev() {
+            s = instance.surface_to_outer(&s);
+            if let Some(list) = instance.textures() {
+                th.point = wide(s.point);
+                th.normal = wide(s.shading_normal);
+                th.dpdu = wide(s.dpdu);
+                th.dpdv = wide(s.dpdv);
+                list.apply(&mut th, &mut surf);
+                s.shading_normal = th.normal.as_vec3();
+            }
+        }
+        (
+            point_of(s, object_point, bound, hit.hit.csg_entering),
+            surf,
+        )
     }
 
     /// The surface of a hit whose path has the steps `path` (outermost

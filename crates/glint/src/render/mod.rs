@@ -383,6 +383,15 @@ impl AnyTracer<'_> {
         }
     }
 
+    /// Rayshade's unjittered sampling (6.1, with its quirk): each sample
+    /// at its sub-cell's lower-left corner, not the centre.
+    fn unjittered(&self) -> bool {
+        match self {
+            AnyTracer::Nff(_) => false,
+            AnyTracer::Rayshade(t) => t.unjittered(),
+        }
+    }
+
     #[inline]
     fn trace_eye_ray(&self, ray: &crate::math::Ray, state: &mut TraceState) -> Color {
         match self {
@@ -403,8 +412,15 @@ fn pixel_color(
 ) -> Color {
     let n = settings.samples.max(1);
     let mut sum = Color::ZERO;
+    let corners = tracer.unjittered();
     for s in 0..n {
-        let (u, v) = sample_offset(settings.seed, x, y, s, n);
+        let (u, v) = if corners {
+            // Image rows run down, Rayshade's sub-cell rows up.
+            let (cols, rows) = strata(n);
+            ((s % cols) as f32 / cols as f32, 1.0 - (s / cols) as f32 / rows as f32)
+        } else {
+            sample_offset(settings.seed, x, y, s, n)
+        };
         sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), state);
     }
     sum / n as f32

@@ -101,6 +101,12 @@ impl<'a> RayshadeTracer<'a> {
         }
     }
 
+    /// `sample … nojitter` (6.1): samples sit at their sub-cells'
+    /// lower-left corners.
+    pub fn unjittered(&self) -> bool {
+        self.scene.options.jitter == Some(false)
+    }
+
     /// The colour seen along an eye ray (counted here).
     pub fn trace_eye_ray(&self, ray: &Ray, state: &mut TraceState) -> Color {
         state.scratch.counters.eye += 1;
@@ -129,8 +135,21 @@ impl<'a> RayshadeTracer<'a> {
         if depth == 0 {
             state.scratch.counters.eye_hit += 1;
         }
-        let s = self.root.geometry.surface(&hit, ray);
-        let surf = self.surface_of(&s);
+        // Textures (13) work on a copy of the surface, only where a hit
+        // has some on its path.
+        let (s, textured);
+        let surf = if self.root.geometry.is_textured() {
+            (s, textured) = self.root.geometry.textured_surface(
+                &hit,
+                ray,
+                &self.scene.surfaces,
+                &self.default_surface,
+            );
+            &textured
+        } else {
+            s = self.root.geometry.surface(&hit, ray);
+            self.surface_of(&s)
+        };
         // 10.2: leaving when the ray and the outward normal agree, unless
         // CSG decided; both normals then turn to face the ray.
         let entering = s

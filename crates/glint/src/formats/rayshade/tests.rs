@@ -488,12 +488,8 @@ fn textures_and_mappings_are_parsed_into_the_model() {
     assert!(
         matches!(&t[4].kind, TextureKind::Stripe { width, mapping: Mapping::Planar(None), .. } if *width == 0.1)
     );
-    // One warning per kind.
-    assert_eq!(r.warnings.len(), 4, "{:?}", r.warnings);
-    assert_eq!(
-        r.warnings[0],
-        "t.ray:2:24: warning: texture 'marble' is parsed but not rendered yet"
-    );
+    // Every kind renders: no warnings.
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     let e = read_text(
         "sphere 1 0 0 0 texture image no.png",
         "t.ray",
@@ -508,6 +504,33 @@ fn textures_and_mappings_are_parsed_into_the_model() {
     assert_eq!(
         error("sphere 1 0 0 0 texture image x.png map spherical 0 0 0 0 0 1 0 0 2"),
         "t.ray:1:30: cannot open image file 'x.png': not found (looked in the working directory and in .)"
+    );
+}
+
+#[test]
+fn texture_files_that_do_not_read_and_bad_octaves_are_errors_with_their_place() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bad.ppm"), "P3 2 2 255 1 2\n").unwrap();
+    std::fs::write(dir.path().join("rgb.ppm"), "P3 1 1 255 10 20 30\n").unwrap();
+    std::fs::write(dir.path().join("bad.map"), "1 2 3\n4 5\n").unwrap();
+    let e = |text: &str| {
+        read_text(text, "t.ray", dir.path(), &LoadOptions::default())
+            .err()
+            .unwrap()
+            .to_string()
+    };
+    let got = e("sphere 1 0 0 0\n  texture image bad.ppm");
+    assert!(got.starts_with("t.ray:2:11: cannot read image file: "), "{got}");
+    assert!(got.contains("bad.ppm"), "{got}");
+    let got = e("sphere 1 0 0 0 texture image rgb.ppm component reflect");
+    assert!(got.starts_with("t.ray:1:16: image file "), "{got}");
+    assert!(got.contains("one-channel"), "{got}");
+    let got = e("sphere 1 0 0 0 texture marble bad.map");
+    assert!(got.starts_with("t.ray:1:31: cannot read colormap file: "), "{got}");
+    assert!(got.contains("bad.map:2: colormap line is not three integers"), "{got}");
+    assert_eq!(
+        e("sphere 1 0 0 0 texture fbm 0 1 0.5 2 -3 0"),
+        "t.ray:1:37: fbm octaves must not be negative (got -3)"
     );
 }
 

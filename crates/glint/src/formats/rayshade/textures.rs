@@ -3,8 +3,9 @@
 //! file name is an identifier, a path name or a quoted string; it is looked
 //! up as given (relative to the working directory), then relative to the
 //! directory of the file that contains the reference (13.1), and a missing
-//! file is an error naming it. Textures are parsed fully and kept; until
-//! the texture renderer lands each kind draws one warning per read.
+//! file is an error naming it, and so is one that cannot be read as a
+//! colormap or an image (checked here, where the reference's line and
+//! column are known; `crate::texture` reads them again to render).
 
 use std::path::{Path, PathBuf};
 
@@ -68,15 +69,32 @@ impl Parser<'_> {
         Err(self.error_at(at, format!("cannot open {what} '{name}': not found{tried}")))
     }
 
+    /// An octave count: Rayshade would loop about 2³² times on a negative
+    /// one (noise spec §10), so it is refused.
     fn octaves(&mut self, what: &str) -> PResult<i32> {
-        Ok(self.int(what)?.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+        let at = self.offset();
+        let n = self.int(what)?;
+        if n < 0 {
+            return Err(self.error_at(at, format!("{what} must not be negative (got {n})")));
+        }
+        Ok(n.min(i32::MAX as i64) as i32)
     }
 
     fn optional_colormap(&mut self) -> PResult<Option<PathBuf>> {
         if self.at_file_name() {
-            return self.existing_file("colormap file").map(Some);
+            return self.colormap_file().map(Some);
         }
         Ok(None)
+    }
+
+    /// A colormap file that exists and reads as one (13.4).
+    fn colormap_file(&mut self) -> PResult<PathBuf> {
+        let at = self.offset();
+        let path = self.existing_file("colormap file")?;
+        if let Err(e) = crate::texture::colormap::Colormap::read(&path) {
+            return Err(self.error_at(at, format!("cannot read colormap file: {e}")));
+        }
+        Ok(path)
     }
 
     /// `texture kind parameters {transform}` (the `texture` keyword next).
@@ -165,7 +183,7 @@ impl Parser<'_> {
                 offset: self.real("windy offset")?,
             },
             Kw::Mount => TextureKind::Mount {
-                colormap: self.existing_file("colormap file")?,
+                colormap: self.colormap_file()?,
                 turbulence: self.real("mount turbulence")?,
                 slope: self.real("mount slope")?,
             },
@@ -175,14 +193,38 @@ impl Parser<'_> {
                 return Err(self.unexpected("a texture kind"));
             }
         };
-        let name = kind.name();
-        self.warn_once(
-            name,
-            at,
-            format!("texture '{name}' is parsed but not rendered yet"),
-        );
+        if let TextureKind::Image(im) = &kind {
+            self.check_image(at, im)?;
+        }
         let transform = self.transforms()?;
         Ok(Texture { kind, transform })
+    }
+
+    /// The image must decode, and be grey for a one-channel component.
+    fn check_image(&mut self, at: usize, im: &ImageTexture) -> PResult<()> {
+        let why = match crate::texture::image_texture::TextureImage::read(&im.file) {
+            Err(e) => format!("cannot read image file: {e}"),
+            Ok(image) => {
+                let one = matches!(
+                    im.component,
+                    Some(
+                        ImageComponent::Reflect
+                            | ImageComponent::Transp
+                            | ImageComponent::Specpow
+                            | ImageComponent::Index
+                            | ImageComponent::Bump
+                    )
+                );
+                if !one || image.grey {
+                    return Ok(());
+                }
+                format!(
+                    "image file '{}' has colour, and this component takes a one-channel (grey) image",
+                    im.file.display()
+                )
+            }
+        };
+        Err(self.error_at(at, why))
     }
 
     fn image_texture(&mut self) -> PResult<ImageTexture> {
