@@ -30,15 +30,21 @@ fn compare(name: &str) -> (usize, i32) {
         .render(&settings, None, &glint::render::NoProgress)
         .unwrap()
         .image;
+    if let Ok(dir) = std::env::var("SHOW") {
+        let _ = glint::formats::image::write_image(&out, &Path::new(&dir).join(format!("{name}.png")));
+    }
     let reference = read_image(&data().join(format!("reference/{name}.png"))).unwrap();
     assert_eq!((out.width, out.height), (reference.width, reference.height));
     let mut differ = 0;
     let mut worst = 0;
-    for (g, r) in out.pixels.iter().zip(&reference.pixels) {
+    for (i, (g, r)) in out.pixels.iter().zip(&reference.pixels).enumerate() {
         for (g, r) in g.to_array().into_iter().zip(r.to_array()) {
             let g = (g.clamp(0.0, 1.0) * 255.0).floor() as i32;
             let r = (r * 255.0).round() as i32;
             if g != r {
+                if differ < 4 && std::env::var("SHOW").is_ok() {
+                    eprintln!("  {name} pixel {} glint {g} rayshade {r}", i);
+                }
                 differ += 1;
                 worst = worst.max((g - r).abs());
             }

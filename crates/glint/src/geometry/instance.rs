@@ -27,8 +27,10 @@ pub struct InstancePrim {
     normal_to_outer: Mat3A,
     surface: u32,
     bounds: Aabb,
-    /// Applied in the holder's space (13.2).
+    /// Applied in the holder's space (13.2), with the transform in double
+    /// precision for them.
     textures: Option<Arc<TextureList>>,
+    transform: DAffine3,
 }
 
 impl InstancePrim {
@@ -52,7 +54,13 @@ impl InstancePrim {
             surface,
             bounds,
             textures: None,
+            transform: *transform,
         }
+    }
+
+    /// From the object's space to the holder's.
+    pub fn transform(&self) -> &DAffine3 {
+        &self.transform
     }
 
     /// The instance with `textures` applied to its hits.

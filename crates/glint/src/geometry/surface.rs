@@ -9,7 +9,7 @@ use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint};
 use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
-use glam::{DVec2, DVec3};
+use glam::{DAffine3, DVec2, DVec3};
 
 use crate::math::{Ray, Vec3};
 use crate::scene::Surface;
@@ -123,16 +123,27 @@ impl Geometry {
     /// (13.2): the surface bound to the hit (from `surfaces`, else
     /// `default`) is copied and each instance's textures change it and the
     /// shading normal, from the primitive outwards, each with the point in
-    /// its holder's space.
+    /// its holder's space. The flag says whether the primitive's own
+    /// shading normal differs from its geometric one (before textures).
     pub fn textured_surface(
         &self,
         hit: &SceneHit,
         ray: &Ray,
         surfaces: &[Surface],
         default: &Surface,
-    ) -> (SurfacePoint, Surface) {
+    ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
         let (mut s, surface) = leaf.geometry.leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
+        let smooth = s.shading_normal != s.geometric_normal;
+        // Textures see the normal already turned to face the ray, as in
+        // Rayshade (its sign is the same in every space); it is turned
+        // back to the outward side for the caller.
+        let side = if leaf.ray.dir.dot(s.geometric_normal) < 0.0 {
+            1.0
+        } else {
+            -1.0
+        };
+        s.shading_normal *= side;
         let object_point = s.point;
         let bound = bound_surface(surface).or(leaf.bound);
         let mut surf = bound
@@ -148,9 +159,11 @@ impl Geometry {
             dpdv: wide(s.dpdv),
             ray_origin: wide(leaf.ray.origin),
             ray_dir: wide(leaf.ray.dir),
+            prim_to_model: DAffine3::IDENTITY,
         };
         for instance in leaf.frames.iter().rev() {
             s = instance.surface_to_outer(&s);
+            th.prim_to_model = *instance.transform() * th.prim_to_model;
             if let Some(list) = instance.textures() {
                 th.point = wide(s.point);
                 th.normal = wide(s.shading_normal);
@@ -160,9 +173,11 @@ impl Geometry {
                 s.shading_normal = th.normal.as_vec3();
             }
         }
+        s.shading_normal *= side;
         (
             point_of(s, object_point, bound, hit.hit.csg_entering),
             surf,
+            smooth,
         )
     }
 

@@ -137,9 +137,12 @@ impl<'a> RayshadeTracer<'a> {
         }
         // Textures (13) work on a copy of the surface, only where a hit
         // has some on its path.
-        let (s, textured);
+        // `smooth`: the primitive's own shading normal differs from its
+        // geometric one (Phong triangles), as Rayshade decides it before
+        // any texture bumps the normal.
+        let (s, textured, smooth);
         let surf = if self.root.geometry.is_textured() {
-            (s, textured) = self.root.geometry.textured_surface(
+            (s, textured, smooth) = self.root.geometry.textured_surface(
                 &hit,
                 ray,
                 &self.scene.surfaces,
@@ -148,10 +151,13 @@ impl<'a> RayshadeTracer<'a> {
             &textured
         } else {
             s = self.root.geometry.surface(&hit, ray);
+            smooth = s.shading_normal != s.geometric_normal;
             self.surface_of(&s)
         };
         // 10.2: leaving when the ray and the outward normal agree, unless
-        // CSG decided; both normals then turn to face the ray.
+        // CSG decided; both normals then turn to face the ray. (Rayshade
+        // decides this before textures bump the normal, and so does
+        // `textured_surface`.)
         let entering = s
             .csg_entering
             .unwrap_or(ray.dir.dot(s.geometric_normal) < 0.0);
@@ -171,7 +177,7 @@ impl<'a> RayshadeTracer<'a> {
 
         let mut color = surf.ambient * self.scene.ambient;
         for light in self.lights {
-            color += self.light(light, surf, p, n, ng, mirror, state);
+            color += self.light(light, surf, p, n, ng, smooth, mirror, state);
         }
 
         if depth >= self.max_depth {
@@ -231,6 +237,7 @@ impl<'a> RayshadeTracer<'a> {
         p: Vec3,
         n: Vec3,
         ng: Vec3,
+        smooth: bool,
         mirror: Vec3,
         state: &mut TraceState,
     ) -> Color {
@@ -240,7 +247,7 @@ impl<'a> RayshadeTracer<'a> {
         let mut cos = n.dot(to_light);
         // Phong triangles: the geometric normal decides when the smooth one
         // says the light is behind.
-        if cos <= 0.0 && ng.dot(to_light) > 0.0 {
+        if smooth && cos <= 0.0 && ng.dot(to_light) > 0.0 {
             cos = ng.dot(to_light);
         }
         if cos > 0.0 {

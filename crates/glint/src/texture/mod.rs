@@ -47,9 +47,11 @@ pub struct TextureHit {
     pub uv: DVec2,
     pub dpdu: DVec3,
     pub dpdv: DVec3,
-    /// The ray in the primitive's space (for `cloud`).
+    /// The ray in the primitive's space (for `cloud`), and the transform
+    /// from the primitive's space to this node's.
     pub ray_origin: DVec3,
     pub ray_dir: DVec3,
+    pub prim_to_model: DAffine3,
 }
 
 /// The textures of one node, ready to evaluate.
@@ -61,8 +63,9 @@ pub struct TextureList {
 #[derive(Clone, Debug)]
 struct PreparedTexture {
     kind: Kind,
-    /// The inverse of the texture's transformations (13.1).
+    /// The inverse of the texture's transformations (13.1), and they.
     to_texture: DAffine3,
+    from_texture: DAffine3,
 }
 
 #[derive(Clone, Debug)]
@@ -273,6 +276,7 @@ impl TextureList {
             out.push(PreparedTexture {
                 kind,
                 to_texture: t.transform.matrix.inverse(),
+                from_texture: t.transform.matrix,
             });
         }
         Ok(Some(TextureList { textures: out }))
@@ -405,7 +409,16 @@ impl PreparedTexture {
                 hit.normal = bumps::gloss(hit.normal, *glossiness, xi, eta);
             }
             Kind::Cloud(c) => {
-                let (transp, diff, amb) = sky::cloud(p, hit.ray_origin, hit.ray_dir, c);
+                // Rayshade's ray "in primitive space": the model-space ray
+                // moved by the texture's transformations, then into the
+                // primitive's space.
+                let a = hit.prim_to_model;
+                let back = a.inverse() * self.from_texture;
+                let origin = back.transform_point3(a.transform_point3(hit.ray_origin));
+                let dir = back
+                    .transform_vector3(a.transform_vector3(hit.ray_dir))
+                    .normalize_or_zero();
+                let (transp, diff, amb) = sky::cloud(p, origin, dir, c);
                 surf.transp = transp as f32;
                 surf.diffuse *= diff as f32;
                 surf.ambient *= amb as f32;
