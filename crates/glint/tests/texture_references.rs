@@ -30,21 +30,19 @@ fn compare(name: &str) -> (usize, i32) {
         .render(&settings, None, &glint::render::NoProgress)
         .unwrap()
         .image;
-    if let Ok(dir) = std::env::var("SHOW") {
+    // To look at them: GLINT_TEXTURE_RENDERS=DIR writes glint's renders.
+    if let Ok(dir) = std::env::var("GLINT_TEXTURE_RENDERS") {
         let _ = glint::formats::image::write_image(&out, &Path::new(&dir).join(format!("{name}.png")));
     }
     let reference = read_image(&data().join(format!("reference/{name}.png"))).unwrap();
     assert_eq!((out.width, out.height), (reference.width, reference.height));
     let mut differ = 0;
     let mut worst = 0;
-    for (i, (g, r)) in out.pixels.iter().zip(&reference.pixels).enumerate() {
+    for (g, r) in out.pixels.iter().zip(&reference.pixels) {
         for (g, r) in g.to_array().into_iter().zip(r.to_array()) {
             let g = (g.clamp(0.0, 1.0) * 255.0).floor() as i32;
             let r = (r * 255.0).round() as i32;
             if g != r {
-                if differ < 4 && std::env::var("SHOW").is_ok() {
-                    eprintln!("  {name} pixel {} glint {g} rayshade {r}", i);
-                }
                 differ += 1;
                 worst = worst.max((g - r).abs());
             }
@@ -53,8 +51,78 @@ fn compare(name: &str) -> (usize, i32) {
     (differ, worst)
 }
 
+/// Scenes glint renders exactly as Rayshade: every channel of every pixel.
+const EXACT: [&str; 17] = [
+    "blotch",
+    "bump",
+    "checker",
+    "cloud",
+    "fbm",
+    "fbmbump-transformed",
+    "image",
+    "image-cylindrical",
+    "image-smooth",
+    "image-spherical",
+    "image-tile",
+    "image-uv",
+    "sky",
+    "stripe",
+    "stripe-planar",
+    "windy",
+    "wood",
+];
+
 #[test]
-fn report_all() {
+fn textured_scenes_equal_rayshades_pictures_pixel_for_pixel() {
+    for name in EXACT {
+        assert_eq!(compare(name), (0, 0), "{name}: (channels that differ, max)");
+    }
+}
+
+/// Scenes that differ by rounding, with the measured count of differing
+/// channels and the largest difference (out of 64 × 48 × 3 = 9216):
+/// - f32 geometry: glint's hit points are f32, Rayshade's doubles, so a
+///   texture value that falls within ~1e-7 of a quantisation step lands on
+///   the other side (marble, wood on spheres, image bump);
+/// - f32 colours: Rayshade scales colours in double (a colormap entry is
+///   k·(1/255), a range value low + v·(high − low)) and floors 255·x; the
+///   same products in glint's f32 colours land on the integer k where
+///   Rayshade's fall just below it, one step (colormaps, image component);
+///   one marble-colormap pixel also changes its colormap index (f32 point).
+const ROUNDING: [(&str, usize, i32); 9] = [
+    ("marble", 6, 1),
+    ("marble-then-checker", 3, 1),
+    ("wood-moved-sphere", 2, 1),
+    ("wood-follows-reference", 1, 1),
+    ("image-bump", 1, 1),
+    ("fbm-colormap", 554, 1),
+    ("mount", 84, 1),
+    ("image-component", 3222, 1),
+    ("marble-colormap", 732, 7),
+];
+
+#[test]
+fn the_rest_differ_only_by_rounding() {
+    for (name, channels, max) in ROUNDING {
+        let (d, m) = compare(name);
+        assert!(d <= channels && m <= max, "{name}: {d} channels differ, max {m}");
+    }
+}
+
+/// `fbmbump` without a transformation above it: Rayshade leaves the normal
+/// unnormalised there (a quirk, 13.5) and glint renormalises as the spec
+/// asks, so the shading differs (with the renormalisation removed the
+/// render was measured equal, 0 channels). `fbmbump-transformed`, where
+/// Rayshade renormalises too, is exact.
+#[test]
+fn fbmbump_differs_only_by_glints_renormalisation() {
+    let (d, m) = compare("fbmbump");
+    assert!(d > 0 && d <= 5782 && m <= 49, "{d} channels differ, max {m}");
+}
+
+/// Every scene here is in one of the lists above.
+#[test]
+fn every_reference_scene_is_checked() {
     let mut names: Vec<String> = std::fs::read_dir(data())
         .unwrap()
         .filter_map(|e| {
@@ -64,7 +132,9 @@ fn report_all() {
         .collect();
     names.sort();
     for n in names {
-        let (d, w) = compare(&n);
-        eprintln!("{n}: {d} channels differ, max {w}");
+        let listed = EXACT.contains(&n.as_str())
+            || ROUNDING.iter().any(|r| r.0 == n)
+            || n == "fbmbump";
+        assert!(listed, "{n}.ray is not compared");
     }
 }

@@ -37,7 +37,9 @@ impl Colormap {
             let v: Vec<Option<u8>> = line.split_whitespace().map(|w| w.parse().ok()).collect();
             match v.as_slice() {
                 [Some(r), Some(g), Some(b), ..] => {
-                    entries[k] = Color::new(*r as f32, *g as f32, *b as f32) / 255.0;
+                    // Rayshade multiplies by the reciprocal (textaux.c), not divides.
+                    let c = |v: u8| (v as f64 * (1.0 / 255.0)) as f32;
+                    entries[k] = Color::new(c(*r), c(*g), c(*b));
                     k += 1;
                 }
                 _ => return Err((n + 1, "line is not three integers 0–255".into())),

@@ -127,9 +127,11 @@ fn every_statement_reads_back_equal() {
 #[test]
 fn files_named_by_textures_read_back_equal() {
     let dir = tempfile::tempdir().unwrap();
-    for f in ["wood.map", "my map.map", "img.ppm"] {
+    for f in ["wood.map", "my map.map"] {
         std::fs::write(dir.path().join(f), "0 0 0\n").unwrap();
     }
+    // The reader decodes images: a real (grey, 1 × 1) one.
+    std::fs::write(dir.path().join("img.ppm"), "P3 1 1 255 0 0 0\n").unwrap();
     let text = "surface red diffuse 1 0 0
     sphere 1 0 0 0 texture marble wood.map texture mount \"my map.map\" 0.2 0.5
         texture fbm 0 1 0.5 2 6 0.1 wood.map
