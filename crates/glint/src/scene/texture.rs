@@ -1,7 +1,6 @@
 //! Textures and mappings as the Rayshade language writes them (spec 13,
-//! 14), kept in the scene tree with their parameters and transforms. The
-//! texture renderer is the next step ("surfaces that look like things");
-//! until it lands they are parsed, kept, and ignored with a warning.
+//! 14), and glint's Real3d projections, kept in the scene tree with their
+//! parameters and transforms; `crate::texture` renders them.
 
 use std::path::PathBuf;
 
@@ -153,4 +152,41 @@ pub enum Mapping {
     /// Origin, axis, u axis.
     Cylindrical(Option<[DVec3; 3]>),
     Spherical(Option<[DVec3; 3]>),
+    /// glint's Real3d projections (`texture::projection`): origin, axis,
+    /// u axis, or none given.
+    Projection(Projection, Option<[DVec3; 3]>),
+}
+
+/// Real3d's ways of placing a picture, beyond Rayshade's mappings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Projection {
+    Parallel,
+    Cylinder,
+    Ball,
+    Spiral,
+    Cube,
+    Disc,
+}
+
+impl Projection {
+    pub const ALL: [Projection; 6] = [
+        Projection::Parallel,
+        Projection::Cylinder,
+        Projection::Ball,
+        Projection::Spiral,
+        Projection::Cube,
+        Projection::Disc,
+    ];
+
+    /// The word after `map`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Projection::Parallel => "parallel",
+            Projection::Cylinder => "cylinder",
+            Projection::Ball => "ball",
+            Projection::Spiral => "spiral",
+            Projection::Cube => "cube",
+            Projection::Disc => "disc",
+        }
+    }
 }

@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 
 use glam::{DMat3, DVec2, DVec3};
 
+use super::projection::PreparedProjection;
 use crate::scene::texture::Mapping;
 
 /// The point as a mapping sees it: its position in model space and the
@@ -43,6 +44,7 @@ pub enum PreparedMapping {
     /// Frame (a axis, b, c: the u axis made perpendicular).
     Cylindrical { origin: DVec3, a: DVec3, b: DVec3, c: DVec3 },
     Spherical { origin: DVec3, a: DVec3, b: DVec3, c: DVec3 },
+    Projection(PreparedProjection),
 }
 
 /// a = normalise(axis), b = normalise(a × uaxis), c = b × a (14.3).
@@ -57,6 +59,9 @@ impl PreparedMapping {
     pub fn new(m: &Mapping) -> PreparedMapping {
         match m {
             Mapping::Uv => PreparedMapping::Uv,
+            Mapping::Projection(kind, frame) => {
+                PreparedMapping::Projection(PreparedProjection::new(*kind, *frame))
+            }
             Mapping::Planar(None) => PreparedMapping::Planar {
                 origin: DVec3::ZERO,
                 to_basis: DMat3::IDENTITY,
@@ -86,6 +91,7 @@ impl PreparedMapping {
 
     pub fn map(&self, input: &MapInput) -> Mapped {
         match *self {
+            PreparedMapping::Projection(p) => p.map(input.point),
             PreparedMapping::Uv => Mapped {
                 uv: input.uv,
                 pu: input.dpdu.normalize_or_zero(),

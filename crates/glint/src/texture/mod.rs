@@ -8,13 +8,15 @@
 //!
 //! Files: `noise` and `sums` are Rayshade's noise bit for bit; `solid`,
 //! `bumps`, `sky` and `stripe` the texture formulas; `mapping` the (u, v)
-//! mappings; `image_texture` image lookups; `colormap` colormap files.
+//! mappings; `projection` glint's Real3d projections; `image_texture`
+//! image lookups; `colormap` colormap files.
 
 pub mod bumps;
 pub mod colormap;
 pub mod image_texture;
 pub mod mapping;
 pub mod noise;
+pub mod projection;
 pub mod sky;
 pub mod solid;
 pub mod stripe;

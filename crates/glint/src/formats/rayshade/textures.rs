@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use super::lexer::{Kw, Tok};
 use super::parser::{PResult, Parser};
-use crate::scene::texture::{ImageComponent, ImageTexture, Mapping, TextureKind};
+use crate::scene::texture::{ImageComponent, ImageTexture, Mapping, Projection, TextureKind};
 use crate::scene::Texture;
 
 impl Parser<'_> {
@@ -279,10 +279,47 @@ impl Parser<'_> {
         }
     }
 
-    /// `map uv | planar | cylindrical | spherical [V V V]` (14).
+    /// `map uv | planar | cylindrical | spherical [V V V]` (14), and
+    /// glint's `map surface` (uv) and Real3d projections `map parallel |
+    /// cylinder | ball | spiral | cube | disc [V V V]`.
     fn mapping(&mut self) -> PResult<Mapping> {
         let at = self.offset();
         self.bump();
+        // `cylinder`, `disc` and `surface` are keywords elsewhere.
+        let word = match (self.peek().clone(), self.peek_kw()) {
+            (_, Some(Kw::Surface)) => Some("surface".to_string()),
+            (_, Some(Kw::Cylinder)) => Some("cylinder".to_string()),
+            (_, Some(Kw::Disc)) => Some("disc".to_string()),
+            (Tok::Ident(w), _) => Some(w),
+            _ => None,
+        };
+        if let Some(word) = word {
+            let word_at = self.offset();
+            if word == "surface" {
+                self.extension(word_at, "map surface is")?;
+                self.bump();
+                return Ok(Mapping::Uv);
+            }
+            if let Some(p) = Projection::ALL.into_iter().find(|p| p.name() == word) {
+                self.extension(word_at, &format!("the {word} projection is"))?;
+                self.bump();
+                let frame = if self.at_real() {
+                    let origin = self.dvec(&format!("{word} projection origin"))?;
+                    let axis = self.dvec(&format!("{word} projection axis"))?;
+                    let uaxis = self.dvec(&format!("{word} projection u axis"))?;
+                    if axis.cross(uaxis).length() == 0.0 {
+                        return Err(self.error_at(
+                            at,
+                            format!("the {word} projection's axes must not be zero or parallel"),
+                        ));
+                    }
+                    Some([origin, axis, uaxis])
+                } else {
+                    None
+                };
+                return Ok(Mapping::Projection(p, frame));
+            }
+        }
         let k = self.peek_kw();
         let what = match k {
             Some(Kw::Uv) => {
@@ -292,7 +329,7 @@ impl Parser<'_> {
             Some(Kw::Planar) => "planar",
             Some(Kw::Cylindrical) => "cylindrical",
             Some(Kw::Spherical) => "spherical",
-            _ => return Err(self.unexpected("a mapping (uv, planar, cylindrical or spherical)")),
+            _ => return Err(self.unexpected("a mapping (uv, planar, cylindrical, spherical; glint: surface, parallel, cylinder, ball, spiral, cube, disc)")),
         };
         self.bump();
         let axes = if self.at_real() {

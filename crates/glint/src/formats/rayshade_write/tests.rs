@@ -510,3 +510,61 @@ fn heightfields_are_written_beside_the_scene() {
         as_written(&scene)
     );
 }
+
+#[test]
+fn real3d_projections_read_back_equal() {
+    let text = "surface red diffuse 1 0 0
+    sphere 1 0 0 0 texture stripe red 0.1 0.2 map spiral 1 2 3 0 0 2 4 0 0
+        texture stripe red 0.1 0.2 map cube texture stripe red 0.1 0.2 map cylinder
+        texture stripe red 0.1 0.2 map disc 0 0 0 0 1 0 1 0 0 texture stripe red 0.1 0.2 map surface\n";
+    let scene = read_in(text, Path::new("."));
+    let Node::Instance(i) = &scene.world[0] else {
+        panic!()
+    };
+    let maps: Vec<&Mapping> = i
+        .textures
+        .iter()
+        .map(|t| match &t.kind {
+            TextureKind::Stripe { mapping, .. } => mapping,
+            k => panic!("{k:?}"),
+        })
+        .collect();
+    use crate::scene::texture::Projection;
+    use glam::DVec3;
+    assert_eq!(
+        *maps[0],
+        Mapping::Projection(
+            Projection::Spiral,
+            Some([DVec3::new(1.0, 2.0, 3.0), DVec3::Z * 2.0, DVec3::X * 4.0])
+        )
+    );
+    assert_eq!(*maps[1], Mapping::Projection(Projection::Cube, None));
+    assert_eq!(*maps[2], Mapping::Projection(Projection::Cylinder, None));
+    assert!(matches!(maps[3], Mapping::Projection(Projection::Disc, Some(_))));
+    assert_eq!(*maps[4], Mapping::Uv);
+    let text = to_rayshade_string(&scene).unwrap();
+    assert!(text.contains("map spiral 1 2 3 0 0 2 4 0 0"), "{text}");
+    let again = read_in(&text, Path::new("."));
+    assert_eq!(
+        Scene {
+            name: scene.name.clone(),
+            ..again
+        },
+        as_written(&scene),
+        "{text}"
+    );
+    let strict = LoadOptions {
+        strict: true,
+        ..LoadOptions::default()
+    };
+    let e = read_text(
+        "surface red diffuse 1 0 0\nsphere 1 0 0 0 texture stripe red 0.1 0.2 map ball",
+        "t.ray",
+        Path::new("."),
+        &strict,
+    );
+    assert_eq!(
+        e.err().unwrap().to_string(),
+        "t.ray:2:47: the ball projection is a glint extension, refused in strict mode"
+    );
+}

@@ -220,6 +220,7 @@ fn mapping_text(m: &Mapping) -> Result<String, String> {
         Mapping::Planar(a) => ("planar", a),
         Mapping::Cylindrical(a) => ("cylindrical", a),
         Mapping::Spherical(a) => ("spherical", a),
+        Mapping::Projection(p, a) => (p.name(), a),
     };
     let Some([origin, axis, uaxis]) = axes else {
         return Ok(format!(" map {word}"));
