@@ -32,7 +32,8 @@ fn compare(name: &str) -> (usize, i32) {
         .image;
     // To look at them: GLINT_TEXTURE_RENDERS=DIR writes glint's renders.
     if let Ok(dir) = std::env::var("GLINT_TEXTURE_RENDERS") {
-        let _ = glint::formats::image::write_image(&out, &Path::new(&dir).join(format!("{name}.png")));
+        let _ =
+            glint::formats::image::write_image(&out, &Path::new(&dir).join(format!("{name}.png")));
     }
     let reference = read_image(&data().join(format!("reference/{name}.png"))).unwrap();
     assert_eq!((out.width, out.height), (reference.width, reference.height));
@@ -105,7 +106,10 @@ const ROUNDING: [(&str, usize, i32); 9] = [
 fn the_rest_differ_only_by_rounding() {
     for (name, channels, max) in ROUNDING {
         let (d, m) = compare(name);
-        assert!(d <= channels && m <= max, "{name}: {d} channels differ, max {m}");
+        assert!(
+            d <= channels && m <= max,
+            "{name}: {d} channels differ, max {m}"
+        );
     }
 }
 
@@ -117,7 +121,10 @@ fn the_rest_differ_only_by_rounding() {
 #[test]
 fn fbmbump_differs_only_by_glints_renormalisation() {
     let (d, m) = compare("fbmbump");
-    assert!(d > 0 && d <= 5782 && m <= 49, "{d} channels differ, max {m}");
+    assert!(
+        d > 0 && d <= 5782 && m <= 49,
+        "{d} channels differ, max {m}"
+    );
 }
 
 /// Every scene here is in one of the lists above.
@@ -132,9 +139,8 @@ fn every_reference_scene_is_checked() {
         .collect();
     names.sort();
     for n in names {
-        let listed = EXACT.contains(&n.as_str())
-            || ROUNDING.iter().any(|r| r.0 == n)
-            || n == "fbmbump";
+        let listed =
+            EXACT.contains(&n.as_str()) || ROUNDING.iter().any(|r| r.0 == n) || n == "fbmbump";
         assert!(listed, "{n}.ray is not compared");
     }
 }

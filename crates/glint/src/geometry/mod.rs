@@ -322,7 +322,8 @@ impl Geometry {
 
     pub(crate) fn add_csg(&mut self, csg: CsgPrim, out: &mut Built) {
         let b = csg.bounds();
-        self.textured |= csg.operand(false).geometry.textured || csg.operand(true).geometry.textured;
+        self.textured |=
+            csg.operand(false).geometry.textured || csg.operand(true).geometry.textured;
         out.push(
             PrimId::new(PrimKind::Csg, self.csgs.len() as u32),
             b,

@@ -13,8 +13,8 @@ use glam::{DAffine3, DVec2, DVec3};
 
 use crate::math::{Ray, Vec3};
 use crate::scene::Surface;
-use crate::texture::TextureHit;
 use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
+use crate::texture::TextureHit;
 
 impl Geometry {
     /// Point, normals and surface of a hit found along `ray` (in the space
@@ -133,7 +133,9 @@ impl Geometry {
         default: &Surface,
     ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
-        let (mut s, surface) = leaf.geometry.leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
+        let (mut s, surface) = leaf
+            .geometry
+            .leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
         let smooth = s.shading_normal != s.geometric_normal;
         // Textures see the normal already turned to face the ray, as in
         // Rayshade (its sign is the same in every space); it is turned

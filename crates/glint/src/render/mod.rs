@@ -417,7 +417,10 @@ fn pixel_color(
         let (u, v) = if corners {
             // Image rows run down, Rayshade's sub-cell rows up.
             let (cols, rows) = strata(n);
-            ((s % cols) as f32 / cols as f32, 1.0 - (s / cols) as f32 / rows as f32)
+            (
+                (s % cols) as f32 / cols as f32,
+                1.0 - (s / cols) as f32 / rows as f32,
+            )
         } else {
             sample_offset(settings.seed, x, y, s, n)
         };

@@ -16,7 +16,15 @@ pub fn bump(n: DVec3, p: DVec3, scale: f64) -> DVec3 {
 
 /// `fbmbump`: N ← normalise(N + (offset + scale·VfBm)), per component in
 /// that grouping (noise spec §14.5).
-pub fn fbm_bump(n: DVec3, p: DVec3, offset: f64, scale: f64, omega: f64, lambda: f64, octaves: u32) -> DVec3 {
+pub fn fbm_bump(
+    n: DVec3,
+    p: DVec3,
+    offset: f64,
+    scale: f64,
+    omega: f64,
+    lambda: f64,
+    octaves: u32,
+) -> DVec3 {
     let v = vfbm(p, omega, lambda, octaves);
     let add = |n: f64, v: f64| n + (offset + scale * v);
     renormalised(DVec3::new(add(n.x, v.x), add(n.y, v.y), add(n.z, v.z)), n)

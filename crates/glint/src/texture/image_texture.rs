@@ -331,11 +331,7 @@ mod tests {
         let mut s = Surface::default_surface();
         let mut n = DVec3::Z;
         // Pixel (0, 0) = 51: right 102, above 204; range 1 0.
-        prepared(Some(ImageComponent::Bump), (1.0, 0.0)).apply(
-            &mapped(0.25, 0.25),
-            &mut n,
-            &mut s,
-        );
+        prepared(Some(ImageComponent::Bump), (1.0, 0.0)).apply(&mapped(0.25, 0.25), &mut n, &mut s);
         let (fu, fv) = (51.0 / 255.0, 153.0 / 255.0);
         let want = (DVec3::Z + DVec3::new(-fu, 0.0, 0.0) - DVec3::new(0.0, fv, 0.0)).normalize();
         assert!((n - want).length() < 1e-12);

@@ -42,8 +42,18 @@ pub enum PreparedMapping {
         vaxis: DVec3,
     },
     /// Frame (a axis, b, c: the u axis made perpendicular).
-    Cylindrical { origin: DVec3, a: DVec3, b: DVec3, c: DVec3 },
-    Spherical { origin: DVec3, a: DVec3, b: DVec3, c: DVec3 },
+    Cylindrical {
+        origin: DVec3,
+        a: DVec3,
+        b: DVec3,
+        c: DVec3,
+    },
+    Spherical {
+        origin: DVec3,
+        a: DVec3,
+        b: DVec3,
+        c: DVec3,
+    },
     Projection(PreparedProjection),
 }
 
@@ -191,9 +201,16 @@ mod tests {
     #[test]
     fn planar_gives_coordinates_in_the_basis_from_the_origin() {
         let plain = PreparedMapping::new(&Mapping::Planar(None));
-        close(plain.map(&at(DVec3::new(0.3, 0.7, 9.0))).uv, DVec2::new(0.3, 0.7));
+        close(
+            plain.map(&at(DVec3::new(0.3, 0.7, 9.0))).uv,
+            DVec2::new(0.3, 0.7),
+        );
         // Origin (1, 1, 0), v axis 2z, u axis 4x: p = (3, 5, 1) is u 0.5, v 0.5.
-        let m = Mapping::Planar(Some([DVec3::new(1.0, 1.0, 0.0), DVec3::Z * 2.0, DVec3::X * 4.0]));
+        let m = Mapping::Planar(Some([
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::Z * 2.0,
+            DVec3::X * 4.0,
+        ]));
         let m = PreparedMapping::new(&m).map(&at(DVec3::new(3.0, 5.0, 1.0)));
         close(m.uv, DVec2::new(0.5, 0.5));
         assert_eq!((m.pu, m.pv), (DVec3::X, DVec3::Z));
@@ -202,12 +219,27 @@ mod tests {
     #[test]
     fn cylindrical_measures_u_around_and_v_along_the_axis() {
         let m = PreparedMapping::new(&Mapping::Cylindrical(None));
-        close(m.map(&at(DVec3::new(2.0, 0.0, 1.5))).uv, DVec2::new(0.0, 1.5));
-        close(m.map(&at(DVec3::new(0.0, 2.0, 0.0))).uv, DVec2::new(0.25, 0.0));
-        close(m.map(&at(DVec3::new(0.0, -2.0, 0.0))).uv, DVec2::new(0.75, 0.0));
-        close(m.map(&at(DVec3::new(-1.0, 0.0, -1.0))).uv, DVec2::new(0.5, -1.0));
+        close(
+            m.map(&at(DVec3::new(2.0, 0.0, 1.5))).uv,
+            DVec2::new(0.0, 1.5),
+        );
+        close(
+            m.map(&at(DVec3::new(0.0, 2.0, 0.0))).uv,
+            DVec2::new(0.25, 0.0),
+        );
+        close(
+            m.map(&at(DVec3::new(0.0, -2.0, 0.0))).uv,
+            DVec2::new(0.75, 0.0),
+        );
+        close(
+            m.map(&at(DVec3::new(-1.0, 0.0, -1.0))).uv,
+            DVec2::new(0.5, -1.0),
+        );
         // On the axis u is 0.
-        close(m.map(&at(DVec3::new(0.0, 0.0, 3.0))).uv, DVec2::new(0.0, 3.0));
+        close(
+            m.map(&at(DVec3::new(0.0, 0.0, 3.0))).uv,
+            DVec2::new(0.0, 3.0),
+        );
         // Axis x through (0, 0, 1), u from +y.
         let m = Mapping::Cylindrical(Some([DVec3::Z, DVec3::X, DVec3::Y]));
         let got = PreparedMapping::new(&m).map(&at(DVec3::new(0.5, 0.0, 2.0)));
@@ -219,11 +251,26 @@ mod tests {
     #[test]
     fn spherical_puts_v_from_south_to_north_pole() {
         let m = PreparedMapping::new(&Mapping::Spherical(None));
-        close(m.map(&at(DVec3::new(0.0, 0.0, -2.0))).uv, DVec2::new(0.0, 0.0));
-        close(m.map(&at(DVec3::new(0.0, 0.0, 2.0))).uv, DVec2::new(0.0, 1.0));
-        close(m.map(&at(DVec3::new(1.0, 0.0, 0.0))).uv, DVec2::new(0.0, 0.5));
-        close(m.map(&at(DVec3::new(0.0, 1.0, 0.0))).uv, DVec2::new(0.25, 0.5));
-        close(m.map(&at(DVec3::new(0.0, -1.0, 0.0))).uv, DVec2::new(0.75, 0.5));
+        close(
+            m.map(&at(DVec3::new(0.0, 0.0, -2.0))).uv,
+            DVec2::new(0.0, 0.0),
+        );
+        close(
+            m.map(&at(DVec3::new(0.0, 0.0, 2.0))).uv,
+            DVec2::new(0.0, 1.0),
+        );
+        close(
+            m.map(&at(DVec3::new(1.0, 0.0, 0.0))).uv,
+            DVec2::new(0.0, 0.5),
+        );
+        close(
+            m.map(&at(DVec3::new(0.0, 1.0, 0.0))).uv,
+            DVec2::new(0.25, 0.5),
+        );
+        close(
+            m.map(&at(DVec3::new(0.0, -1.0, 0.0))).uv,
+            DVec2::new(0.75, 0.5),
+        );
         assert_eq!(m.map(&at(DVec3::ZERO)).uv, DVec2::ZERO);
     }
 

@@ -73,18 +73,43 @@ struct PreparedTexture {
 #[derive(Clone, Debug)]
 enum Kind {
     Checker(Surface),
-    Blotch { mix: f64, surface: Surface },
-    Bump { scale: f64 },
+    Blotch {
+        mix: f64,
+        surface: Surface,
+    },
+    Bump {
+        scale: f64,
+    },
     Marble(Option<Arc<Colormap>>),
     Fbm(FbmParams, Option<Arc<Colormap>>),
-    FbmBump { offset: f64, scale: f64, omega: f64, lambda: f64, octaves: u32 },
+    FbmBump {
+        offset: f64,
+        scale: f64,
+        omega: f64,
+        lambda: f64,
+        octaves: u32,
+    },
     Wood,
-    Gloss { glossiness: f64 },
+    Gloss {
+        glossiness: f64,
+    },
     Cloud(CloudParams),
     Sky(SkyParams),
-    Stripe { surface: Surface, width: f64, bump: f64, mapping: PreparedMapping },
-    Windy { scale: f64, params: WindyParams },
-    Mount { colormap: Arc<Colormap>, turbulence: f64, slope: f64 },
+    Stripe {
+        surface: Surface,
+        width: f64,
+        bump: f64,
+        mapping: PreparedMapping,
+    },
+    Windy {
+        scale: f64,
+        params: WindyParams,
+    },
+    Mount {
+        colormap: Arc<Colormap>,
+        turbulence: f64,
+        slope: f64,
+    },
     Image(PreparedImage),
 }
 
@@ -132,7 +157,9 @@ impl TextureList {
         }
         let surface = |id: u32| -> crate::Result<Surface> {
             surfaces.get(id as usize).cloned().ok_or_else(|| {
-                crate::Error::Invalid(format!("a texture names surface {id}, which does not exist"))
+                crate::Error::Invalid(format!(
+                    "a texture names surface {id}, which does not exist"
+                ))
             })
         };
         let mut out = Vec::with_capacity(textures.len());
@@ -352,7 +379,9 @@ impl PreparedTexture {
             dpdu: hit.dpdu,
             dpdv: hit.dpdv,
         });
-        let q = self.to_texture.transform_point3(DVec3::new(m.uv.x, m.uv.y, 0.0));
+        let q = self
+            .to_texture
+            .transform_point3(DVec3::new(m.uv.x, m.uv.y, 0.0));
         m.uv = DVec2::new(q.x, q.y);
         m
     }

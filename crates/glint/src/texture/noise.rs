@@ -103,7 +103,8 @@ fn value_table() -> [f64; VALUES] {
 #[inline]
 fn hash(t: &Tables, a: i32, b: i32, c: i32) -> usize {
     let p = &t.perm;
-    let h = p[(p[(p[(a & 4095) as usize] as i32 ^ (b & 4095)) as usize] as i32 ^ (c & 4095)) as usize];
+    let h =
+        p[(p[(p[(a & 4095) as usize] as i32 ^ (b & 4095)) as usize] as i32 ^ (c & 4095)) as usize];
     (h & 255) as usize
 }
 
@@ -233,7 +234,11 @@ mod tests {
         ];
         assert_eq!(p[..16], head);
         assert_eq!(p[4080..], tail);
-        let sum: u64 = p.iter().enumerate().map(|(i, &x)| i as u64 * x as u64).sum();
+        let sum: u64 = p
+            .iter()
+            .enumerate()
+            .map(|(i, &x)| i as u64 * x as u64)
+            .sum();
         assert_eq!(sum, 17677383943);
     }
 
@@ -254,7 +259,14 @@ mod tests {
 
     #[test]
     fn out_of_domain_points_do_not_panic() {
-        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 3e9, -3e9, 2146483647.5] {
+        for x in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            3e9,
+            -3e9,
+            2146483647.5,
+        ] {
             let p = DVec3::new(x, 0.5, x);
             let _ = noise(p);
             let _ = dnoise(p);

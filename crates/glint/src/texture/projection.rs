@@ -173,16 +173,25 @@ mod tests {
         close(m.uv, DVec2::new(0.5, 0.5));
         assert_eq!((m.pu, m.pv), (DVec3::X, DVec3::Y));
         let plain = PreparedProjection::new(Projection::Parallel, None);
-        close(plain.map(DVec3::new(0.25, 9.0, 0.75)).uv, DVec2::new(0.25, 0.75));
+        close(
+            plain.map(DVec3::new(0.25, 9.0, 0.75)).uv,
+            DVec2::new(0.25, 0.75),
+        );
     }
 
     #[test]
     fn cylinder_and_disc_turn_about_the_axis() {
         let cyl = PreparedProjection::new(Projection::Cylinder, None);
         close(cyl.map(DVec3::new(0.0, 3.0, 0.5)).uv, DVec2::new(0.25, 0.5));
-        close(cyl.map(DVec3::new(0.0, -3.0, 2.0)).uv, DVec2::new(0.75, 2.0));
+        close(
+            cyl.map(DVec3::new(0.0, -3.0, 2.0)).uv,
+            DVec2::new(0.75, 2.0),
+        );
         let disc = PreparedProjection::new(Projection::Disc, None);
-        close(disc.map(DVec3::new(-0.5, 0.0, 7.0)).uv, DVec2::new(0.5, 0.5));
+        close(
+            disc.map(DVec3::new(-0.5, 0.0, 7.0)).uv,
+            DVec2::new(0.5, 0.5),
+        );
         close(disc.map(DVec3::ZERO).uv, DVec2::ZERO);
         // Placed: axis y through (1, 2, 3), radius 2 is v = 1.
         let m = placed(Projection::Disc).map(DVec3::new(3.0, 0.0, 3.0));
@@ -192,9 +201,15 @@ mod tests {
     #[test]
     fn ball_runs_from_pole_to_pole() {
         let ball = PreparedProjection::new(Projection::Ball, None);
-        close(ball.map(DVec3::new(0.0, 0.0, -2.0)).uv, DVec2::new(0.0, 0.0));
+        close(
+            ball.map(DVec3::new(0.0, 0.0, -2.0)).uv,
+            DVec2::new(0.0, 0.0),
+        );
         close(ball.map(DVec3::new(0.0, 0.0, 2.0)).uv, DVec2::new(0.0, 1.0));
-        close(ball.map(DVec3::new(0.0, 1.0, 0.0)).uv, DVec2::new(0.25, 0.5));
+        close(
+            ball.map(DVec3::new(0.0, 1.0, 0.0)).uv,
+            DVec2::new(0.25, 0.5),
+        );
     }
 
     #[test]
@@ -220,11 +235,23 @@ mod tests {
         close(m.uv, DVec2::new(0.75, 0.75));
         assert_eq!((m.pu, m.pv), (DVec3::X, DVec3::Z));
         // Back face (+y): right is −x.
-        close(cube.map(DVec3::new(0.25, 0.5, 0.25)).uv, DVec2::new(0.25, 0.75));
+        close(
+            cube.map(DVec3::new(0.25, 0.5, 0.25)).uv,
+            DVec2::new(0.25, 0.75),
+        );
         // +x face: right is +y.
-        close(cube.map(DVec3::new(0.5, 0.25, -0.25)).uv, DVec2::new(0.75, 0.25));
+        close(
+            cube.map(DVec3::new(0.5, 0.25, -0.25)).uv,
+            DVec2::new(0.75, 0.25),
+        );
         // Top: up is +y... here b = z × x = y.
-        close(cube.map(DVec3::new(-0.25, 0.25, 0.5)).uv, DVec2::new(0.25, 0.75));
-        close(cube.map(DVec3::new(-0.25, 0.25, -0.5)).uv, DVec2::new(0.25, 0.25));
+        close(
+            cube.map(DVec3::new(-0.25, 0.25, 0.5)).uv,
+            DVec2::new(0.25, 0.75),
+        );
+        close(
+            cube.map(DVec3::new(-0.25, 0.25, -0.5)).uv,
+            DVec2::new(0.25, 0.25),
+        );
     }
 }

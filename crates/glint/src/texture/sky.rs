@@ -76,7 +76,10 @@ mod tests {
             lthresh: 0.5,
             transcale: 1.0,
         };
-        assert_eq!(cloud(DVec3::ZERO, DVec3::new(0.0, 0.0, 0.5), DVec3::X, &c), (1.0, 0.0, 0.0));
+        assert_eq!(
+            cloud(DVec3::ZERO, DVec3::new(0.0, 0.0, 0.5), DVec3::X, &c),
+            (1.0, 0.0, 0.0)
+        );
     }
 
     #[test]

@@ -80,7 +80,9 @@ pub fn mount_index(p: DVec3, nz: f64, turbulence: f64, slope: f64) -> usize {
     colormap::index(256.0 * h)
 }
 
+// Values copied from the noise spec's `%.17g` test vectors.
 #[cfg(test)]
+#[allow(clippy::excessive_precision)]
 mod tests {
     use super::super::noise::noise;
     use super::*;

@@ -115,11 +115,15 @@ pub fn marble(p: DVec3) -> f64 {
     (0.5 * u).powf(0.77)
 }
 
+// The vectors are the spec's points and its `%.17g` values as printed
+// (each reads back as the exact double), not constants to be named.
 #[cfg(test)]
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
 mod tests {
     use super::*;
 
     /// §12, first table: p, Noise, DNoise x y z, Chaos(p, 4).
+    #[rustfmt::skip]
     const VECTORS: [[f64; 8]; 24] = [
         [0.0, 0.0, 0.0, -0.0339202880859375, -0.0339202880859375, -0.0859375, 0.423065185546875, -0.063600540161132812],
         [1.0, 2.0, 3.0, 0.105377197265625, 0.105377197265625, 0.4680633544921875, 0.003265380859375, 0.31715583801269531],
@@ -148,6 +152,7 @@ mod tests {
     ];
 
     /// §12, second table: vector number, T4, F1, F2, V.x, V.z, M.
+    #[rustfmt::skip]
     const SUMS: [(usize, [f64; 6]); 8] = [
         (1, [0.063600540161132812, -0.066780567169189453, -0.051061176972680145, -0.034262882995605468, 0.42733814392089842, 0.33900768759140892]),
         (5, [0.31639480590820312, 0.31428289413452148, 0.24203373178093582, 0.21818431243896486, 0.33156709289550784, 0.46230963241065837]),
@@ -167,9 +172,19 @@ mod tests {
     fn noise_dnoise_and_chaos_equal_rayshades_test_vectors_exactly() {
         for (k, v) in VECTORS.iter().enumerate() {
             let p = point(v);
-            assert_eq!(noise(p).to_bits(), v[3].to_bits(), "Noise, vector {}", k + 1);
+            assert_eq!(
+                noise(p).to_bits(),
+                v[3].to_bits(),
+                "Noise, vector {}",
+                k + 1
+            );
             let d = dnoise(p);
-            assert_eq!([d.x, d.y, d.z], [v[4], v[5], v[6]], "DNoise, vector {}", k + 1);
+            assert_eq!(
+                [d.x, d.y, d.z],
+                [v[4], v[5], v[6]],
+                "DNoise, vector {}",
+                k + 1
+            );
             assert_eq!(chaos(p, 4), v[7], "Chaos, vector {}", k + 1);
         }
     }

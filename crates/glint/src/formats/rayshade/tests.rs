@@ -520,14 +520,23 @@ fn texture_files_that_do_not_read_and_bad_octaves_are_errors_with_their_place() 
             .to_string()
     };
     let got = e("sphere 1 0 0 0\n  texture image bad.ppm");
-    assert!(got.starts_with("t.ray:2:11: cannot read image file: "), "{got}");
+    assert!(
+        got.starts_with("t.ray:2:11: cannot read image file: "),
+        "{got}"
+    );
     assert!(got.contains("bad.ppm"), "{got}");
     let got = e("sphere 1 0 0 0 texture image rgb.ppm component reflect");
     assert!(got.starts_with("t.ray:1:24: image file "), "{got}");
     assert!(got.contains("one-channel"), "{got}");
     let got = e("sphere 1 0 0 0 texture marble bad.map");
-    assert!(got.starts_with("t.ray:1:31: cannot read colormap file: "), "{got}");
-    assert!(got.contains("bad.map:2: colormap line is not three integers"), "{got}");
+    assert!(
+        got.starts_with("t.ray:1:31: cannot read colormap file: "),
+        "{got}"
+    );
+    assert!(
+        got.contains("bad.map:2: colormap line is not three integers"),
+        "{got}"
+    );
     assert_eq!(
         e("sphere 1 0 0 0 texture fbm 0 1 0.5 2 -3 0"),
         "t.ray:1:38: fbm octaves must not be negative (got -3)"

@@ -540,7 +540,10 @@ fn real3d_projections_read_back_equal() {
     );
     assert_eq!(*maps[1], Mapping::Projection(Projection::Cube, None));
     assert_eq!(*maps[2], Mapping::Projection(Projection::Cylinder, None));
-    assert!(matches!(maps[3], Mapping::Projection(Projection::Disc, Some(_))));
+    assert!(matches!(
+        maps[3],
+        Mapping::Projection(Projection::Disc, Some(_))
+    ));
     assert_eq!(*maps[4], Mapping::Uv);
     let text = to_rayshade_string(&scene).unwrap();
     assert!(text.contains("map spiral 1 2 3 0 0 2 4 0 0"), "{text}");
