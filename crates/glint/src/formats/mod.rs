@@ -6,6 +6,7 @@ pub mod file_access;
 pub mod heightfield;
 pub mod image;
 pub mod load;
+pub mod jpeg;
 mod netpbm;
 pub mod nff;
 mod nff_tokens;

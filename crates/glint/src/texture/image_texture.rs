@@ -3,7 +3,8 @@
 //! bilinear with wrap-around, and applied to all colours or one component,
 //! with `range`, `textsurf` and the bump component (glint's rule: the
 //! difference to the neighbouring pixel times (high − low)). Files come
-//! through `formats::image::read_image` (PNG, PPM/PGM, PFM, EXR, Utah RLE).
+//! through `formats::image::read_image` (PNG, PPM/PGM, PFM, EXR, Utah RLE)
+//! and `formats::jpeg` (JPEG).
 //! Alpha is not used: the decoders drop it, so every image counts as
 //! opaque.
 
@@ -27,7 +28,11 @@ pub struct TextureImage {
 
 impl TextureImage {
     pub fn read(path: &Path) -> crate::Result<TextureImage> {
-        let image = crate::formats::image::read_image(path)?;
+        let image = if crate::formats::jpeg::is_jpeg(path) {
+            crate::formats::jpeg::read(path)?
+        } else {
+            crate::formats::image::read_image(path)?
+        };
         TextureImage::from_image(&image).ok_or_else(|| crate::Error::Image {
             path: path.to_path_buf(),
             message: "the image has no pixels".into(),
