@@ -61,7 +61,11 @@ mod tests {
         let mut rgb = Vec::new();
         for y in 0..16 {
             for _ in 0..16 {
-                rgb.extend_from_slice(if y < 8 { &[250, 10, 10] } else { &[10, 10, 250] });
+                rgb.extend_from_slice(if y < 8 {
+                    &[250, 10, 10]
+                } else {
+                    &[10, 10, 250]
+                });
             }
         }
         let image = decode(&jpeg(16, 16, &rgb), Path::new("t.jpg")).unwrap();
@@ -79,7 +83,11 @@ mod tests {
         let mut rgb = Vec::new();
         for y in 0..16 {
             for _ in 0..16 {
-                rgb.extend_from_slice(if y < 8 { &[250, 10, 10] } else { &[10, 10, 250] });
+                rgb.extend_from_slice(if y < 8 {
+                    &[250, 10, 10]
+                } else {
+                    &[10, 10, 250]
+                });
             }
         }
         std::fs::write(&path, jpeg(16, 16, &rgb)).unwrap();
@@ -93,7 +101,12 @@ mod tests {
     fn names_and_garbage() {
         assert!(is_jpeg(Path::new("a/B.JPG")) && is_jpeg(Path::new("c.jpeg")));
         assert!(!is_jpeg(Path::new("c.png")));
-        let e = decode(b"not a jpeg", Path::new("x.jpg")).unwrap_err().to_string();
-        assert!(e.contains("x.jpg") && e.contains("not a readable JPEG"), "{e}");
+        let e = decode(b"not a jpeg", Path::new("x.jpg"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("x.jpg") && e.contains("not a readable JPEG"),
+            "{e}"
+        );
     }
 }

@@ -12,7 +12,7 @@ pub mod nff;
 mod nff_tokens;
 pub mod nff_write;
 mod pfm;
-mod png;
+pub(crate) mod png;
 pub mod printf_g;
 pub mod rayshade;
 pub mod rayshade_write;

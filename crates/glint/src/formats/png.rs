@@ -58,6 +58,34 @@ pub fn decode(bytes: &[u8], name: &Path) -> Result<Image> {
         .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
 }
 
+/// The alpha channel of a PNG (rows from the top, 0…1), `None` when it
+/// has none.
+pub(crate) fn decode_alpha(bytes: &[u8], name: &Path) -> Result<Option<Vec<f32>>> {
+    let bad = |e: ::image::ImageError| image_error(name, format!("not a readable PNG file: {e}"));
+    let decoder = PngDecoder::new(Cursor::new(bytes)).map_err(bad)?;
+    let color = decoder.color_type();
+    if !color.has_alpha() {
+        return Ok(None);
+    }
+    let (width, height) = decoder.dimensions();
+    check_size(name, width, height)?;
+    let image = DynamicImage::from_decoder(decoder).map_err(bad)?;
+    let sixteen = color.bytes_per_pixel() / color.channel_count() > 1;
+    Ok(Some(if sixteen {
+        let rgba = image.to_rgba16();
+        rgba.as_raw()
+            .chunks_exact(4)
+            .map(|p| p[3] as f32 / 65535.0)
+            .collect()
+    } else {
+        let rgba = image.to_rgba8();
+        rgba.as_raw()
+            .chunks_exact(4)
+            .map(|p| p[3] as f32 / 255.0)
+            .collect()
+    }))
+}
+
 fn scale8(v: &[u8]) -> Vec<f32> {
     v.iter().map(|&k| k as f32 / 255.0).collect()
 }

@@ -5,8 +5,10 @@
 //! difference to the neighbouring pixel times (high − low)). Files come
 //! through `formats::image::read_image` (PNG, PPM/PGM, PFM, EXR, Utah RLE)
 //! and `formats::jpeg` (JPEG).
-//! Alpha is not used: the decoders drop it, so every image counts as
-//! opaque.
+//! A PNG's alpha channel follows 13.6's rule (glint's note): nothing
+//! changes where alpha < 0.001, the modified surface is blended with the
+//! unmodified one below 0.999, and replaces it above; other files count as
+//! opaque (PPM, PGM and JPEG have no alpha; the RLE and EXR readers drop it).
 
 use std::path::Path;
 
@@ -24,6 +26,8 @@ pub struct TextureImage {
     /// One channel (grey) or three.
     pub grey: bool,
     pub pixels: Vec<DVec3>,
+    /// Per pixel, in the same order, when the file has an alpha channel.
+    pub alpha: Option<Vec<f64>>,
 }
 
 impl TextureImage {
@@ -33,10 +37,57 @@ impl TextureImage {
         } else {
             crate::formats::image::read_image(path)?
         };
-        TextureImage::from_image(&image).ok_or_else(|| crate::Error::Image {
+        let mut t = TextureImage::from_image(&image).ok_or_else(|| crate::Error::Image {
             path: path.to_path_buf(),
             message: "the image has no pixels".into(),
-        })
+        })?;
+        let png = crate::formats::image::ImageFormat::from_path(path)
+            .is_ok_and(|f| f == crate::formats::image::ImageFormat::Png);
+        if png {
+            let bytes = std::fs::read(path).map_err(|e| crate::Error::io(path, e))?;
+            if let Some(alpha) = crate::formats::png::decode_alpha(&bytes, path)? {
+                t.set_alpha(&alpha);
+            }
+        }
+        Ok(t)
+    }
+
+    /// Alpha values in the file's order (rows from the top), flipped as
+    /// the pixels are; ignored unless one per pixel.
+    pub fn set_alpha(&mut self, top_first: &[f32]) {
+        if top_first.len() != self.width * self.height {
+            return;
+        }
+        let w = self.width;
+        let mut alpha = Vec::with_capacity(top_first.len());
+        for row in (0..self.height).rev() {
+            alpha.extend(top_first[row * w..(row + 1) * w].iter().map(|&a| {
+                let b = a as f64 * 255.0;
+                if (b - b.round()).abs() < 1e-3 {
+                    b.round() / 255.0
+                } else {
+                    a as f64
+                }
+            }));
+        }
+        self.alpha = Some(alpha);
+    }
+
+    /// The alpha at (ix, iy), blended as `value` blends colours; 1 without
+    /// an alpha channel.
+    pub fn alpha_value(&self, ix: usize, iy: usize, fx: f64, fy: f64, smooth: bool) -> f64 {
+        let Some(alpha) = &self.alpha else {
+            return 1.0;
+        };
+        let at = |x: usize, y: usize| alpha[(y % self.height) * self.width + (x % self.width)];
+        if !smooth {
+            return at(ix, iy);
+        }
+        let (x1, y1) = (ix + 1, iy + 1);
+        at(ix, iy) * ((1.0 - fx) * (1.0 - fy))
+            + at(x1, iy) * (fx * (1.0 - fy))
+            + at(ix, y1) * ((1.0 - fx) * fy)
+            + at(x1, y1) * (fx * fy)
     }
 
     /// Flips the rows (images are stored top first) and recovers each
@@ -66,6 +117,7 @@ impl TextureImage {
             height: h,
             grey,
             pixels,
+            alpha: None,
         })
     }
 
@@ -178,6 +230,12 @@ impl PreparedImage {
         };
         let r3 = DVec3::new(self.range(val.x), self.range(val.y), self.range(val.z));
         let r1 = self.range(val.x) as f32;
+        let alpha = img.alpha_value(ix, iy, fx, fy, self.smooth);
+        if alpha < 0.001 {
+            return;
+        }
+        // The modified copy; committed by the alpha rule at the end.
+        let own = surf.clone();
         match self.component {
             None => {
                 if let Some(t) = &self.textsurf {
@@ -200,7 +258,12 @@ impl PreparedImage {
                 let above = img.value(ix, iy + 1, fx, fy, self.smooth).x;
                 let k = self.range.0 - self.range.1;
                 *normal = bump_from_slopes(*normal, m, k * (right - val.x), k * (above - val.x));
+                return;
             }
+        }
+        if alpha < 0.999 {
+            let modified = std::mem::replace(surf, own);
+            super::blend(surf, &modified, alpha);
         }
     }
 }
@@ -209,6 +272,60 @@ impl PreparedImage {
 mod tests {
     use super::*;
     use crate::math::Color;
+
+    #[test]
+    fn a_png_with_alpha_keeps_it_and_others_are_opaque() {
+        use ::image::codecs::png::PngEncoder;
+        use ::image::{ExtendedColorType, ImageEncoder};
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.png");
+        // 1 × 2: top pixel alpha 255, bottom alpha 51.
+        let mut bytes = Vec::new();
+        PngEncoder::new(&mut bytes)
+            .write_image(
+                &[10, 20, 30, 255, 40, 50, 60, 51],
+                1,
+                2,
+                ExtendedColorType::Rgba8,
+            )
+            .unwrap();
+        std::fs::write(&path, bytes).unwrap();
+        let t = TextureImage::read(&path).unwrap();
+        assert_eq!(t.alpha, Some(vec![51.0 / 255.0, 1.0]));
+        assert_eq!(t.pixels[0], DVec3::new(40.0, 50.0, 60.0) / 255.0);
+        assert_eq!(
+            t.alpha_value(0, 0, 0.0, 0.5, true),
+            0.5 * (51.0 / 255.0) + 0.5
+        );
+        let opaque = tiny();
+        assert_eq!(opaque.alpha_value(1, 1, 0.5, 0.5, true), 1.0);
+    }
+
+    #[test]
+    fn alpha_leaves_blends_or_replaces() {
+        let own = Surface::default_surface();
+        let mut t = prepared(Some(ImageComponent::Diffuse), (0.0, 0.0));
+        // Alpha per pixel (file order, top row first): 0, 0.5 / 1, 0.0005.
+        let mut image = tiny();
+        image.set_alpha(&[0.0, 0.5, 1.0, 0.0005]);
+        t.image = std::sync::Arc::new(image);
+        let at = |t: &PreparedImage, u: f64, v: f64| {
+            let mut s = own.clone();
+            let mut n = DVec3::Z;
+            t.apply(&mapped(u, v), &mut n, &mut s);
+            s
+        };
+        // Range 0 0 makes the diffuse colour black where applied.
+        assert_eq!(at(&t, 0.25, 0.25).diffuse, Color::ZERO); // alpha 1
+        assert_eq!(at(&t, 0.75, 0.25), own); // alpha 0.0005
+        assert_eq!(at(&t, 0.25, 0.75), own); // alpha 0
+                                             // Alpha 0.5: own·(1 − 0.5) + black·0.5.
+        let half = at(&t, 0.75, 0.75).diffuse;
+        assert!(
+            (half - own.diffuse * 0.5).abs().max_element() < 1e-6,
+            "{half}"
+        );
+    }
 
     /// 2 × 2, stored top row first: top 0.8 0.6, bottom 0.2 0.4 (grey).
     fn tiny() -> TextureImage {
@@ -347,6 +464,7 @@ mod tests {
             height: 1,
             grey: true,
             pixels: vec![DVec3::splat(0.5)],
+            alpha: None,
         });
         let mut n = DVec3::Z;
         t.apply(&mapped(0.5, 0.5), &mut n, &mut s);

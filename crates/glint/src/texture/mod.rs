@@ -329,7 +329,7 @@ fn colour(c: DVec3) -> Color {
 }
 
 /// `blotch`'s blend: own·(1 − w) + given·w for every value (13.5).
-fn blend(own: &mut Surface, given: &Surface, w: f64) {
+pub(crate) fn blend(own: &mut Surface, given: &Surface, w: f64) {
     let w = w as f32;
     let k = 1.0 - w;
     let c = |a: Color, b: Color| a * k + b * w;
