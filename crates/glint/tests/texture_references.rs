@@ -90,7 +90,12 @@ fn textured_scenes_equal_rayshades_pictures_pixel_for_pixel() {
 ///   same products in glint's f32 colours land on the integer k where
 ///   Rayshade's fall just below it, one step (colormaps, image component);
 ///   one marble-colormap pixel also changes its colormap index (f32 point).
-const ROUNDING: [(&str, usize, i32); 9] = [
+const ROUNDING: [(&str, usize, i32); 11] = [
+    // Textures at two levels (13.2), the outer marble on a rotated
+    // reference (f32 geometry).
+    ("two-levels", 4, 1),
+    // Shadows through a sky-textured transparent sphere (f32 colours).
+    ("cloud-shadow", 6, 1),
     ("marble", 6, 1),
     ("marble-then-checker", 3, 1),
     ("wood-moved-sphere", 2, 1),

@@ -321,10 +321,22 @@ impl<'a> RayshadeTracer<'a> {
                 return color;
             };
             let s = self.root.geometry.surface(&hit, &ray);
-            let blocker = self.surface_of(&s);
+            let mut blocker = self.surface_of(&s);
+            // As Rayshade: the untextured surface decides whether light
+            // passes at all; textures then modulate what passes.
             if !blocker.is_transparent() {
                 state.scratch.counters.shadow_blocked += 1;
                 return Color::ZERO;
+            }
+            let textured;
+            if self.root.geometry.is_textured() {
+                (_, textured, _) = self.root.geometry.textured_surface(
+                    &hit,
+                    &ray,
+                    &self.scene.surfaces,
+                    &self.default_surface,
+                );
+                blocker = &textured;
             }
             let at = travelled + hit.hit.t;
             let entering = s
