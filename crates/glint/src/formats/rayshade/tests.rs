@@ -488,8 +488,17 @@ fn textures_and_mappings_are_parsed_into_the_model() {
     assert!(
         matches!(&t[4].kind, TextureKind::Stripe { width, mapping: Mapping::Planar(None), .. } if *width == 0.1)
     );
-    // Every kind renders: no warnings.
+    // Every kind renders: no warnings, but for gloss's approximation.
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    let g = read_text(
+        "sphere 1 0 0 0 texture gloss 0.5 texture gloss 0.2",
+        "t.ray",
+        dir.path(),
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(g.warnings.len(), 1, "{:?}", g.warnings);
+    assert!(g.warnings[0].starts_with("t.ray:1:24: warning: texture 'gloss'"));
     let e = read_text(
         "sphere 1 0 0 0 texture image no.png",
         "t.ray",
