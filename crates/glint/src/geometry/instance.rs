@@ -15,6 +15,7 @@ use super::object::CompiledObject;
 use crate::accel::Scratch;
 use crate::math::{Aabb, Ray, Vec3};
 use crate::shapes::SurfaceInteraction;
+use crate::texture::TextureList;
 
 #[derive(Clone, Debug)]
 pub struct InstancePrim {
@@ -26,6 +27,10 @@ pub struct InstancePrim {
     normal_to_outer: Mat3A,
     surface: u32,
     bounds: Aabb,
+    /// Applied in the holder's space (13.2), with the transform in double
+    /// precision for them.
+    textures: Option<Arc<TextureList>>,
+    transform: DAffine3,
 }
 
 impl InstancePrim {
@@ -48,7 +53,24 @@ impl InstancePrim {
             normal_to_outer,
             surface,
             bounds,
+            textures: None,
+            transform: *transform,
         }
+    }
+
+    /// From the object's space to the holder's.
+    pub fn transform(&self) -> &DAffine3 {
+        &self.transform
+    }
+
+    /// The instance with `textures` applied to its hits.
+    pub fn with_textures(mut self, textures: Option<TextureList>) -> InstancePrim {
+        self.textures = textures.map(Arc::new);
+        self
+    }
+
+    pub fn textures(&self) -> Option<&TextureList> {
+        self.textures.as_deref()
     }
 
     pub fn object(&self) -> &CompiledObject {

@@ -101,6 +101,12 @@ impl<'a> RayshadeTracer<'a> {
         }
     }
 
+    /// `sample … nojitter` (6.1): samples sit at their sub-cells'
+    /// lower-left corners.
+    pub fn unjittered(&self) -> bool {
+        self.scene.options.jitter == Some(false)
+    }
+
     /// The colour seen along an eye ray (counted here).
     pub fn trace_eye_ray(&self, ray: &Ray, state: &mut TraceState) -> Color {
         state.scratch.counters.eye += 1;
@@ -129,10 +135,29 @@ impl<'a> RayshadeTracer<'a> {
         if depth == 0 {
             state.scratch.counters.eye_hit += 1;
         }
-        let s = self.root.geometry.surface(&hit, ray);
-        let surf = self.surface_of(&s);
+        // Textures (13) work on a copy of the surface, only where a hit
+        // has some on its path.
+        // `smooth`: the primitive's own shading normal differs from its
+        // geometric one (Phong triangles), as Rayshade decides it before
+        // any texture bumps the normal.
+        let (s, textured, smooth);
+        let surf = if self.root.geometry.is_textured() {
+            (s, textured, smooth) = self.root.geometry.textured_surface(
+                &hit,
+                ray,
+                &self.scene.surfaces,
+                &self.default_surface,
+            );
+            &textured
+        } else {
+            s = self.root.geometry.surface(&hit, ray);
+            smooth = s.shading_normal != s.geometric_normal;
+            self.surface_of(&s)
+        };
         // 10.2: leaving when the ray and the outward normal agree, unless
-        // CSG decided; both normals then turn to face the ray.
+        // CSG decided; both normals then turn to face the ray. (Rayshade
+        // decides this before textures bump the normal, and so does
+        // `textured_surface`.)
         let entering = s
             .csg_entering
             .unwrap_or(ray.dir.dot(s.geometric_normal) < 0.0);
@@ -152,7 +177,7 @@ impl<'a> RayshadeTracer<'a> {
 
         let mut color = surf.ambient * self.scene.ambient;
         for light in self.lights {
-            color += self.light(light, surf, p, n, ng, mirror, state);
+            color += self.light(light, surf, p, n, ng, smooth, mirror, state);
         }
 
         if depth >= self.max_depth {
@@ -212,6 +237,7 @@ impl<'a> RayshadeTracer<'a> {
         p: Vec3,
         n: Vec3,
         ng: Vec3,
+        smooth: bool,
         mirror: Vec3,
         state: &mut TraceState,
     ) -> Color {
@@ -221,7 +247,7 @@ impl<'a> RayshadeTracer<'a> {
         let mut cos = n.dot(to_light);
         // Phong triangles: the geometric normal decides when the smooth one
         // says the light is behind.
-        if cos <= 0.0 && ng.dot(to_light) > 0.0 {
+        if smooth && cos <= 0.0 && ng.dot(to_light) > 0.0 {
             cos = ng.dot(to_light);
         }
         if cos > 0.0 {
@@ -295,10 +321,22 @@ impl<'a> RayshadeTracer<'a> {
                 return color;
             };
             let s = self.root.geometry.surface(&hit, &ray);
-            let blocker = self.surface_of(&s);
+            let mut blocker = self.surface_of(&s);
+            // As Rayshade: the untextured surface decides whether light
+            // passes at all; textures then modulate what passes.
             if !blocker.is_transparent() {
                 state.scratch.counters.shadow_blocked += 1;
                 return Color::ZERO;
+            }
+            let textured;
+            if self.root.geometry.is_textured() {
+                (_, textured, _) = self.root.geometry.textured_surface(
+                    &hit,
+                    &ray,
+                    &self.scene.surfaces,
+                    &self.default_surface,
+                );
+                blocker = &textured;
             }
             let at = travelled + hit.hit.t;
             let entering = s

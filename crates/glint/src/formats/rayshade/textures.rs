@@ -3,14 +3,15 @@
 //! file name is an identifier, a path name or a quoted string; it is looked
 //! up as given (relative to the working directory), then relative to the
 //! directory of the file that contains the reference (13.1), and a missing
-//! file is an error naming it. Textures are parsed fully and kept; until
-//! the texture renderer lands each kind draws one warning per read.
+//! file is an error naming it, and so is one that cannot be read as a
+//! colormap or an image (checked here, where the reference's line and
+//! column are known; `crate::texture` reads them again to render).
 
 use std::path::{Path, PathBuf};
 
 use super::lexer::{Kw, Tok};
 use super::parser::{PResult, Parser};
-use crate::scene::texture::{ImageComponent, ImageTexture, Mapping, TextureKind};
+use crate::scene::texture::{ImageComponent, ImageTexture, Mapping, Projection, TextureKind};
 use crate::scene::Texture;
 
 impl Parser<'_> {
@@ -68,15 +69,32 @@ impl Parser<'_> {
         Err(self.error_at(at, format!("cannot open {what} '{name}': not found{tried}")))
     }
 
+    /// An octave count: Rayshade would loop about 2³² times on a negative
+    /// one (noise spec §10), so it is refused.
     fn octaves(&mut self, what: &str) -> PResult<i32> {
-        Ok(self.int(what)?.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+        let at = self.offset();
+        let n = self.int(what)?;
+        if n < 0 {
+            return Err(self.error_at(at, format!("{what} must not be negative (got {n})")));
+        }
+        Ok(n.min(i32::MAX as i64) as i32)
     }
 
     fn optional_colormap(&mut self) -> PResult<Option<PathBuf>> {
         if self.at_file_name() {
-            return self.existing_file("colormap file").map(Some);
+            return self.colormap_file().map(Some);
         }
         Ok(None)
+    }
+
+    /// A colormap file that exists and reads as one (13.4).
+    fn colormap_file(&mut self) -> PResult<PathBuf> {
+        let at = self.offset();
+        let path = self.existing_file("colormap file")?;
+        if let Err(e) = crate::texture::colormap::Colormap::read(&path) {
+            return Err(self.error_at(at, format!("cannot read colormap file: {e}")));
+        }
+        Ok(path)
     }
 
     /// `texture kind parameters {transform}` (the `texture` keyword next).
@@ -165,7 +183,7 @@ impl Parser<'_> {
                 offset: self.real("windy offset")?,
             },
             Kw::Mount => TextureKind::Mount {
-                colormap: self.existing_file("colormap file")?,
+                colormap: self.colormap_file()?,
                 turbulence: self.real("mount turbulence")?,
                 slope: self.real("mount slope")?,
             },
@@ -175,14 +193,45 @@ impl Parser<'_> {
                 return Err(self.unexpected("a texture kind"));
             }
         };
-        let name = kind.name();
-        self.warn_once(
-            name,
-            at,
-            format!("texture '{name}' is parsed but not rendered yet"),
-        );
+        if let TextureKind::Image(im) = &kind {
+            self.check_image(at, im)?;
+        }
+        if let TextureKind::Gloss { .. } = kind {
+            self.warn_once(
+                "gloss",
+                at,
+                "texture 'gloss' tilts the normal by a fixed offset per hit point: its blur is not yet stratified by the sample number as Rayshade's is",
+            );
+        }
         let transform = self.transforms()?;
         Ok(Texture { kind, transform })
+    }
+
+    /// The image must decode, and be grey for a one-channel component.
+    fn check_image(&mut self, at: usize, im: &ImageTexture) -> PResult<()> {
+        let why = match crate::texture::image_texture::TextureImage::read(&im.file) {
+            Err(e) => format!("cannot read image file: {e}"),
+            Ok(image) => {
+                let one = matches!(
+                    im.component,
+                    Some(
+                        ImageComponent::Reflect
+                            | ImageComponent::Transp
+                            | ImageComponent::Specpow
+                            | ImageComponent::Index
+                            | ImageComponent::Bump
+                    )
+                );
+                if !one || image.grey {
+                    return Ok(());
+                }
+                format!(
+                    "image file '{}' has colour, and this component takes a one-channel (grey) image",
+                    im.file.display()
+                )
+            }
+        };
+        Err(self.error_at(at, why))
     }
 
     fn image_texture(&mut self) -> PResult<ImageTexture> {
@@ -237,10 +286,47 @@ impl Parser<'_> {
         }
     }
 
-    /// `map uv | planar | cylindrical | spherical [V V V]` (14).
+    /// `map uv | planar | cylindrical | spherical [V V V]` (14), and
+    /// glint's `map surface` (uv) and Real3d projections `map parallel |
+    /// cylinder | ball | spiral | cube | disc [V V V]`.
     fn mapping(&mut self) -> PResult<Mapping> {
         let at = self.offset();
         self.bump();
+        // `cylinder`, `disc` and `surface` are keywords elsewhere.
+        let word = match (self.peek().clone(), self.peek_kw()) {
+            (_, Some(Kw::Surface)) => Some("surface".to_string()),
+            (_, Some(Kw::Cylinder)) => Some("cylinder".to_string()),
+            (_, Some(Kw::Disc)) => Some("disc".to_string()),
+            (Tok::Ident(w), _) => Some(w),
+            _ => None,
+        };
+        if let Some(word) = word {
+            let word_at = self.offset();
+            if word == "surface" {
+                self.extension(word_at, "map surface is")?;
+                self.bump();
+                return Ok(Mapping::Uv);
+            }
+            if let Some(p) = Projection::ALL.into_iter().find(|p| p.name() == word) {
+                self.extension(word_at, &format!("the {word} projection is"))?;
+                self.bump();
+                let frame = if self.at_real() {
+                    let origin = self.dvec(&format!("{word} projection origin"))?;
+                    let axis = self.dvec(&format!("{word} projection axis"))?;
+                    let uaxis = self.dvec(&format!("{word} projection u axis"))?;
+                    if axis.cross(uaxis).length() == 0.0 {
+                        return Err(self.error_at(
+                            at,
+                            format!("the {word} projection's axes must not be zero or parallel"),
+                        ));
+                    }
+                    Some([origin, axis, uaxis])
+                } else {
+                    None
+                };
+                return Ok(Mapping::Projection(p, frame));
+            }
+        }
         let k = self.peek_kw();
         let what = match k {
             Some(Kw::Uv) => {
@@ -250,7 +336,7 @@ impl Parser<'_> {
             Some(Kw::Planar) => "planar",
             Some(Kw::Cylindrical) => "cylindrical",
             Some(Kw::Spherical) => "spherical",
-            _ => return Err(self.unexpected("a mapping (uv, planar, cylindrical or spherical)")),
+            _ => return Err(self.unexpected("a mapping (uv, planar, cylindrical, spherical; glint: surface, parallel, cylinder, ball, spiral, cube, disc)")),
         };
         self.bump();
         let axes = if self.at_real() {
