@@ -78,10 +78,15 @@ fn main() -> ExitCode {
 /// Writes a command's output to standard output. A reader that stopped
 /// early (`glint info | head`) is not a failure.
 pub fn emit(text: &str) -> Result<(), Failure> {
+    emit_bytes(text.as_bytes())
+}
+
+/// `emit` for bytes (binary PLY).
+pub fn emit_bytes(bytes: &[u8]) -> Result<(), Failure> {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     match stdout
-        .write_all(text.as_bytes())
+        .write_all(bytes)
         .and_then(|()| stdout.flush())
     {
         Ok(()) => Ok(()),

@@ -19,8 +19,11 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF, Rayshade (.ray) or mesh (.off, .obj, .ply) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
+    /// Replace the scene's view (any format; meshes are otherwise framed automatically): eye and look-at point, optionally the up vector and the field of view in degrees (vertical for NFF and meshes, horizontal for Rayshade), points as X,Y,Z; e.g. --camera 10,5,8:0,0,0:0,0,1:40
+    #[arg(long, value_name = "EYE:LOOK[:UP[:FOV]]", value_parser = glint::scene::CameraOverride::parse)]
+    pub camera: Option<glint::scene::CameraOverride>,
     /// Output image; the format follows the extension (.png, .ppm, .pgm, .pfm, .exr, .rle; default glint.png). With --stereo the eyes go to OUT-left.EXT and OUT-right.EXT
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -67,7 +70,10 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             eprintln!("warning: {w}");
         }
     }
-    let scene = loaded.scene;
+    let mut scene = loaded.scene;
+    if let Some(camera) = &args.camera {
+        camera.apply(&mut scene.camera);
+    }
     let mut settings = args.trace.settings(&scene, scheme);
     settings.mode = args.modes.mode;
     let window = args.modes.window(&settings)?;

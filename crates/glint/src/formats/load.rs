@@ -1,8 +1,8 @@
 //! The one entry point for reading a scene: `load` picks the reader from
 //! the name — `spd:NAME[:SIZE]` for a Standard Procedural Database
 //! generated in memory, `-` for NFF on standard input, a file by its
-//! extension (`.ray` Rayshade, anything else NFF) — and times it. Front
-//! ends only call this.
+//! extension (`.ray` Rayshade, `.off`, `.obj` and `.ply` meshes, anything
+//! else NFF) — and times it. Front ends only call this.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -52,19 +52,25 @@ pub enum SceneFormat {
     Spd,
     Nff,
     Rayshade,
+    Off,
+    Obj,
+    Ply,
 }
 
 impl SceneFormat {
     pub fn of(source: &str) -> SceneFormat {
         if source.starts_with("spd:") {
-            SceneFormat::Spd
-        } else if Path::new(source)
+            return SceneFormat::Spd;
+        }
+        let extension = Path::new(source)
             .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("ray"))
-        {
-            SceneFormat::Rayshade
-        } else {
-            SceneFormat::Nff
+            .map(|e| e.to_string_lossy().to_ascii_lowercase());
+        match extension.as_deref() {
+            Some("ray") => SceneFormat::Rayshade,
+            Some("off") => SceneFormat::Off,
+            Some("obj") => SceneFormat::Obj,
+            Some("ply") => SceneFormat::Ply,
+            _ => SceneFormat::Nff,
         }
     }
 }
@@ -76,6 +82,18 @@ pub fn load(source: &str, options: &LoadOptions) -> crate::Result<Loaded> {
         SceneFormat::Spd => (generate(&source["spd:".len()..])?, Vec::new()),
         SceneFormat::Rayshade => {
             let read = super::rayshade::read_path(Path::new(source), options)?;
+            (read.scene, read.warnings)
+        }
+        SceneFormat::Off => {
+            let read = super::off::read_path(Path::new(source))?;
+            (read.scene, read.warnings)
+        }
+        SceneFormat::Obj => {
+            let read = super::obj::read_path(Path::new(source))?;
+            (read.scene, read.warnings)
+        }
+        SceneFormat::Ply => {
+            let read = super::ply::read_path(Path::new(source))?;
             (read.scene, read.warnings)
         }
         SceneFormat::Nff if source == "-" => {

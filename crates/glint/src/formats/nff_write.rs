@@ -239,7 +239,7 @@ fn write_shape(out: &mut impl Write, shape: &Shape) -> io::Result<()> {
 /// An `f32` in the shortest text that reads back to the same value. Plain
 /// `{}` for ordinary magnitudes, as the SPD files print them; exponent form
 /// far from 1, where `{}` would spell out dozens of zeros (`1e-30`).
-struct Num(f32);
+pub(crate) struct Num(pub(crate) f32);
 
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
@@ -253,7 +253,7 @@ impl fmt::Display for Num {
 }
 
 /// Three numbers separated by spaces: a point, vector or colour.
-struct Xyz(Vec3);
+pub(crate) struct Xyz(pub(crate) Vec3);
 
 impl fmt::Display for Xyz {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {

@@ -70,3 +70,87 @@ impl Camera {
         }
     }
 }
+
+/// A view given on the command line (`--camera EYE:LOOK[:UP[:FOV]]`),
+/// replacing the scene's own: eye and look-at point, and optionally the up
+/// vector and the field of view in degrees, as the scene's camera reads
+/// it (vertical for NFF and meshes, horizontal for Rayshade).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraOverride {
+    pub from: Vec3,
+    pub at: Vec3,
+    pub up: Option<Vec3>,
+    pub angle: Option<f32>,
+}
+
+impl CameraOverride {
+    /// Parses `X,Y,Z:X,Y,Z[:X,Y,Z[:DEGREES]]`.
+    pub fn parse(text: &str) -> Result<CameraOverride, String> {
+        let parts: Vec<&str> = text.split(':').collect();
+        if !(2..=4).contains(&parts.len()) {
+            return Err(format!(
+                "expected EYE:LOOK[:UP[:FOV]] with points as X,Y,Z, found {} part{}",
+                parts.len(),
+                if parts.len() == 1 { "" } else { "s" }
+            ));
+        }
+        let triple = |what: &str, s: &str| -> Result<Vec3, String> {
+            let v: Vec<f32> = s
+                .split(',')
+                .map(|x| x.trim().parse::<f32>().ok().filter(|v| v.is_finite()))
+                .collect::<Option<_>>()
+                .ok_or_else(|| format!("{what} '{s}' is not three numbers X,Y,Z"))?;
+            match v.as_slice() {
+                [x, y, z] => Ok(Vec3::new(*x, *y, *z)),
+                _ => Err(format!("{what} '{s}' is not three numbers X,Y,Z")),
+            }
+        };
+        let from = triple("the eye", parts[0])?;
+        let at = triple("the look-at point", parts[1])?;
+        if from == at {
+            return Err("the eye and the look-at point are the same".into());
+        }
+        let up = parts.get(2).map(|s| triple("the up vector", s)).transpose()?;
+        if let Some(u) = up {
+            if u.cross(at - from).length() == 0.0 {
+                return Err("the up vector is zero or along the view direction".into());
+            }
+        }
+        let angle = match parts.get(3) {
+            None => None,
+            Some(s) => match s.trim().parse::<f32>() {
+                Ok(a) if a > 0.0 && a < 180.0 => Some(a),
+                _ => return Err(format!("the field of view '{s}' is not a number of degrees between 0 and 180")),
+            },
+        };
+        Ok(CameraOverride { from, at, up, angle })
+    }
+
+    pub fn apply(&self, camera: &mut Camera) {
+        camera.from = self.from;
+        camera.at = self.at;
+        if let Some(up) = self.up {
+            camera.up = up;
+        }
+        if let Some(angle) = self.angle {
+            camera.angle = angle;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_overrides_parse_and_refuse_what_makes_no_view() {
+        let c = CameraOverride::parse("1,2,3:0,0,0:0,0,1:30").unwrap();
+        assert_eq!((c.from, c.at, c.up, c.angle), (Vec3::new(1.0, 2.0, 3.0), Vec3::ZERO, Some(Vec3::Z), Some(30.0)));
+        let mut cam = Camera::default();
+        CameraOverride::parse("0,0,9:0,0,0").unwrap().apply(&mut cam);
+        assert_eq!((cam.from, cam.up, cam.angle), (Vec3::new(0.0, 0.0, 9.0), Vec3::Y, 45.0));
+        for bad in ["1,2,3", "1,2:0,0,0", "1,2,3:1,2,3", "0,0,1:0,0,0:0,0,5", "0,0,1:0,0,0:0,1,0:200", "a,b,c:0,0,0", "1,2,3:0,0,0:0,1,0:30:x"] {
+            assert!(CameraOverride::parse(bad).is_err(), "{bad}");
+        }
+    }
+}

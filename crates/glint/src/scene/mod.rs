@@ -19,7 +19,7 @@ pub mod transform;
 pub use atmosphere::{Atmosphere, AtmosphereEffect};
 pub(crate) use builder::white_light;
 pub use builder::{SceneBuilder, SceneSink, TreeBuilder};
-pub use camera::{Camera, Projection};
+pub use camera::{Camera, CameraOverride, Projection};
 pub use describe::describe;
 pub use light::{Light, LightKind};
 pub use material::Material;

@@ -25,6 +25,8 @@
 mod entities;
 mod numbers;
 mod objects;
+
+pub(crate) use objects::unit_normal;
 #[cfg(test)]
 mod tests;
 
@@ -70,7 +72,7 @@ const KEYWORDS: &str = "v, b, l, f, s, c, p, pp";
 
 /// A token as messages show it: quoted, control characters escaped, and cut
 /// short so that a runaway token cannot flood the terminal.
-fn quote(text: &str) -> String {
+pub(crate) fn quote(text: &str) -> String {
     const LIMIT: usize = 40;
     let mut out = String::from("'");
     for (i, c) in text.chars().enumerate() {

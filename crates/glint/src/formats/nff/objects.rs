@@ -19,7 +19,7 @@ use crate::shapes::{Cone, Patch, Plane, Polygon, Polyhedron, PolyhedronError, Sh
 /// would stop a scene written by `nff_write` from reading back identical.
 /// Scaling by the largest component first keeps tiny and huge vectors from
 /// underflowing or overflowing.
-fn unit_normal(n: Vec3) -> Option<Vec3> {
+pub(crate) fn unit_normal(n: Vec3) -> Option<Vec3> {
     if (n.length_squared() - 1.0).abs() <= 8.0 * f32::EPSILON {
         return Some(n);
     }
