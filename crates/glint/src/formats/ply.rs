@@ -276,8 +276,16 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
                         Err(_) => Err(invalid(format!("line {header_lines}: not text"))),
                     }
                 }
-                Encoding::BinaryLittleEndian => parser.read_little_endian_element(&mut cursor, def).map_err(|e| binary_error(file, element, i, def.count, offset, e)),
-                Encoding::BinaryBigEndian => parser.read_big_endian_element(&mut cursor, def).map_err(|e| binary_error(file, element, i, def.count, offset, e)),
+                Encoding::BinaryLittleEndian => {
+                    let read = parser.read_little_endian_element(&mut cursor, def);
+                    let at_end = cursor.position() >= bytes.len() as u64;
+                    read.map_err(|e| binary_error(file, element, i, def.count, offset, at_end, e))
+                }
+                Encoding::BinaryBigEndian => {
+                    let read = parser.read_big_endian_element(&mut cursor, def);
+                    let at_end = cursor.position() >= bytes.len() as u64;
+                    read.map_err(|e| binary_error(file, element, i, def.count, offset, at_end, e))
+                }
             };
             let record = read?;
             let ascii = header.encoding == Encoding::Ascii;
@@ -342,8 +350,8 @@ fn fail(file: &str, ascii: bool, line: usize, column: usize, offset: u64, messag
     }
 }
 
-fn binary_error(file: &str, element: &str, i: usize, count: usize, offset: u64, e: std::io::Error) -> Error {
-    let why = if e.kind() == std::io::ErrorKind::UnexpectedEof {
+fn binary_error(file: &str, element: &str, i: usize, count: usize, offset: u64, at_end: bool, e: std::io::Error) -> Error {
+    let why = if at_end || e.kind() == std::io::ErrorKind::UnexpectedEof {
         "the file ends".to_string()
     } else {
         e.to_string().lines().next().unwrap_or_default().to_string()
