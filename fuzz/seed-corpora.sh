@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 data=../crates/glint/tests/data
-mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny,rle}
+mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny,rle,off,obj,ply}
 
 # NFF: the size-1 and size-2 SPD scenes under 40 KB (the full-size ones
 # are hundreds of KB each) and scenes/glint.nff.
@@ -66,3 +66,19 @@ printf '\x02\xff\x05\x01\xff\x80\x02\0\x06\x01\x10\0\x02\x01\x05\x01\x01\x02\x02
 printf '\x52\xcc\0\0\0\0\x02\0\x01\0\x02\x01\x08\x03\x01\0' > $rle/palette.rle
 printf '\0\x10\0\x20\0\x30\0\x40\0\x50\0\xff''\x02\0\x05\x01\0\x01\x07\0' >> $rle/palette.rle
 printf '\x52\xcc\0\0\0\0\x01\0\x01\0\x02\x03\x08\0\x08\0''\x02\0\x06\0\x05\0' > $rle/no-eof.rle
+
+# Meshes: a tetrahedron in OFF (plain, with colours and normals, with
+# every prefix), OBJ (flat, smooth, with materials named but not read),
+# and PLY (ASCII with colours and normals, binary of both byte orders).
+m=corpus/off
+printf 'OFF\n4 4 6\n1 1 1\n-1 -1 1\n-1 1 -1\n1 -1 -1\n3 0 1 2\n3 0 2 3 255 0 0\n3 0 3 1 0.5 0.5 1\n3 1 3 2 7\n' > $m/tetra.off
+printf 'CNOFF\n# normals and colours\n3 1 0\n0 0 0 0 0 1 1 0 0 1\n1 0 0 0 0 1 0 1 0 1\n0 1 0 0 0 1 0 0 1 1\n3 0 1 2\n' > $m/cnoff.off
+printf 'STCN4nOFF\n3\n3 1 0\n0 0 0 2 0 0 1 1 0 0 1 0 0\n2 0 0 2 0 0 1 0 1 0 1 1 0\n0 2 0 2 0 0 1 0 0 1 1 0 1\n4 0 1 2 0\n' > $m/all-prefixes.off
+m=corpus/obj
+printf 'mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0 0.5 0.5 0.5\nvn 0 0 1\nvt 0 0\ng flat\nusemtl red\nf 1 2 4 3\ng smooth\nf 1/1/1 2/1/1 3/1/1\nf -1//1 -2//1 -3//1\n' > $m/quad.obj
+m=corpus/ply
+printf 'ply\nformat ascii 1.0\ncomment seed\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 0 0 1 255 0 0\n1 0 0 0 0 1 0 255 0\n0 1 0 0 0 1 0 0 255\n3 0 1 2\n' > $m/ascii.ply
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' > $m/le.ply
+printf '\0\0\0\0\0\0\0\0\0\0\0\0''\0\0\x80\x3f\0\0\0\0\0\0\0\0''\0\0\0\0\0\0\x80\x3f\0\0\0\0''\x03\0\0\0\0\x01\0\0\0\x02\0\0\0' >> $m/le.ply
+printf 'ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' > $m/be.ply
+printf '\0\0\0\0\0\0\0\0\0\0\0\0''\x3f\x80\0\0\0\0\0\0\0\0\0\0''\0\0\0\0\x3f\x80\0\0\0\0\0\0''\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' >> $m/be.ply
