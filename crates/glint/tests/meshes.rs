@@ -307,3 +307,33 @@ fn big_endian_ply_reads_like_ascii() {
     let scene = read(&path);
     assert_eq!(scene.bounds(), glint::Aabb::new(Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)));
 }
+
+/// Every prefix of a small file of each format, and each of its bytes
+/// changed, is read or refused without a panic.
+#[test]
+fn truncated_and_damaged_meshes_never_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let paths = write_all(&nff(TETRA), dir.path());
+    for path in &paths {
+        let bytes = std::fs::read(path).unwrap();
+        let name = path.file_name().unwrap().to_str().unwrap();
+        let try_read = |data: &[u8]| {
+            let text = String::from_utf8_lossy(data);
+            let _ = match path.extension().and_then(|e| e.to_str()) {
+                Some("off") => glint::formats::off::parse(&text, name, "t").map(|_| ()),
+                Some("obj") => glint::formats::obj::parse(&text, name, "t", None).map(|_| ()),
+                _ => glint::formats::ply::parse(data, name, "t").map(|_| ()),
+            };
+        };
+        for len in 0..bytes.len() {
+            try_read(&bytes[..len]);
+        }
+        for i in 0..bytes.len() {
+            for b in [b'9', b' ', b'\n', b'-', 0xff, 0] {
+                let mut damaged = bytes.clone();
+                damaged[i] = b;
+                try_read(&damaged);
+            }
+        }
+    }
+}
