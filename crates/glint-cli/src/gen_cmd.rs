@@ -71,7 +71,11 @@ fn parse_format(s: &str) -> Result<OutFormat, String> {
         "obj" => OutFormat::Mesh(MeshFormat::Obj),
         "ply" => OutFormat::Mesh(MeshFormat::PlyAscii),
         "ply-binary" => OutFormat::Mesh(MeshFormat::PlyBinary),
-        _ => return Err(format!("'{s}' is not one of nff, off, obj, ply, ply-binary")),
+        _ => {
+            return Err(format!(
+                "'{s}' is not one of nff, off, obj, ply, ply-binary"
+            ))
+        }
     })
 }
 

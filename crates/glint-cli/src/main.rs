@@ -85,10 +85,7 @@ pub fn emit(text: &str) -> Result<(), Failure> {
 pub fn emit_bytes(bytes: &[u8]) -> Result<(), Failure> {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
-    match stdout
-        .write_all(bytes)
-        .and_then(|()| stdout.flush())
-    {
+    match stdout.write_all(bytes).and_then(|()| stdout.flush()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         Err(e) => Err(Failure::output(glint::Error::io("<stdout>", e))),

@@ -146,9 +146,9 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         // refused or resumed into the same image.
         let _ = std::fs::remove_file(&spec.path);
     }
-    let mut counters = first.counters.clone();
+    let mut counters = first.counters;
     for out in &images[1..] {
-        counters += out.counters.clone();
+        counters += out.counters;
     }
     let mut report = prepared.stats_report(
         &settings,

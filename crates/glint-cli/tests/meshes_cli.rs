@@ -30,7 +30,16 @@ fn the_teapot_written_in_each_format_renders_the_same() {
         gen.assert().success();
         let out = d.join(format!("{name}.ppm"));
         glint()
-            .args(["render", "-q", "--width", "48", "--height", "48", "--samples", "1"])
+            .args([
+                "render",
+                "-q",
+                "--width",
+                "48",
+                "--height",
+                "48",
+                "--samples",
+                "1",
+            ])
             .arg(d.join(name))
             .arg("-o")
             .arg(&out)
@@ -39,11 +48,23 @@ fn the_teapot_written_in_each_format_renders_the_same() {
         images.push(std::fs::read(&out).unwrap());
     }
     assert!(d.join("teapot.mtl").exists(), "the OBJ's material library");
-    assert!(images.iter().all(|i| *i == images[0]), "one image from every format");
+    assert!(
+        images.iter().all(|i| *i == images[0]),
+        "one image from every format"
+    );
     // --camera overrides the framing.
     let moved = d.join("moved.ppm");
     glint()
-        .args(["render", "-q", "--width", "48", "--height", "48", "--samples", "1"])
+        .args([
+            "render",
+            "-q",
+            "--width",
+            "48",
+            "--height",
+            "48",
+            "--samples",
+            "1",
+        ])
         .arg(d.join("teapot.off"))
         .args(["--camera", "0,-12,4:0,0,1:0,0,1:50", "-o"])
         .arg(&moved)
@@ -78,7 +99,11 @@ fn a_bad_mesh_exits_2_with_its_name_and_writes_nothing() {
         .args(["render", "spd:tetra", "--camera", "1,2:0,0,0"])
         .assert()
         .code(2)
-        .stderr(predicate::str::contains("--camera").and(predicate::str::contains("the eye '1,2' is not three numbers")));
+        .stderr(
+            predicate::str::contains("--camera").and(predicate::str::contains(
+                "the eye '1,2' is not three numbers",
+            )),
+        );
 }
 
 #[test]

@@ -30,7 +30,9 @@ pp 3\n1 1 1 1 1 1\n1 -1 -1 1 -1 -1\n-1 -1 1 -1 -1 1\n\
 pp 3\n-1 -1 1 -1 -1 1\n1 -1 -1 1 -1 -1\n-1 1 -1 -1 1 -1\n";
 
 fn nff(text: &str) -> Scene {
-    parse(text, "model.nff", &NffOptions::default()).unwrap().scene
+    parse(text, "model.nff", &NffOptions::default())
+        .unwrap()
+        .scene
 }
 
 /// The model in each mesh format, in `dir`.
@@ -76,13 +78,21 @@ fn check_model(nff_scene: &Scene, polygons: u64, patches: u64) {
     let counts = scenes[0].primitive_counts();
     assert_eq!((counts.polygon, counts.patch), (polygons, patches));
     let reference = render(&scenes[0], RenderMode::Full, 80);
-    let lit = reference.pixels.iter().filter(|c| **c != scenes[0].background).count();
+    let lit = reference
+        .pixels
+        .iter()
+        .filter(|c| **c != scenes[0].background)
+        .count();
     assert!(lit > 300, "the model is in the picture ({lit} pixels)");
     for (path, scene) in paths.iter().zip(&scenes).skip(1) {
         assert_eq!(scene.primitive_counts(), counts, "{}", path.display());
         assert_eq!(scene.bounds(), scenes[0].bounds(), "{}", path.display());
         let image = render(scene, RenderMode::Full, 80);
-        assert!(image.pixels == reference.pixels, "{} renders differently from the OFF", path.display());
+        assert!(
+            image.pixels == reference.pixels,
+            "{} renders differently from the OFF",
+            path.display()
+        );
     }
     // NFF shades by its own rules; its geometry, seen by the mesh's camera,
     // draws the same hidden lines.
@@ -122,9 +132,17 @@ fn framing_shows_the_whole_model() {
     let size = 64usize;
     let border = (0..size).flat_map(|i| [(i, 0), (i, size - 1), (0, i), (size - 1, i)]);
     for (x, y) in border {
-        assert_eq!(image.pixels[y * size + x], scene.background, "object pixel on the border at {x}, {y}");
+        assert_eq!(
+            image.pixels[y * size + x],
+            scene.background,
+            "object pixel on the border at {x}, {y}"
+        );
     }
-    let lit = image.pixels.iter().filter(|c| **c != scene.background).count();
+    let lit = image
+        .pixels
+        .iter()
+        .filter(|c| **c != scene.background)
+        .count();
     assert!(lit > size * size / 10, "{lit} object pixels");
     assert_eq!(scene.lights.len(), 1, "a framed mesh gets one light");
 }
@@ -144,7 +162,12 @@ fn off_variant(st: bool, c: bool, n: bool, four: bool, dim: bool) -> String {
         text += "3\n";
     }
     text += "4 4 6\n";
-    for p in [[1.0f32, 1.0, 1.0], [-1.0, -1.0, 1.0], [-1.0, 1.0, -1.0], [1.0, -1.0, -1.0]] {
+    for p in [
+        [1.0f32, 1.0, 1.0],
+        [-1.0, -1.0, 1.0],
+        [-1.0, 1.0, -1.0],
+        [1.0, -1.0, -1.0],
+    ] {
         let w = if four { 2.0 } else { 1.0 };
         text += &format!("{} {} {}", p[0] * w, p[1] * w, p[2] * w);
         if four {
@@ -180,7 +203,11 @@ fn every_off_header_keyword_is_read() {
         let expected = if n { (0, 4) } else { (4, 0) };
         assert_eq!((counts.polygon, counts.patch), expected, "{text}");
         let diffuse = scene.surfaces[0].diffuse;
-        let want = if c { Color::new(1.0, 0.0, 0.0) } else { Color::splat(0.6) };
+        let want = if c {
+            Color::new(1.0, 0.0, 0.0)
+        } else {
+            Color::splat(0.6)
+        };
         assert_eq!(diffuse, want, "{text}");
     }
     // No keyword at all, and face colours in both spellings.
@@ -188,7 +215,13 @@ fn every_off_header_keyword_is_read() {
     std::fs::write(&path, text).unwrap();
     let scene = read(&path);
     let colours: Vec<Color> = scene.surfaces.iter().map(|s| s.diffuse).collect();
-    assert_eq!(colours, vec![Color::new(1.0, 128.0 / 255.0, 0.0), Color::new(0.5, 0.5, 1.0)]);
+    assert_eq!(
+        colours,
+        vec![
+            Color::new(1.0, 128.0 / 255.0, 0.0),
+            Color::new(0.5, 0.5, 1.0)
+        ]
+    );
 }
 
 #[test]
@@ -204,25 +237,50 @@ fn obj_materials_become_surfaces_and_a_missing_library_is_a_warning() {
     std::fs::write(&obj, format!("mtllib m.mtl\n{body}")).unwrap();
     let scene = read(&obj);
     let s = &scene.surfaces[0];
-    assert_eq!((s.ambient, s.diffuse, s.specular), (Color::new(0.05, 0.1, 0.15), Color::new(0.8, 0.2, 0.1), Color::splat(0.9)));
-    assert_eq!((s.specpow, s.transp, s.index, s.reflect), (60.0, 0.5, 1.33, 1.0));
+    assert_eq!(
+        (s.ambient, s.diffuse, s.specular),
+        (
+            Color::new(0.05, 0.1, 0.15),
+            Color::new(0.8, 0.2, 0.1),
+            Color::splat(0.9)
+        )
+    );
+    assert_eq!(
+        (s.specpow, s.transp, s.index, s.reflect),
+        (60.0, 0.5, 1.33, 1.0)
+    );
 
     std::fs::write(&obj, format!("mtllib gone.mtl\n{body}")).unwrap();
     let loaded = load(obj.to_str().unwrap(), &LoadOptions::default()).unwrap();
     assert_eq!(loaded.warnings.len(), 1, "{:?}", loaded.warnings);
-    assert!(loaded.warnings[0].contains("gone.mtl"), "{:?}", loaded.warnings);
-    assert_eq!(loaded.scene.surfaces, vec![glint::scene::Surface::default_surface()]);
+    assert!(
+        loaded.warnings[0].contains("gone.mtl"),
+        "{:?}",
+        loaded.warnings
+    );
+    assert_eq!(
+        loaded.scene.surfaces,
+        vec![glint::scene::Surface::default_surface()]
+    );
 }
 
 #[test]
 fn degenerate_faces_are_dropped_with_one_warning() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("flat.off");
-    std::fs::write(&path, "OFF\n4 3 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 0 1 3\n2 0 1\n").unwrap();
+    std::fs::write(
+        &path,
+        "OFF\n4 3 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 0 1 3\n2 0 1\n",
+    )
+    .unwrap();
     let loaded = load(path.to_str().unwrap(), &LoadOptions::default()).unwrap();
     assert_eq!(loaded.scene.primitive_counts().polygon, 1);
     assert_eq!(loaded.warnings.len(), 1);
-    assert!(loaded.warnings[0].contains("2 degenerate faces dropped (the first at line 7"), "{:?}", loaded.warnings);
+    assert!(
+        loaded.warnings[0].contains("2 degenerate faces dropped (the first at line 7"),
+        "{:?}",
+        loaded.warnings
+    );
 }
 
 fn error(name: &str, bytes: &[u8]) -> String {
@@ -243,14 +301,22 @@ fn error(name: &str, bytes: &[u8]) -> String {
 #[test]
 fn bad_off_files_are_refused_with_line_and_column() {
     let head = "OFF\n3 1 0\n0.5 0.5 0.5\n1.5 0.5 0.5\n";
-    assert_eq!(error("t.off", head.as_bytes()), ":4:1: expected vertex 3 of 3: the file ends");
-    assert_eq!(error("t.off", b"OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n"), ":4:3: expected a number, found 'x'");
+    assert_eq!(
+        error("t.off", head.as_bytes()),
+        ":4:1: expected vertex 3 of 3: the file ends"
+    );
+    assert_eq!(
+        error("t.off", b"OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n"),
+        ":4:3: expected a number, found 'x'"
+    );
     assert_eq!(
         error("t.off", format!("{head}0 1 0\n3 0 1 7\n").as_bytes()),
         ":6:7: vertex index 7 is out of range (the file has 3 vertices, numbered from 0)"
     );
-    assert!(error("t.off", format!("{head}0 1 0\n3 0 1\n").as_bytes()).starts_with(":6:6: face 1 of 1: expected 3 vertex indices, found 2"));
-    assert!(error("t.off", b"OFF\n9999999999999 1 0\n0 0 0\n").starts_with(":2:1: the header promises 9999999999999 vertices"));
+    assert!(error("t.off", format!("{head}0 1 0\n3 0 1\n").as_bytes())
+        .starts_with(":6:6: face 1 of 1: expected 3 vertex indices, found 2"));
+    assert!(error("t.off", b"OFF\n9999999999999 1 0\n0 0 0\n")
+        .starts_with(":2:1: the header promises 9999999999999 vertices"));
     assert!(error("t.off", b"OFF BINARY\n").contains("binary OFF is not supported"));
     assert!(error("t.off", b"COFFEE\n").starts_with(":1:1: expected an OFF keyword"));
     assert!(error("t.off", b"OFF\n1 0 0\n0 0 inf\n").contains("is not finite"));
@@ -259,9 +325,15 @@ fn bad_off_files_are_refused_with_line_and_column() {
 #[test]
 fn bad_obj_files_are_refused_with_line_and_column() {
     let v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
-    assert!(error("t.obj", format!("{v}f 1 2 9\n").as_bytes()).starts_with(":4:7: f: vertex index '9' is not one of the 3"));
-    assert!(error("t.obj", b"v 0 0 zero\n").starts_with(":1:7: v: expected a finite number, found 'zero'"));
-    assert!(error("t.obj", format!("{v}vn 0 0 1\nf 1//2 2//1 3//1\n").as_bytes()).starts_with(":5:3: f: normal index '2'"));
+    assert!(error("t.obj", format!("{v}f 1 2 9\n").as_bytes())
+        .starts_with(":4:7: f: vertex index '9' is not one of the 3"));
+    assert!(error("t.obj", b"v 0 0 zero\n")
+        .starts_with(":1:7: v: expected a finite number, found 'zero'"));
+    assert!(error(
+        "t.obj",
+        format!("{v}vn 0 0 1\nf 1//2 2//1 3//1\n").as_bytes()
+    )
+    .starts_with(":5:3: f: normal index '2'"));
     assert!(error("t.obj", format!("{v}f 1 2\n").as_bytes()).contains("at least 3 vertices"));
 }
 
@@ -276,18 +348,35 @@ element face {faces}\nproperty list uchar int vertex_indices\nend_header\n"
 fn bad_ply_files_are_refused() {
     let ascii = ply_header("ascii", "3", "1");
     assert_eq!(error("t.ply", format!("{ascii}0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n").as_bytes()), ":13:7: face 1 of 1: vertex index 5 is out of range (the file has 3 vertices, numbered from 0)");
-    assert!(error("t.ply", format!("{ascii}0 0 0\n1 oops 0\n0 1 0\n3 0 1 2\n").as_bytes()).starts_with(":11:3: vertex 2 of 3: property 'y'"));
-    assert!(error("t.ply", format!("{ascii}0.0 0.0 0.0\n1.0 0.0 0.0\n").as_bytes()).contains("the file ends before vertex 3 of 3"));
+    assert!(error(
+        "t.ply",
+        format!("{ascii}0 0 0\n1 oops 0\n0 1 0\n3 0 1 2\n").as_bytes()
+    )
+    .starts_with(":11:3: vertex 2 of 3: property 'y'"));
+    assert!(error(
+        "t.ply",
+        format!("{ascii}0.0 0.0 0.0\n1.0 0.0 0.0\n").as_bytes()
+    )
+    .contains("the file ends before vertex 3 of 3"));
     let absurd = ply_header("binary_little_endian", "4000000000", "4000000000");
-    assert!(error("t.ply", absurd.as_bytes()).contains("the header promises 4000000000 vertex and 4000000000 face elements"));
+    assert!(error("t.ply", absurd.as_bytes())
+        .contains("the header promises 4000000000 vertex and 4000000000 face elements"));
     let mut truncated = ply_header("binary_little_endian", "3", "1").into_bytes();
     for x in [0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
         truncated.extend(x.to_le_bytes());
     }
     truncated.push(3);
     truncated.extend(0i32.to_le_bytes());
-    assert!(error("t.ply", &truncated).contains("face 1 of 1: the file ends"), "{}", error("t.ply", &truncated));
-    assert!(error("t.ply", b"ply\nformat ascii 1.0\nelement vertex x\nend_header\n").contains("not a PLY header"));
+    assert!(
+        error("t.ply", &truncated).contains("face 1 of 1: the file ends"),
+        "{}",
+        error("t.ply", &truncated)
+    );
+    assert!(error(
+        "t.ply",
+        b"ply\nformat ascii 1.0\nelement vertex x\nend_header\n"
+    )
+    .contains("not a PLY header"));
     assert!(error("t.ply", b"not a ply file\n").contains("not a PLY header"));
 }
 
@@ -305,7 +394,10 @@ fn big_endian_ply_reads_like_ascii() {
     let path = dir.path().join("big.ply");
     std::fs::write(&path, big).unwrap();
     let scene = read(&path);
-    assert_eq!(scene.bounds(), glint::Aabb::new(Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)));
+    assert_eq!(
+        scene.bounds(),
+        glint::Aabb::new(Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0))
+    );
 }
 
 /// Every prefix of a small file of each format, and each of its bytes

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use ::exr::prelude::{
     read, AnyChannel, AnyChannels, Encoding, FlatSamples, Image as ExrImage, Layer,
-    LayerAttributes, ReadChannels, ReadLayers, SmallVec, Text, WritableImage,
+    LayerAttributes, ReadChannels, ReadLayers, SmallVec, WritableImage,
 };
 
 use super::image::{check_size, image_error};
@@ -76,7 +76,7 @@ pub fn decode(bytes: &[u8], name: &Path) -> Result<Image> {
             .channel_data
             .list
             .iter()
-            .find(|c| c.name == Text::from(wanted))
+            .find(|c| c.name == *wanted)
             .map(|c| c.sample_data.values_as_f32().collect::<Vec<f32>>())
     };
     let n = w * h;

@@ -258,7 +258,9 @@ mod tests {
         let r = (b.max - b.min).length() * 0.5;
         let d = (c.from - c.at).length();
         assert!(r / d < (22.5f32).to_radians().sin());
-        assert!((c.from - c.at).normalize().abs_diff_eq(FRAME_EYE_DIRECTION.normalize(), 1e-6));
+        assert!((c.from - c.at)
+            .normalize()
+            .abs_diff_eq(FRAME_EYE_DIRECTION.normalize(), 1e-6));
         assert_eq!(frame(&Aabb::EMPTY), Camera::default());
     }
 
@@ -285,7 +287,10 @@ mod tests {
         let d = m.default_surface();
         assert_eq!(a, b);
         assert_ne!(a, d);
-        assert_eq!(colour_surface(Color::splat(0.6)), Surface::default_surface());
+        assert_eq!(
+            colour_surface(Color::splat(0.6)),
+            Surface::default_surface()
+        );
     }
 
     #[test]

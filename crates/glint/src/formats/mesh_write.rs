@@ -249,17 +249,27 @@ pub fn write_ply(mesh: &Mesh, binary: bool, out: &mut impl Write) -> io::Result<
     let mut out = io::BufWriter::new(out);
     let smooth = mesh.has_smooth_faces();
     let wide = mesh.faces.iter().any(|f| f.indices.len() > 255);
-    let format = if binary { "binary_little_endian" } else { "ascii" };
+    let format = if binary {
+        "binary_little_endian"
+    } else {
+        "ascii"
+    };
     writeln!(out, "ply\nformat {format} 1.0\ncomment written by glint")?;
     writeln!(out, "element vertex {}", mesh.positions.len())?;
     writeln!(out, "property float x\nproperty float y\nproperty float z")?;
     if smooth {
-        writeln!(out, "property float nx\nproperty float ny\nproperty float nz")?;
+        writeln!(
+            out,
+            "property float nx\nproperty float ny\nproperty float nz"
+        )?;
     }
     writeln!(out, "element face {}", mesh.faces.len())?;
     let count_type = if wide { "uint" } else { "uchar" };
     writeln!(out, "property list {count_type} uint vertex_indices")?;
-    writeln!(out, "property float red\nproperty float green\nproperty float blue")?;
+    writeln!(
+        out,
+        "property float red\nproperty float green\nproperty float blue"
+    )?;
     writeln!(out, "end_header")?;
     for (p, n) in mesh.positions.iter().zip(&mesh.normals) {
         let values: &[Vec3] = if smooth { &[*p, *n] } else { &[*p] };

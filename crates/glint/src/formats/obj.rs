@@ -30,7 +30,12 @@ pub fn read_path(path: &Path) -> crate::Result<MeshScene> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let text = String::from_utf8_lossy(&bytes);
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    parse(&text, &path.display().to_string(), &object_name(path), Some(&dir))
+    parse(
+        &text,
+        &path.display().to_string(),
+        &object_name(path),
+        Some(&dir),
+    )
 }
 
 /// Reads OBJ text; `mtl_dir` is where material libraries are looked for
@@ -45,7 +50,9 @@ pub fn parse(
     let failed: RefCell<Vec<String>> = RefCell::new(Vec::new());
     let load_mtl = |p: &Path| -> tobj::MTLLoadResult {
         let Some(dir) = mtl_dir else {
-            failed.borrow_mut().push(format!("{}: not read", p.display()));
+            failed
+                .borrow_mut()
+                .push(format!("{}: not read", p.display()));
             return Err(tobj::LoadError::OpenFileFailed);
         };
         let full: PathBuf = dir.join(p);
@@ -66,9 +73,12 @@ pub fn parse(
         ignore_points: true,
         ignore_lines: true,
     };
-    let (models, materials) =
-        tobj::load_obj_buf(&mut std::io::Cursor::new(text.as_bytes()), &options, load_mtl)
-            .map_err(|e| Error::Invalid(format!("{file}: {e}")))?;
+    let (models, materials) = tobj::load_obj_buf(
+        &mut std::io::Cursor::new(text.as_bytes()),
+        &options,
+        load_mtl,
+    )
+    .map_err(|e| Error::Invalid(format!("{file}: {e}")))?;
     let mut mesh = MeshBuilder::new(file);
     for why in failed.into_inner() {
         mesh.warnings.push(format!(
@@ -90,10 +100,10 @@ pub fn parse(
         let smooth = !m.normals.is_empty() && m.normals.len() == m.positions.len();
         uneven += (!m.normals.is_empty() && !smooth) as usize;
         let coloured = !m.vertex_color.is_empty() && m.vertex_color.len() == m.positions.len();
-        let material = match m.material_id.and_then(|k| materials.get(k).map(|mat| (k, mat))) {
-            Some((k, mat)) => Some(*surfaces[k].get_or_insert_with(|| mesh.surface(surface_of(mat)))),
-            None => None,
-        };
+        let material = m
+            .material_id
+            .and_then(|k| materials.get(k).map(|mat| (k, mat)))
+            .map(|(k, mat)| *surfaces[k].get_or_insert_with(|| mesh.surface(surface_of(mat))));
         let mut start = 0usize;
         let arities: Vec<u32> = if m.face_arities.is_empty() {
             vec![3; m.indices.len() / 3]
@@ -107,7 +117,11 @@ pub fn parse(
             };
             start = end;
             face_number += 1;
-            let Some(points) = indices.iter().map(|&i| vertex(i)).collect::<Option<Vec<_>>>() else {
+            let Some(points) = indices
+                .iter()
+                .map(|&i| vertex(i))
+                .collect::<Option<Vec<_>>>()
+            else {
                 continue;
             };
             let normals = smooth.then(|| {
@@ -115,7 +129,9 @@ pub fn parse(
                     .iter()
                     .map(|&i| {
                         let i = i as usize * 3;
-                        m.normals.get(i..i + 3).map_or(Vec3::ZERO, |n| Vec3::new(n[0], n[1], n[2]))
+                        m.normals
+                            .get(i..i + 3)
+                            .map_or(Vec3::ZERO, |n| Vec3::new(n[0], n[1], n[2]))
                     })
                     .collect()
             });
@@ -124,7 +140,9 @@ pub fn parse(
                 None if coloured => {
                     let colours = indices.iter().filter_map(|&i| {
                         let i = i as usize * 3;
-                        m.vertex_color.get(i..i + 3).map(|c| Color::new(c[0], c[1], c[2]))
+                        m.vertex_color
+                            .get(i..i + 3)
+                            .map(|c| Color::new(c[0], c[1], c[2]))
                     });
                     match mean_colour(colours) {
                         Some(c) => mesh.colour(c),
@@ -163,7 +181,11 @@ pub fn surface_of(m: &tobj::Material) -> Surface {
     }
     if let Some(d) = m.dissolve {
         s.transp = (1.0 - d).clamp(0.0, 1.0);
-    } else if let Some(tr) = m.unknown_param.get("Tr").and_then(|t| t.trim().parse::<f32>().ok()) {
+    } else if let Some(tr) = m
+        .unknown_param
+        .get("Tr")
+        .and_then(|t| t.trim().parse::<f32>().ok())
+    {
         s.transp = tr.clamp(0.0, 1.0);
     }
     if let Some(ni) = m.optical_density {
@@ -194,16 +216,26 @@ fn check(text: &str, file: &str) -> crate::Result<()> {
         let args = &tokens[1..];
         let numbers = |allowed: &[usize], what: &str| -> crate::Result<()> {
             if !allowed.contains(&args.len()) {
-                let col = args.get(*allowed.last().unwrap_or(&0)).map_or(content.len() + 1, |t| t.0);
-                return Err(error(line, col, format!(
-                    "{keyword}: expected {what}, found {} number{}",
-                    args.len(),
-                    if args.len() == 1 { "" } else { "s" }
-                )));
+                let col = args
+                    .get(*allowed.last().unwrap_or(&0))
+                    .map_or(content.len() + 1, |t| t.0);
+                return Err(error(
+                    line,
+                    col,
+                    format!(
+                        "{keyword}: expected {what}, found {} number{}",
+                        args.len(),
+                        if args.len() == 1 { "" } else { "s" }
+                    ),
+                ));
             }
             for &(col, t) in args {
                 if !t.parse::<f32>().is_ok_and(f32::is_finite) {
-                    return Err(error(line, col, format!("{keyword}: expected a finite number, found {}", quote(t))));
+                    return Err(error(
+                        line,
+                        col,
+                        format!("{keyword}: expected a finite number, found {}", quote(t)),
+                    ));
                 }
             }
             Ok(())
@@ -224,11 +256,19 @@ fn check(text: &str, file: &str) -> crate::Result<()> {
             "f" => {
                 if args.len() < 3 {
                     let col = args.last().map_or(1, |t| t.0);
-                    return Err(error(line, col, format!("f: a face needs at least 3 vertices, found {}", args.len())));
+                    return Err(error(
+                        line,
+                        col,
+                        format!("f: a face needs at least 3 vertices, found {}", args.len()),
+                    ));
                 }
                 for &(col, t) in args {
                     let mut parts = t.split('/');
-                    let kinds = [("vertex", nv, false), ("texture vertex", nvt, true), ("normal", nvn, true)];
+                    let kinds = [
+                        ("vertex", nv, false),
+                        ("texture vertex", nvt, true),
+                        ("normal", nvn, true),
+                    ];
                     for (k, (what, n, optional)) in kinds.into_iter().enumerate() {
                         let Some(part) = parts.next() else { break };
                         if part.is_empty() && (optional || k > 0) {
@@ -247,7 +287,11 @@ fn check(text: &str, file: &str) -> crate::Result<()> {
                         }
                     }
                     if parts.next().is_some() {
-                        return Err(error(line, col, format!("f: expected v, v/vt, v//vn or v/vt/vn, found {}", quote(t))));
+                        return Err(error(
+                            line,
+                            col,
+                            format!("f: expected v, v/vt, v//vn or v/vt/vn, found {}", quote(t)),
+                        ));
                     }
                 }
             }
@@ -293,7 +337,8 @@ mod tests {
         assert_eq!(error_of(&format!("{v}f 1 2 4\n")), "t.obj:4:7: f: vertex index '4' is not one of the 3 defined so far (1 to 3, or -1 to -3)");
         assert!(error_of(&format!("{v}f 1 2 0\n")).starts_with("t.obj:4:7:"));
         assert!(error_of(&format!("{v}f 1 2 3//1\n")).contains("normal index '1'"));
-        assert!(error_of("v 0 0 zero\n").starts_with("t.obj:1:7: v: expected a finite number, found 'zero'"));
+        assert!(error_of("v 0 0 zero\n")
+            .starts_with("t.obj:1:7: v: expected a finite number, found 'zero'"));
         assert!(error_of("v 0 0\n").starts_with("t.obj:1:"));
         assert!(error_of(&format!("{v}f 1 2\n")).contains("at least 3 vertices"));
         assert!(error_of(&format!("{v}f 1 2 99999999999999999999999\n")).starts_with("t.obj:4:7:"));
@@ -307,7 +352,10 @@ mod tests {
         assert_eq!(s.ambient, Color::new(0.1, 0.2, 0.3));
         assert_eq!(s.diffuse, Color::new(0.4, 0.5, 0.6));
         assert_eq!(s.specular, Color::new(0.7, 0.8, 0.9));
-        assert_eq!((s.specpow, s.transp, s.index, s.reflect), (42.0, 0.75, 1.5, 1.0));
+        assert_eq!(
+            (s.specpow, s.transp, s.index, s.reflect),
+            (42.0, 0.75, 1.5, 1.0)
+        );
         let (tr, _) = tobj::load_mtl_buf(&mut "newmtl t\nTr 0.3\nillum 2\n".as_bytes()).unwrap();
         let s = surface_of(&tr[0]);
         assert_eq!((s.transp, s.reflect), (0.3, 0.0));

@@ -139,7 +139,11 @@ impl<'a> Reader<'a> {
 fn number(r: &Reader, line: &Line, (col, text): (usize, &str), what: &str) -> crate::Result<f32> {
     match text.parse::<f32>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(r.error(line.number, col, format!("{what} {} is not finite", quote(text)))),
+        Ok(_) => Err(r.error(
+            line.number,
+            col,
+            format!("{what} {} is not finite", quote(text)),
+        )),
         Err(_) => Err(r.error(
             line.number,
             col,
@@ -150,10 +154,18 @@ fn number(r: &Reader, line: &Line, (col, text): (usize, &str), what: &str) -> cr
 
 fn count(r: &Reader, line: &Line, index: usize, what: &str) -> crate::Result<u64> {
     let Some(&(col, text)) = line.tokens.get(index) else {
-        return Err(r.error(line.number, line.end, format!("expected {what}, found the end of the line")));
+        return Err(r.error(
+            line.number,
+            line.end,
+            format!("expected {what}, found the end of the line"),
+        ));
     };
     text.parse::<u64>().map_err(|_| {
-        r.error(line.number, col, format!("expected {what} (a whole number), found {}", quote(text)))
+        r.error(
+            line.number,
+            col,
+            format!("expected {what} (a whole number), found {}", quote(text)),
+        )
     })
 }
 
@@ -166,26 +178,40 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
         last_line: 0,
     };
     let Some(mut line) = r.next_line() else {
-        return Err(r.error(1, 1, "expected an OFF header or the counts line, found an empty file"));
+        return Err(r.error(
+            1,
+            1,
+            "expected an OFF header or the counts line, found an empty file",
+        ));
     };
     let mut fields = OffFields::default();
     let mut first = 0;
     let (col0, word) = line.tokens[0];
     if word.parse::<f64>().is_err() {
         fields = keyword_fields(word).ok_or_else(|| {
-            r.error(line.number, col0, format!(
-                "expected an OFF keyword ([ST][C][N][4][n]OFF) or the vertex count, found {}",
-                quote(word)
-            ))
+            r.error(
+                line.number,
+                col0,
+                format!(
+                    "expected an OFF keyword ([ST][C][N][4][n]OFF) or the vertex count, found {}",
+                    quote(word)
+                ),
+            )
         })?;
         if let Some(&(col, w)) = line.tokens.get(1) {
             if w.eq_ignore_ascii_case("BINARY") {
-                return Err(r.error(line.number, col, "binary OFF is not supported (only the text form is read)"));
+                return Err(r.error(
+                    line.number,
+                    col,
+                    "binary OFF is not supported (only the text form is read)",
+                ));
             }
         }
         first = 1;
         if line.tokens.len() == 1 {
-            line = r.next_line().ok_or_else(|| r.eof("expected the counts line".into()))?;
+            line = r
+                .next_line()
+                .ok_or_else(|| r.eof("expected the counts line".into()))?;
             first = 0;
         }
     }
@@ -193,11 +219,17 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
         let dimension = count(&r, &line, first, "the dimension")?;
         if dimension != 3 {
             let col = line.tokens[first].0;
-            return Err(r.error(line.number, col, format!("only 3-dimensional nOFF is read, not {dimension}")));
+            return Err(r.error(
+                line.number,
+                col,
+                format!("only 3-dimensional nOFF is read, not {dimension}"),
+            ));
         }
         first += 1;
         if line.tokens.len() == first {
-            line = r.next_line().ok_or_else(|| r.eof("expected the counts line".into()))?;
+            line = r
+                .next_line()
+                .ok_or_else(|| r.eof("expected the counts line".into()))?;
             first = 0;
         }
     }
@@ -205,9 +237,17 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
     let nf = count(&r, &line, first + 1, "the face count")?;
     if line.tokens.len() > first + 3 {
         let col = line.tokens[first + 3].0;
-        return Err(r.error(line.number, col, "expected the counts line to end after NVertices NFaces NEdges"));
+        return Err(r.error(
+            line.number,
+            col,
+            "expected the counts line to end after NVertices NFaces NEdges",
+        ));
     }
-    if nv.saturating_mul(MIN_VERTEX_BYTES).saturating_add(nf.saturating_mul(MIN_FACE_BYTES)) > r.remaining() {
+    if nv
+        .saturating_mul(MIN_VERTEX_BYTES)
+        .saturating_add(nf.saturating_mul(MIN_FACE_BYTES))
+        > r.remaining()
+    {
         return Err(r.error(
             line.number,
             line.tokens[first].0,
@@ -223,7 +263,9 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
     let base = 3 + fields.homogeneous as usize + 3 * fields.normals as usize;
     let st = 2 * fields.texcoords as usize;
     for index in 0..nv {
-        let line = r.next_line().ok_or_else(|| r.eof(format!("expected vertex {} of {nv}", index + 1)))?;
+        let line = r
+            .next_line()
+            .ok_or_else(|| r.eof(format!("expected vertex {} of {nv}", index + 1)))?;
         let n = line.tokens.len();
         let colour_len = n.saturating_sub(base + st);
         let expected_ok = if fields.colours {
@@ -240,11 +282,15 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
                 if fields.texcoords { " s t" } else { "" }
             );
             let col = line.tokens.get(n.min(base + st)).map_or(line.end, |t| t.0);
-            return Err(r.error(line.number, col, format!(
-                "vertex {} of {nv}: expected {shape}, found {n} number{}",
-                index + 1,
-                if n == 1 { "" } else { "s" }
-            )));
+            return Err(r.error(
+                line.number,
+                col,
+                format!(
+                    "vertex {} of {nv}: expected {shape}, found {n} number{}",
+                    index + 1,
+                    if n == 1 { "" } else { "s" }
+                ),
+            ));
         }
         let mut values = [0f32; 11];
         for (k, &token) in line.tokens.iter().enumerate().take(base + colour_len) {
@@ -255,7 +301,11 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
         if fields.homogeneous {
             let w = values[3];
             if w == 0.0 {
-                return Err(r.error(line.number, line.tokens[3].0, "a homogeneous w of 0 puts the vertex at infinity"));
+                return Err(r.error(
+                    line.number,
+                    line.tokens[3].0,
+                    "a homogeneous w of 0 puts the vertex at infinity",
+                ));
             }
             p /= w;
             k = 4;
@@ -266,7 +316,9 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
             k += 3;
         }
         if fields.colours {
-            let integers = line.tokens[k..k + colour_len].iter().all(|t| t.1.parse::<i64>().is_ok());
+            let integers = line.tokens[k..k + colour_len]
+                .iter()
+                .all(|t| t.1.parse::<i64>().is_ok());
             colours.push(colour_from_tokens(&values[k..k + 3], integers));
         }
     }
@@ -274,15 +326,21 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
     mesh.reserve(nf);
     let mut colour_map_faces = 0usize;
     for index in 0..nf {
-        let line = r.next_line().ok_or_else(|| r.eof(format!("expected face {} of {nf}", index + 1)))?;
+        let line = r
+            .next_line()
+            .ok_or_else(|| r.eof(format!("expected face {} of {nf}", index + 1)))?;
         let what = format!("the vertex count of face {} of {nf}", index + 1);
         let k = count(&r, &line, 0, &what)? as usize;
         if line.tokens.len() <= k {
-            return Err(r.error(line.number, line.end, format!(
-                "face {} of {nf}: expected {k} vertex indices, found {}",
-                index + 1,
-                line.tokens.len() - 1
-            )));
+            return Err(r.error(
+                line.number,
+                line.end,
+                format!(
+                    "face {} of {nf}: expected {k} vertex indices, found {}",
+                    index + 1,
+                    line.tokens.len() - 1
+                ),
+            ));
         }
         let mut vertices = Vec::with_capacity(k);
         let mut face_normals = fields.normals.then(|| Vec::with_capacity(k));
@@ -290,12 +348,22 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
         for &(col, t) in &line.tokens[1..=k] {
             let i = match t.parse::<u64>() {
                 Ok(i) if i < nv as u64 => i as usize,
-                Ok(i) => return Err(r.error(line.number, col, format!(
+                Ok(i) => {
+                    return Err(r.error(
+                        line.number,
+                        col,
+                        format!(
                     "vertex index {i} is out of range (the file has {nv} vertices, numbered from 0)"
-                ))),
-                Err(_) => return Err(r.error(line.number, col, format!(
-                    "expected a vertex index, found {}", quote(t)
-                ))),
+                ),
+                    ))
+                }
+                Err(_) => {
+                    return Err(r.error(
+                        line.number,
+                        col,
+                        format!("expected a vertex index, found {}", quote(t)),
+                    ))
+                }
             };
             indices.push(i);
             vertices.push(points[i]);

@@ -172,22 +172,45 @@ fn locate(line: &str, def: &ElementDef) -> (usize, String) {
                     k += 1;
                     t.parse::<usize>().unwrap_or(usize::MAX)
                 }
-                Some(&(col, t)) => return (col, format!("expected the length of list '{name}', found '{t}'")),
-                None => return (end, format!("expected the length of list '{name}', found the end of the line")),
+                Some(&(col, t)) => {
+                    return (
+                        col,
+                        format!("expected the length of list '{name}', found '{t}'"),
+                    )
+                }
+                None => {
+                    return (
+                        end,
+                        format!("expected the length of list '{name}', found the end of the line"),
+                    )
+                }
             },
         };
         for _ in 0..n {
             match tokens.get(k) {
                 Some(&(col, t)) if !(if is_real(item) { real(t) } else { integer(t) }) => {
-                    return (col, format!("property '{name}': expected a number of type {item:?}, found '{t}'"))
+                    return (
+                        col,
+                        format!(
+                            "property '{name}': expected a number of type {item:?}, found '{t}'"
+                        ),
+                    )
                 }
                 Some(_) => k += 1,
-                None => return (end, format!("property '{name}': expected a value, found the end of the line")),
+                None => {
+                    return (
+                        end,
+                        format!("property '{name}': expected a value, found the end of the line"),
+                    )
+                }
             }
         }
     }
     match tokens.get(k) {
-        Some(&(col, _)) => (col, format!("expected the end of the '{}' element", def.name)),
+        Some(&(col, _)) => (
+            col,
+            format!("expected the end of the '{}' element", def.name),
+        ),
         None => (1, "a number out of its type's range".to_string()),
     }
 }
@@ -202,7 +225,12 @@ fn index_column(line: &str, def: &ElementDef, j: usize) -> usize {
         }
         k += match &p.data_type {
             PropertyType::Scalar(_) => 1,
-            PropertyType::List(..) => 1 + tokens.get(k).and_then(|t| t.1.parse::<usize>().ok()).unwrap_or(0),
+            PropertyType::List(..) => {
+                1 + tokens
+                    .get(k)
+                    .and_then(|t| t.1.parse::<usize>().ok())
+                    .unwrap_or(0)
+            }
         };
     }
     1
@@ -214,28 +242,44 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
     let parser = Parser::<Record>::new();
     let header = parser.read_header(&mut cursor).map_err(|e| {
         let first = e.to_string();
-        invalid(format!("not a PLY header: {}", first.lines().next().unwrap_or_default().trim()))
+        invalid(format!(
+            "not a PLY header: {}",
+            first.lines().next().unwrap_or_default().trim()
+        ))
     })?;
     let start = cursor.position();
     let remaining = bytes.len() as u64 - start.min(bytes.len() as u64);
     let mut needed = 0u64;
     for def in header.elements.values() {
-        needed = needed.saturating_add((def.count as u64).saturating_mul(min_bytes(def, header.encoding)));
+        needed = needed
+            .saturating_add((def.count as u64).saturating_mul(min_bytes(def, header.encoding)));
     }
     if needed > remaining {
-        let counts: Vec<String> = header.elements.values().map(|d| format!("{} {}", d.count, d.name)).collect();
+        let counts: Vec<String> = header
+            .elements
+            .values()
+            .map(|d| format!("{} {}", d.count, d.name))
+            .collect();
         return Err(invalid(format!(
             "the header promises {} elements, at least {needed} bytes, but only {remaining} bytes follow it",
             counts.join(" and ")
         )));
     }
-    let vertex_def = header.elements.get("vertex").ok_or_else(|| invalid("the header has no 'element vertex'".into()))?;
+    let vertex_def = header
+        .elements
+        .get("vertex")
+        .ok_or_else(|| invalid("the header has no 'element vertex'".into()))?;
     if has_all(vertex_def, &["x", "y", "z"]).is_none() {
-        return Err(invalid("'element vertex' needs the properties x, y and z".into()));
+        return Err(invalid(
+            "'element vertex' needs the properties x, y and z".into(),
+        ));
     }
     let vertex_normals = has_all(vertex_def, &["nx", "ny", "nz"]).is_some();
     let vertex_colours = has_all(vertex_def, &["red", "green", "blue"]);
-    let mut header_lines = bytes[..start as usize].iter().filter(|&&b| b == b'\n').count();
+    let mut header_lines = bytes[..start as usize]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count();
     let mut mesh = MeshBuilder::new(file);
     let mut points: Vec<Vec3> = Vec::new();
     let mut normals: Vec<Vec3> = Vec::new();
@@ -246,13 +290,24 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
         let is_vertex = element == "vertex";
         let is_face = element == "face";
         if is_face && !have_vertices {
-            return Err(invalid("'element face' comes before 'element vertex'; glint reads vertices first".into()));
+            return Err(invalid(
+                "'element face' comes before 'element vertex'; glint reads vertices first".into(),
+            ));
         }
-        let face_list = def.properties.keys().any(|k| k == "vertex_indices" || k == "vertex_index");
+        let face_list = def
+            .properties
+            .keys()
+            .any(|k| k == "vertex_indices" || k == "vertex_index");
         if is_face && !face_list {
-            return Err(invalid("'element face' has no list 'vertex_indices'".into()));
+            return Err(invalid(
+                "'element face' has no list 'vertex_indices'".into(),
+            ));
         }
-        let face_colours = if is_face { has_all(def, &["red", "green", "blue"]) } else { None };
+        let face_colours = if is_face {
+            has_all(def, &["red", "green", "blue"])
+        } else {
+            None
+        };
         if is_vertex {
             points.reserve(def.count);
             have_vertices = true;
@@ -266,12 +321,21 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
                     line.clear();
                     header_lines += 1;
                     match cursor.read_line(&mut line) {
-                        Ok(0) => return Err(invalid(format!(
-                            "line {header_lines}: the file ends before {element} {} of {}", i + 1, def.count
-                        ))),
+                        Ok(0) => {
+                            return Err(invalid(format!(
+                                "line {header_lines}: the file ends before {element} {} of {}",
+                                i + 1,
+                                def.count
+                            )))
+                        }
                         Ok(_) => parser.read_ascii_element(&line, def).map_err(|_| {
                             let (column, message) = locate(&line, def);
-                            Error::Parse { file: file.to_string(), line: header_lines, column, message: format!("{element} {} of {}: {message}", i + 1, def.count) }
+                            Error::Parse {
+                                file: file.to_string(),
+                                line: header_lines,
+                                column,
+                                message: format!("{element} {} of {}: {message}", i + 1, def.count),
+                            }
                         }),
                         Err(_) => Err(invalid(format!("line {header_lines}: not text"))),
                     }
@@ -289,11 +353,20 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
             };
             let record = read?;
             let ascii = header.encoding == Encoding::Ascii;
-            let fail = |column: usize, message: String| fail(file, ascii, header_lines, column, offset, message);
+            let fail = |column: usize, message: String| {
+                fail(file, ascii, header_lines, column, offset, message)
+            };
             if is_vertex {
                 let p = record.xyz.map(|v| v as f32);
                 if !p.iter().all(|v| v.is_finite()) {
-                    return Err(fail(1, format!("vertex {} of {}: a coordinate is not a finite number", i + 1, def.count)));
+                    return Err(fail(
+                        1,
+                        format!(
+                            "vertex {} of {}: a coordinate is not a finite number",
+                            i + 1,
+                            def.count
+                        ),
+                    ));
                 }
                 points.push(Vec3::from(p));
                 if vertex_normals {
@@ -320,7 +393,8 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
                     }
                 }
                 let indices = record.indices.iter().map(|&k| k as usize);
-                let face_normals = vertex_normals.then(|| indices.clone().map(|k| normals[k]).collect());
+                let face_normals =
+                    vertex_normals.then(|| indices.clone().map(|k| normals[k]).collect());
                 let surface = match face_colours {
                     Some(integers) => mesh.colour(colour(record.rgb, integers)),
                     None => match mean_colour(indices.filter_map(|k| colours.get(k).copied())) {
@@ -337,7 +411,14 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
 
 /// An error in the data: at line and column in ASCII, at a byte offset in
 /// binary.
-fn fail(file: &str, ascii: bool, line: usize, column: usize, offset: u64, message: String) -> Error {
+fn fail(
+    file: &str,
+    ascii: bool,
+    line: usize,
+    column: usize,
+    offset: u64,
+    message: String,
+) -> Error {
     if ascii {
         Error::Parse {
             file: file.to_string(),
@@ -350,11 +431,22 @@ fn fail(file: &str, ascii: bool, line: usize, column: usize, offset: u64, messag
     }
 }
 
-fn binary_error(file: &str, element: &str, i: usize, count: usize, offset: u64, at_end: bool, e: std::io::Error) -> Error {
+fn binary_error(
+    file: &str,
+    element: &str,
+    i: usize,
+    count: usize,
+    offset: u64,
+    at_end: bool,
+    e: std::io::Error,
+) -> Error {
     let why = if at_end || e.kind() == std::io::ErrorKind::UnexpectedEof {
         "the file ends".to_string()
     } else {
         e.to_string().lines().next().unwrap_or_default().to_string()
     };
-    Error::Invalid(format!("{file}: byte {offset}: {element} {} of {count}: {why}", i + 1))
+    Error::Invalid(format!(
+        "{file}: byte {offset}: {element} {} of {count}: {why}",
+        i + 1
+    ))
 }

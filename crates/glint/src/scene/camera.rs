@@ -110,7 +110,10 @@ impl CameraOverride {
         if from == at {
             return Err("the eye and the look-at point are the same".into());
         }
-        let up = parts.get(2).map(|s| triple("the up vector", s)).transpose()?;
+        let up = parts
+            .get(2)
+            .map(|s| triple("the up vector", s))
+            .transpose()?;
         if let Some(u) = up {
             if u.cross(at - from).length() == 0.0 {
                 return Err("the up vector is zero or along the view direction".into());
@@ -120,10 +123,19 @@ impl CameraOverride {
             None => None,
             Some(s) => match s.trim().parse::<f32>() {
                 Ok(a) if a > 0.0 && a < 180.0 => Some(a),
-                _ => return Err(format!("the field of view '{s}' is not a number of degrees between 0 and 180")),
+                _ => {
+                    return Err(format!(
+                        "the field of view '{s}' is not a number of degrees between 0 and 180"
+                    ))
+                }
             },
         };
-        Ok(CameraOverride { from, at, up, angle })
+        Ok(CameraOverride {
+            from,
+            at,
+            up,
+            angle,
+        })
     }
 
     pub fn apply(&self, camera: &mut Camera) {
@@ -145,11 +157,32 @@ mod tests {
     #[test]
     fn camera_overrides_parse_and_refuse_what_makes_no_view() {
         let c = CameraOverride::parse("1,2,3:0,0,0:0,0,1:30").unwrap();
-        assert_eq!((c.from, c.at, c.up, c.angle), (Vec3::new(1.0, 2.0, 3.0), Vec3::ZERO, Some(Vec3::Z), Some(30.0)));
+        assert_eq!(
+            (c.from, c.at, c.up, c.angle),
+            (
+                Vec3::new(1.0, 2.0, 3.0),
+                Vec3::ZERO,
+                Some(Vec3::Z),
+                Some(30.0)
+            )
+        );
         let mut cam = Camera::default();
-        CameraOverride::parse("0,0,9:0,0,0").unwrap().apply(&mut cam);
-        assert_eq!((cam.from, cam.up, cam.angle), (Vec3::new(0.0, 0.0, 9.0), Vec3::Y, 45.0));
-        for bad in ["1,2,3", "1,2:0,0,0", "1,2,3:1,2,3", "0,0,1:0,0,0:0,0,5", "0,0,1:0,0,0:0,1,0:200", "a,b,c:0,0,0", "1,2,3:0,0,0:0,1,0:30:x"] {
+        CameraOverride::parse("0,0,9:0,0,0")
+            .unwrap()
+            .apply(&mut cam);
+        assert_eq!(
+            (cam.from, cam.up, cam.angle),
+            (Vec3::new(0.0, 0.0, 9.0), Vec3::Y, 45.0)
+        );
+        for bad in [
+            "1,2,3",
+            "1,2:0,0,0",
+            "1,2,3:1,2,3",
+            "0,0,1:0,0,0:0,0,5",
+            "0,0,1:0,0,0:0,1,0:200",
+            "a,b,c:0,0,0",
+            "1,2,3:0,0,0:0,1,0:30:x",
+        ] {
             assert!(CameraOverride::parse(bad).is_err(), "{bad}");
         }
     }

@@ -121,9 +121,10 @@ impl Parser<'_> {
         }
         let casts_shadows = !self.eat(Kw::Noshadow);
         match area {
-            Some((p1, p2, p3, cells)) => self
-                .lights
-                .extend(Light::area_cells(p1, p2, p3, cells, color, casts_shadows)),
+            Some((p1, p2, p3, cells)) => {
+                self.lights
+                    .extend(Light::area_cells(p1, p2, p3, cells, color, casts_shadows))
+            }
             None => self.lights.extend(kinds.into_iter().map(|kind| Light {
                 kind,
                 color,

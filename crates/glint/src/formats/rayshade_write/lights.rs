@@ -164,7 +164,10 @@ fn area_statement(run: &[&Light]) -> Result<(String, usize), String> {
             continue;
         }
         let cells = Light::area_cells(corner, p2, p3, (nu32, nv32), first.color, true);
-        let matches = cells.iter().zip(&run[..nu * nv]).all(|(c, l)| c.kind == l.kind);
+        let matches = cells
+            .iter()
+            .zip(&run[..nu * nv])
+            .all(|(c, l)| c.kind == l.kind);
         if !matches {
             continue;
         }

@@ -332,7 +332,14 @@ pub(super) fn capped_statement(children: &[Node], surface: Option<&str>) -> Opti
             }
         }
         Shape::Hyperboloid(h) => {
-            let made = rules::hyperboloid(h.bottom_radius, h.bottom, h.top_radius, h.top, h.waist_radius, true);
+            let made = rules::hyperboloid(
+                h.bottom_radius,
+                h.bottom,
+                h.top_radius,
+                h.top,
+                h.waist_radius,
+                true,
+            );
             if !same(match made {
                 Ok(Made::Capped(shapes)) => Some(shapes),
                 _ => None,

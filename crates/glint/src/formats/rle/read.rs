@@ -127,7 +127,7 @@ pub fn decode(data: &[u8], name: &Path) -> Result<Raster> {
                     )));
                 }
                 let plane = if c == ALPHA_CHANNEL {
-                    alpha.as_mut().map(|a| a.as_mut_slice())
+                    alpha.as_deref_mut()
                 } else {
                     planes.get_mut(c as usize).map(|p| p.as_mut_slice())
                 };
