@@ -293,8 +293,13 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
             ));
         }
         let mut values = [0f32; 11];
-        for (k, &token) in line.tokens.iter().enumerate().take(base + colour_len) {
-            values[k] = number(&r, &line, token, "a number")?;
+        for (k, &token) in line.tokens.iter().enumerate() {
+            // Texture coordinates, past the 11 that matter, are checked and
+            // not kept.
+            let v = number(&r, &line, token, "a number")?;
+            if let Some(slot) = values.get_mut(k).filter(|_| k < base + colour_len) {
+                *slot = v;
+            }
         }
         let mut p = Vec3::new(values[0], values[1], values[2]);
         let mut k = 3;
