@@ -114,3 +114,17 @@ fn obj_needs_an_output_file_for_its_material_library() {
         .code(2)
         .stderr(predicate::str::contains("give -o OUT.obj"));
 }
+
+#[test]
+fn the_example_cube_renders_without_warnings() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cube.ppm");
+    let cube = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cube.off");
+    glint()
+        .args(["render", cube, "--width", "32", "--height", "32", "--samples", "1", "-o"])
+        .arg(&out)
+        .assert()
+        .success()
+        .stderr(predicate::str::is_empty());
+    assert!(out.exists());
+}
