@@ -5,9 +5,31 @@
 
 use assert_cmd::Command;
 use predicates::prelude::*;
+use std::path::Path;
 
 fn glint() -> Command {
     Command::cargo_bin("glint").unwrap()
+}
+
+/// `glint render SCENE` at 48 x 48, one sample, with `extra` arguments.
+fn render_small(scene: &Path, out: &Path, extra: &[&str]) {
+    glint()
+        .args([
+            "render",
+            "-q",
+            "--width",
+            "48",
+            "--height",
+            "48",
+            "--samples",
+            "1",
+        ])
+        .arg(scene)
+        .args(extra)
+        .arg("-o")
+        .arg(out)
+        .assert()
+        .success();
 }
 
 #[test]
@@ -29,22 +51,7 @@ fn the_teapot_written_in_each_format_renders_the_same() {
         }
         gen.assert().success();
         let out = d.join(format!("{name}.ppm"));
-        glint()
-            .args([
-                "render",
-                "-q",
-                "--width",
-                "48",
-                "--height",
-                "48",
-                "--samples",
-                "1",
-            ])
-            .arg(d.join(name))
-            .arg("-o")
-            .arg(&out)
-            .assert()
-            .success();
+        render_small(&d.join(name), &out, &[]);
         images.push(std::fs::read(&out).unwrap());
     }
     assert!(d.join("teapot.mtl").exists(), "the OBJ's material library");
@@ -54,22 +61,8 @@ fn the_teapot_written_in_each_format_renders_the_same() {
     );
     // --camera overrides the framing.
     let moved = d.join("moved.ppm");
-    glint()
-        .args([
-            "render",
-            "-q",
-            "--width",
-            "48",
-            "--height",
-            "48",
-            "--samples",
-            "1",
-        ])
-        .arg(d.join("teapot.off"))
-        .args(["--camera", "0,-12,4:0,0,1:0,0,1:50", "-o"])
-        .arg(&moved)
-        .assert()
-        .success();
+    let camera = ["--camera", "0,-12,4:0,0,1:0,0,1:50"];
+    render_small(&d.join("teapot.off"), &moved, &camera);
     assert_ne!(std::fs::read(&moved).unwrap(), images[0]);
 }
 
@@ -121,7 +114,17 @@ fn the_example_cube_renders_without_warnings() {
     let out = dir.path().join("cube.ppm");
     let cube = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cube.off");
     glint()
-        .args(["render", cube, "--width", "32", "--height", "32", "--samples", "1", "-o"])
+        .args([
+            "render",
+            cube,
+            "--width",
+            "32",
+            "--height",
+            "32",
+            "--samples",
+            "1",
+            "-o",
+        ])
         .arg(&out)
         .assert()
         .success()

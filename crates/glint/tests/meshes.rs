@@ -320,7 +320,10 @@ fn bad_off_files_are_refused_with_line_and_column() {
     assert!(error("t.off", b"OFF BINARY\n").contains("binary OFF is not supported"));
     assert!(error("t.off", b"COFFEE\n").starts_with(":1:1: expected an OFF keyword"));
     assert!(error("t.off", b"OFF\n1 0 0\n0 0 inf\n").contains("is not finite"));
-    assert_eq!(error("t.off", b"STOFF\n1 0 0\n0 0 0 0.5 st\n"), ":3:11: expected a number, found 'st'");
+    assert_eq!(
+        error("t.off", b"STOFF\n1 0 0\n0 0 0 0.5 st\n"),
+        ":3:11: expected a number, found 'st'"
+    );
 }
 
 #[test]

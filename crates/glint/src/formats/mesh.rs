@@ -246,6 +246,26 @@ pub(crate) fn mean_colour(colours: impl Iterator<Item = Color>) -> Option<Color>
     (n > 0).then(|| sum / n as f32)
 }
 
+/// The whitespace-separated tokens of `s` with their 1-based columns (in
+/// characters), for errors that name a column.
+pub(crate) fn columns(s: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start: Option<(usize, usize)> = None;
+    for (chars, (byte, c)) in s.char_indices().enumerate() {
+        if c.is_whitespace() {
+            if let Some((column, from)) = start.take() {
+                out.push((column, &s[from..byte]));
+            }
+        } else if start.is_none() {
+            start = Some((chars + 1, byte));
+        }
+    }
+    if let Some((column, from)) = start {
+        out.push((column, &s[from..]));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

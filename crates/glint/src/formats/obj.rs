@@ -20,7 +20,7 @@
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
-use super::mesh::{mean_colour, object_name, MeshBuilder, MeshScene};
+use super::mesh::{columns, mean_colour, object_name, MeshBuilder, MeshScene};
 use super::nff::quote;
 use crate::error::Error;
 use crate::math::{Color, Vec3};
@@ -299,25 +299,6 @@ fn check(text: &str, file: &str) -> crate::Result<()> {
         }
     }
     Ok(())
-}
-
-/// The whitespace-separated tokens of `s` with their 1-based columns.
-fn columns(s: &str) -> Vec<(usize, &str)> {
-    let mut out = Vec::new();
-    let mut start: Option<(usize, usize)> = None;
-    for (chars, (byte, c)) in s.char_indices().enumerate() {
-        if c.is_whitespace() {
-            if let Some((column, from)) = start.take() {
-                out.push((column, &s[from..byte]));
-            }
-        } else if start.is_none() {
-            start = Some((chars + 1, byte));
-        }
-    }
-    if let Some((column, from)) = start {
-        out.push((column, &s[from..]));
-    }
-    out
 }
 
 #[cfg(test)]

@@ -21,7 +21,7 @@
 
 use std::path::Path;
 
-use super::mesh::{colour_from_tokens, mean_colour, object_name, MeshBuilder, MeshScene};
+use super::mesh::{colour_from_tokens, columns, mean_colour, object_name, MeshBuilder, MeshScene};
 use super::nff::quote;
 use crate::error::Error;
 use crate::math::Vec3;
@@ -90,22 +90,7 @@ impl<'a> Reader<'a> {
             self.offset += raw.len();
             self.last_line = i + 1;
             let content = raw.split('#').next().unwrap_or_default();
-            let mut tokens = Vec::new();
-            let mut start: Option<(usize, usize)> = None;
-            let mut chars = 0;
-            for (byte, c) in content.char_indices() {
-                chars += 1;
-                if c.is_whitespace() {
-                    if let Some((column, from)) = start.take() {
-                        tokens.push((column, &content[from..byte]));
-                    }
-                } else if start.is_none() {
-                    start = Some((chars, byte));
-                }
-            }
-            if let Some((column, from)) = start {
-                tokens.push((column, &content[from..]));
-            }
+            let tokens = columns(content);
             if tokens.is_empty() {
                 continue;
             }

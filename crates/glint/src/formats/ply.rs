@@ -20,7 +20,7 @@ use std::path::Path;
 use ply_rs_bw::parser::Parser;
 use ply_rs_bw::ply::{ElementDef, Encoding, Property, PropertyAccess, PropertyType, ScalarType};
 
-use super::mesh::{mean_colour, object_name, MeshBuilder, MeshScene};
+use super::mesh::{columns, mean_colour, object_name, MeshBuilder, MeshScene};
 use crate::error::Error;
 use crate::math::{Color, Vec3};
 
@@ -130,25 +130,6 @@ fn has_all(def: &ElementDef, names: &[&str]) -> Option<bool> {
 fn colour(rgb: [f64; 3], integers: bool) -> Color {
     let scale = if integers { 1.0 / 255.0 } else { 1.0 };
     Color::new(rgb[0] as f32, rgb[1] as f32, rgb[2] as f32) * scale
-}
-
-/// The whitespace-separated tokens of a line with their 1-based columns.
-fn columns(s: &str) -> Vec<(usize, &str)> {
-    let mut out = Vec::new();
-    let mut start: Option<(usize, usize)> = None;
-    for (chars, (byte, c)) in s.char_indices().enumerate() {
-        if c.is_whitespace() {
-            if let Some((column, from)) = start.take() {
-                out.push((column, &s[from..byte]));
-            }
-        } else if start.is_none() {
-            start = Some((chars + 1, byte));
-        }
-    }
-    if let Some((column, from)) = start {
-        out.push((column, &s[from..]));
-    }
-    out
 }
 
 /// Where an ASCII element line goes wrong, by the header's properties:
