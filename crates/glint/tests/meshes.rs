@@ -351,6 +351,13 @@ element face {faces}\nproperty list uchar int vertex_indices\nend_header\n"
 #[test]
 fn bad_ply_files_are_refused() {
     let ascii = ply_header("ascii", "3", "1");
+    assert_eq!(
+        error(
+            "t.ply",
+            format!("{ascii}0 0 0 5\n1 0 0\n0 1 0\n3 0 1 2\n").as_bytes()
+        ),
+        ":10:7: vertex 1 of 3: expected the end of the 'vertex' element"
+    );
     assert_eq!(error("t.ply", format!("{ascii}0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n").as_bytes()), ":13:7: face 1 of 1: vertex index 5 is out of range (the file has 3 vertices, numbered from 0)");
     assert!(error(
         "t.ply",

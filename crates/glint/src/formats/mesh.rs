@@ -85,7 +85,7 @@ pub fn frame_light() -> Light {
     }
 }
 
-/// A mesh file read: the scene and the warnings (`FILE: warning: ...`).
+/// A mesh file read: the scene and the warnings (`FILE: ...`; the front end says they are warnings).
 pub struct MeshScene {
     pub scene: Scene,
     pub warnings: Vec<String>,
@@ -183,7 +183,7 @@ impl MeshBuilder {
     pub fn finish(mut self, name: &str, place: &str) -> MeshScene {
         if let Some((line, why)) = &self.first_dropped {
             self.warnings.push(format!(
-                "{}: warning: {} degenerate face{} dropped (the first at {place} {line}: {why})",
+                "{}: {} degenerate face{} dropped (the first at {place} {line}: {why})",
                 self.file,
                 self.dropped,
                 if self.dropped == 1 { "" } else { "s" }
@@ -191,7 +191,7 @@ impl MeshBuilder {
         }
         if self.faces.is_empty() {
             self.warnings
-                .push(format!("{}: warning: the file holds no faces", self.file));
+                .push(format!("{}: the file holds no faces", self.file));
         }
         let kind = if self.faces.len() > GRID_ABOVE {
             let n = (self.faces.len() as f64).cbrt().ceil() as u32;

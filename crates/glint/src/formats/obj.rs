@@ -82,7 +82,7 @@ pub fn parse(
     let mut mesh = MeshBuilder::new(file);
     for why in failed.into_inner() {
         mesh.warnings.push(format!(
-            "{file}: warning: cannot read the material library {why}; its faces get the default surface"
+            "{file}: cannot read the material library {why}; its faces get the default surface"
         ));
     }
     let materials = materials.unwrap_or_default();
@@ -156,7 +156,7 @@ pub fn parse(
     }
     if uneven > 0 {
         mesh.warnings.push(format!(
-            "{file}: warning: {uneven} group{} normals on some vertices only: shaded flat",
+            "{file}: {uneven} group{} normals on some vertices only: shaded flat",
             if uneven == 1 { " has" } else { "s have" }
         ));
     }

@@ -394,7 +394,7 @@ pub fn parse(text: &str, file: &str, name: &str) -> crate::Result<MeshScene> {
     }
     if colour_map_faces > 0 {
         mesh.warnings.push(format!(
-            "{file}: warning: {colour_map_faces} face{} coloured by a colour-map index, which glint does not read: grey",
+            "{file}: {colour_map_faces} face{} coloured by a colour-map index, which glint does not read: grey",
             if colour_map_faces == 1 { " is" } else { "s are" }
         ));
     }

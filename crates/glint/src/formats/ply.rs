@@ -133,67 +133,66 @@ fn colour(rgb: [f64; 3], integers: bool) -> Color {
 }
 
 /// Where an ASCII element line goes wrong, by the header's properties:
-/// the column and what was expected.
-fn locate(line: &str, def: &ElementDef) -> (usize, String) {
+/// the column and what was expected; `None` when it holds what the header
+/// says and no more.
+fn locate(line: &str, def: &ElementDef) -> Option<(usize, String)> {
     let tokens = columns(line);
     let end = line.trim_end().chars().count() + 1;
     let mut k = 0;
-    let integer = |t: &str| t.parse::<i64>().is_ok();
-    let real = |t: &str| t.parse::<f64>().is_ok();
     for (name, p) in &def.properties {
-        let (count_type, item) = match &p.data_type {
-            PropertyType::Scalar(t) => (None, t),
-            PropertyType::List(c, t) => (Some(c), t),
+        let (is_list, item) = match &p.data_type {
+            PropertyType::Scalar(t) => (false, t),
+            PropertyType::List(_, t) => (true, t),
         };
-        let is_real = |t: &ScalarType| matches!(t, ScalarType::Float | ScalarType::Double);
-        let n = match count_type {
-            None => 1,
-            Some(_) => match tokens.get(k) {
-                Some(&(_, t)) if integer(t) => {
+        let n = if is_list {
+            match tokens.get(k) {
+                Some(&(_, t)) if t.parse::<i64>().is_ok() => {
                     k += 1;
                     t.parse::<usize>().unwrap_or(usize::MAX)
                 }
                 Some(&(col, t)) => {
-                    return (
-                        col,
-                        format!("expected the length of list '{name}', found '{t}'"),
-                    )
+                    let why = format!("expected the length of list '{name}', found '{t}'");
+                    return Some((col, why));
                 }
                 None => {
-                    return (
-                        end,
-                        format!("expected the length of list '{name}', found the end of the line"),
-                    )
+                    let why =
+                        format!("expected the length of list '{name}', found the end of the line");
+                    return Some((end, why));
                 }
-            },
+            }
+        } else {
+            1
         };
+        let real = matches!(item, ScalarType::Float | ScalarType::Double);
         for _ in 0..n {
             match tokens.get(k) {
-                Some(&(col, t)) if !(if is_real(item) { real(t) } else { integer(t) }) => {
-                    return (
-                        col,
-                        format!(
-                            "property '{name}': expected a number of type {item:?}, found '{t}'"
-                        ),
-                    )
+                Some(&(col, t))
+                    if !(if real {
+                        t.parse::<f64>().is_ok()
+                    } else {
+                        t.parse::<i64>().is_ok()
+                    }) =>
+                {
+                    let why = format!(
+                        "property '{name}': expected a number of type {item:?}, found '{t}'"
+                    );
+                    return Some((col, why));
                 }
                 Some(_) => k += 1,
                 None => {
-                    return (
-                        end,
-                        format!("property '{name}': expected a value, found the end of the line"),
-                    )
+                    let why =
+                        format!("property '{name}': expected a value, found the end of the line");
+                    return Some((end, why));
                 }
             }
         }
     }
-    match tokens.get(k) {
-        Some(&(col, _)) => (
+    tokens.get(k).map(|&(col, _)| {
+        (
             col,
             format!("expected the end of the '{}' element", def.name),
-        ),
-        None => (1, "a number out of its type's range".to_string()),
-    }
+        )
+    })
 }
 
 /// The column of the `j`-th index of the face list on an ASCII line.
@@ -309,15 +308,25 @@ pub fn parse(bytes: &[u8], file: &str, name: &str) -> crate::Result<MeshScene> {
                                 def.count
                             )))
                         }
-                        Ok(_) => parser.read_ascii_element(&line, def).map_err(|_| {
-                            let (column, message) = locate(&line, def);
-                            Error::Parse {
+                        Ok(_) => {
+                            // Our check first: it names the column, and
+                            // refuses what the crate would let pass (more
+                            // numbers than the header says).
+                            let wrong = locate(&line, def);
+                            let read = match wrong {
+                                Some(w) => Err(w),
+                                None => parser.read_ascii_element(&line, def).map_err(|e| {
+                                    let why = e.to_string();
+                                    (1, why.lines().next().unwrap_or_default().to_string())
+                                }),
+                            };
+                            read.map_err(|(column, message)| Error::Parse {
                                 file: file.to_string(),
                                 line: header_lines,
                                 column,
                                 message: format!("{element} {} of {}: {message}", i + 1, def.count),
-                            }
-                        }),
+                            })
+                        }
                         Err(_) => Err(invalid(format!("line {header_lines}: not text"))),
                     }
                 }
