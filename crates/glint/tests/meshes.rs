@@ -210,6 +210,9 @@ fn every_off_header_keyword_is_read() {
         };
         assert_eq!(diffuse, want, "{text}");
     }
+    // The counts on the keyword's line, as some files have them.
+    std::fs::write(&path, "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").unwrap();
+    assert_eq!(read(&path).primitive_counts().polygon, 1);
     // No keyword at all, and face colours in both spellings.
     let text = "4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2 255 128 0\n3 0 1 3 0.5 0.5 1 1\n";
     std::fs::write(&path, text).unwrap();
