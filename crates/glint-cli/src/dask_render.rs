@@ -141,6 +141,8 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
         ),
         (args.modes.crop.is_some(), "--crop"),
         (args.modes.checkpoint.is_some(), "--checkpoint"),
+        (args.camera.is_some(), "--camera"),
+        (args.eye.is_some(), "--eye"),
     ];
     match refused.iter().find(|(used, _)| *used) {
         Some((_, what)) => {

@@ -21,8 +21,11 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF, Rayshade (.ray) or mesh (.off, .obj, .ply) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
     pub scene: Option<String>,
+    /// Replace the scene's view (any format; meshes are otherwise framed automatically): eye and look-at point, optionally the up vector and the field of view in degrees (vertical for NFF and meshes, horizontal for Rayshade), points as X,Y,Z; e.g. --camera 10,5,8:0,0,0:0,0,1:40
+    #[arg(long, value_name = "EYE:LOOK[:UP[:FOV]]", value_parser = glint::scene::CameraOverride::parse)]
+    pub camera: Option<glint::scene::CameraOverride>,
     /// Output image; the format follows the extension (.png, .ppm, .pgm, .pfm, .exr, .rle; default glint.png). With --stereo the eyes go to OUT-left.EXT and OUT-right.EXT
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -144,12 +147,16 @@ struct Target {
 /// Renders one frame of `scene` (read in `parse` seconds) to `target`.
 fn render_frame(
     args: &RenderArgs,
-    scene: glint::Scene,
+    mut scene: glint::Scene,
     target: &Target,
     parse: f64,
     start: Instant,
 ) -> Result<(), crate::Failure> {
     let scheme = args.trace.scheme()?;
+    // The camera as asked: --camera's, then moved to one eye.
+    if let Some(camera) = &args.camera {
+        camera.apply(&mut scene.camera);
+    }
     let mut settings = args.trace.settings(&scene, scheme);
     settings.mode = args.modes.mode;
     let window = args.modes.window(&settings)?;
@@ -171,7 +178,6 @@ fn render_frame(
         })?),
     };
     // One eye: the scene seen from there, as a stereo pair's half.
-    let mut scene = scene;
     let separation = match (args.eye, separation) {
         (Some(eye), Some(d)) => {
             scene.camera = eye_camera(&scene.camera, eye, d);
