@@ -53,7 +53,7 @@ fn compare(name: &str) -> (usize, i32) {
 }
 
 /// Scenes glint renders exactly as Rayshade: every channel of every pixel.
-const EXACT: [&str; 17] = [
+const EXACT: [&str; 16] = [
     "blotch",
     "bump",
     "checker",
@@ -62,7 +62,6 @@ const EXACT: [&str; 17] = [
     "fbmbump-transformed",
     "image",
     "image-cylindrical",
-    "image-smooth",
     "image-spherical",
     "image-tile",
     "image-uv",
@@ -89,8 +88,10 @@ fn textured_scenes_equal_rayshades_pictures_pixel_for_pixel() {
 ///   k·(1/255), a range value low + v·(high − low)) and floors 255·x; the
 ///   same products in glint's f32 colours land on the integer k where
 ///   Rayshade's fall just below it, one step (colormaps, image component);
-///   one marble-colormap pixel also changes its colormap index (f32 point).
-const ROUNDING: [(&str, usize, i32); 11] = [
+///   one marble-colormap pixel also changes its colormap index (f32 point);
+/// - f32 bilinear weights: `smooth` interpolates four texels with f32
+///   weights where Rayshade uses doubles (image-smooth).
+const ROUNDING: [(&str, usize, i32); 12] = [
     // Textures at two levels (13.2), the outer marble on a rotated
     // reference (f32 geometry).
     ("two-levels", 4, 1),
@@ -101,6 +102,7 @@ const ROUNDING: [(&str, usize, i32); 11] = [
     ("wood-moved-sphere", 2, 1),
     ("wood-follows-reference", 1, 1),
     ("image-bump", 1, 1),
+    ("image-smooth", 5, 1),
     ("fbm-colormap", 554, 1),
     ("mount", 84, 1),
     ("image-component", 3222, 1),
