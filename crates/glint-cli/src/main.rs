@@ -46,7 +46,8 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Render a scene to an image
-    Render(render_cmd::RenderArgs),
+    // Boxed: its options outweigh every other command's many times over.
+    Render(Box<render_cmd::RenderArgs>),
     /// Write a Standard Procedural Database as NFF
     Gen(gen_cmd::GenArgs),
     /// Time scenes and print a table
