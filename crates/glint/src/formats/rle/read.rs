@@ -143,6 +143,16 @@ pub fn decode(data: &[u8], name: &Path) -> Result<Raster> {
         }
     }
     let planes = apply_colormap(planes, &header.colormap, name)?;
+    // The background is a pixel value too: through the map with the rest,
+    // so that it has a value for every channel the image ends up with.
+    let background = match header.background {
+        Some(bg) => {
+            let one_pixel = bg.into_iter().map(|v| vec![v]).collect();
+            let mapped = apply_colormap(one_pixel, &header.colormap, name)?;
+            Some(mapped.into_iter().map(|p| p[0]).collect())
+        }
+        None => None,
+    };
     let channels = planes.len();
     let mut samples = Vec::with_capacity(w * h * channels);
     for i in 0..w * h {
@@ -154,7 +164,7 @@ pub fn decode(data: &[u8], name: &Path) -> Result<Raster> {
         channels: channels as u8,
         samples,
         alpha,
-        background: header.background,
+        background,
         comments: header.comments,
     })
 }

@@ -264,3 +264,23 @@ fn the_writer_refuses_what_readers_cannot_take() {
     r.samples.pop();
     assert!(encode(&r).is_err());
 }
+
+#[test]
+fn a_grey_image_with_a_colour_map_has_a_colour_background() {
+    // Found by fuzzing: one channel, a three-channel map and a background
+    // of one value decoded to three channels but a one-value background,
+    // which the writer (rightly) refused.
+    let f = [
+        0x52, 0xcc, 0, 0, 0, 0, 6, 0, 1, 0, 0, 1, 8, 3, 1, 0, 0, 0x10, 0, 0x20, 0, 0x30, 0, 0x40,
+        0, 0x50, 0, 0xff, 7, 0,
+    ];
+    let r = decode(&f, Path::new("m.rle")).unwrap();
+    assert_eq!(r.channels, 3);
+    assert_eq!(r.background.as_deref().map(<[u8]>::len), Some(3));
+    assert_eq!(
+        decode(&encode(&r).unwrap(), Path::new("again.rle"))
+            .unwrap()
+            .samples,
+        r.samples
+    );
+}
