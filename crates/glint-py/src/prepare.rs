@@ -10,6 +10,7 @@
 
 use std::time::Instant;
 
+use glint::render::stereo::{eye_camera, Eye};
 use glint::render::RenderSettings;
 use glint::Window;
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -78,14 +79,65 @@ fn trace_options(
     Ok(trace)
 }
 
+/// Where the scene is seen from and when: `frame`, `camera` (the CLI's
+/// `--camera EYE:LOOK[:UP[:FOV]]`), `eye` ("left" or "right", one eye of a
+/// stereo pair `eye_separation` apart, else the scene's eyesep).
+pub struct View {
+    pub frame: Option<u32>,
+    pub camera: Option<String>,
+    pub eye: Option<String>,
+    pub eye_separation: Option<f32>,
+}
+
+impl View {
+    fn apply(&self, scene: &mut glint::Scene) -> PyResult<()> {
+        if let Some(text) = &self.camera {
+            let camera = glint::scene::CameraOverride::parse(text)
+                .map_err(|e| PyValueError::new_err(format!("camera: {e}")))?;
+            camera.apply(&mut scene.camera);
+        }
+        let eye = match self.eye.as_deref() {
+            None => {
+                if self.eye_separation.is_some() {
+                    return Err(PyValueError::new_err("eye_separation: applies with eye="));
+                }
+                return Ok(());
+            }
+            Some("left") => Eye::Left,
+            Some("right") => Eye::Right,
+            Some(other) => {
+                return Err(PyValueError::new_err(format!(
+                    "eye: {other:?} is not 'left' or 'right'"
+                )))
+            }
+        };
+        let separation = match self.eye_separation.or(scene.camera.eye_separation) {
+            Some(d) if d.is_finite() && d > 0.0 => d,
+            Some(d) => {
+                return Err(PyValueError::new_err(format!(
+                    "eye_separation: {d} is not a positive distance"
+                )))
+            }
+            None => {
+                return Err(PyValueError::new_err(
+                    "eye: needs an eye separation, the scene's eyesep or eye_separation=",
+                ))
+            }
+        };
+        scene.camera = eye_camera(&scene.camera, eye, separation);
+        Ok(())
+    }
+}
+
 /// Reads (or takes) the scene and prepares it.
 fn prepare_scene(
     py: Python<'_>,
     scene: Option<&Bound<'_, PyAny>>,
     trace: &TraceOptions,
     reading: &glint::formats::load::LoadOptions,
-    frame: Option<u32>,
+    view: &View,
 ) -> PyResult<PyPrepared> {
+    let frame = view.frame;
     let (scene, parse_seconds) = match scene {
         None => read(py, DEFAULT_SCENE, reading)?,
         Some(s) => {
@@ -115,6 +167,8 @@ fn prepare_scene(
     } else {
         scene
     };
+    let mut scene = scene;
+    view.apply(&mut scene)?;
     let settings = trace.settings(&scene);
     // Only the wireframe draws the tree: the others release it.
     let prepare = if settings.mode == glint::render::RenderMode::Wireframe {
@@ -224,7 +278,8 @@ impl PyPrepared {
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", mode = "full", window = None, progress = None, stats = false,
-    defines = None, include = None, strict = false, lenient = false, frame = None
+    defines = None, include = None, strict = false, lenient = false, frame = None,
+    camera = None, eye = None, eye_separation = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -253,6 +308,9 @@ pub fn render<'py>(
     strict: bool,
     lenient: bool,
     frame: Option<u32>,
+    camera: Option<String>,
+    eye: Option<String>,
+    eye_separation: Option<f32>,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_progress(py, &progress)?;
     let trace = trace_options(
@@ -273,7 +331,13 @@ pub fn render<'py>(
         mode,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
-    let prepared = prepare_scene(py, scene, &trace, &reading, frame)?;
+    let view = View {
+        frame,
+        camera,
+        eye,
+        eye_separation,
+    };
+    let prepared = prepare_scene(py, scene, &trace, &reading, &view)?;
     prepared.trace(py, window_of(window), progress, stats)
 }
 
@@ -285,7 +349,7 @@ pub fn render<'py>(
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", mode = "full", defines = None, include = None, strict = false, lenient = false,
-    frame = None
+    frame = None, camera = None, eye = None, eye_separation = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn prepare(
@@ -311,6 +375,9 @@ pub fn prepare(
     strict: bool,
     lenient: bool,
     frame: Option<u32>,
+    camera: Option<String>,
+    eye: Option<String>,
+    eye_separation: Option<f32>,
 ) -> PyResult<PyPrepared> {
     let trace = trace_options(
         spd,
@@ -330,5 +397,11 @@ pub fn prepare(
         mode,
     )?;
     let reading = load_options(defines, include, strict, lenient)?;
-    prepare_scene(py, scene, &trace, &reading, frame)
+    let view = View {
+        frame,
+        camera,
+        eye,
+        eye_separation,
+    };
+    prepare_scene(py, scene, &trace, &reading, &view)
 }

@@ -247,3 +247,30 @@ def test_render_modes_are_the_command_lines(cli, tmp_path, mode):
     assert not np.array_equal(ours, glint.render("spd:gears:1", width=48, height=40))
     with pytest.raises(ValueError, match="mode"):
         glint.render("spd:tetra", mode="sketchy")
+
+
+@pytest.mark.parametrize("kwargs, args", [
+    (dict(camera="4,3,6:0,0,0:0,0,1:30"), ["--camera", "4,3,6:0,0,0:0,0,1:30"]),
+    (dict(eye="left", eye_separation=0.5), ["--eye", "left", "--eye-separation", "0.5"]),
+    (dict(eye="right", eye_separation=0.5, camera="4,3,6:0,0,0"),
+     ["--eye", "right", "--eye-separation", "0.5", "--camera", "4,3,6:0,0,0"]),
+])
+def test_views_are_the_command_lines(cli, tmp_path, kwargs, args):
+    ours = glint.render("spd:tetra:2", width=40, height=30, **kwargs)
+    path = tmp_path / "cli.ppm"
+    cli("render", "spd:tetra:2", "--width", "40", "--height", "30", "-q", *args, "-o", path)
+    _, _, pixels = read_ppm(path)
+    assert glint.to_uint8(ours).tobytes() == pixels
+    assert not np.array_equal(ours, glint.render("spd:tetra:2", width=40, height=30))
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    (dict(camera="1,2"), "camera"),
+    (dict(eye="up", eye_separation=1), "eye"),
+    (dict(eye="left"), "eye separation"),
+    (dict(eye_separation=1.0), "eye_separation"),
+    (dict(eye="left", eye_separation=-1.0), "eye_separation"),
+])
+def test_bad_views_are_value_errors(kwargs, words):
+    with pytest.raises(ValueError, match=words):
+        glint.render("spd:tetra:1", width=8, height=8, **kwargs)

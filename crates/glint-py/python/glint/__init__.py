@@ -9,7 +9,8 @@
 ``render`` takes every option of the command line's ``glint render`` as a
 keyword argument (``spd``, ``threads``, ``width``, ``height``, ``samples``,
 ``max_depth``, ``seed``, ``accel``, ``shadow_cache``, ``grid_res``,
-``grid_density``, ``two_sided``, ``polygons``, ``triangle_test``, ``mode``, ``frame``, and for
+``grid_density``, ``two_sided``, ``polygons``, ``triangle_test``, ``mode``, ``frame``,
+``camera`` (``"EYE:LOOK[:UP[:FOV]]"``), ``eye`` and ``eye_separation``, and for
 reading ``defines``, ``include``, ``strict``, ``lenient``), plus
 ``window=(x0, y0, x1, y1)`` for a rectangle of the image, ``progress``, a
 callable given ``(tiles_done, tiles_total)`` from the render's threads, and
