@@ -313,7 +313,10 @@ pub fn render<'py>(
     eye_separation: Option<f32>,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_progress(py, &progress)?;
-    let trace = trace_options(
+    // One way in: render is prepare, then one trace.
+    let prepared = prepare(
+        py,
+        scene,
         spd,
         threads,
         width,
@@ -329,15 +332,15 @@ pub fn render<'py>(
         polygons,
         triangle_test,
         mode,
-    )?;
-    let reading = load_options(defines, include, strict, lenient)?;
-    let view = View {
+        defines,
+        include,
+        strict,
+        lenient,
         frame,
         camera,
         eye,
         eye_separation,
-    };
-    let prepared = prepare_scene(py, scene, &trace, &reading, &view)?;
+    )?;
     prepared.trace(py, window_of(window), progress, stats)
 }
 
