@@ -48,7 +48,7 @@ enum Command {
     /// Render a scene to an image
     // Boxed: its options outweigh every other command's many times over.
     Render(Box<render_cmd::RenderArgs>),
-    /// Write a Standard Procedural Database as NFF
+    /// Write a Standard Procedural Database as NFF, or its polygons as a mesh (OFF, OBJ, PLY)
     Gen(gen_cmd::GenArgs),
     /// Time scenes and print a table
     Bench(bench_cmd::BenchArgs),
