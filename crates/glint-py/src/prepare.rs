@@ -67,6 +67,7 @@ fn trace_options(
             threads: bounded("threads", threads, 1..=1024)?,
             shadow_cache: named("shadow_cache", shadow_cache)?,
             mode: named("mode", mode)?,
+            ..Default::default()
         },
         accel: named("accel", accel)?,
         accel_options: glint::accel::AccelOptions {

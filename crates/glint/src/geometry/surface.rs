@@ -131,6 +131,7 @@ impl Geometry {
         ray: &Ray,
         surfaces: &[Surface],
         default: &Surface,
+        gloss: (f32, f32),
     ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
         let (mut s, surface) = leaf
@@ -162,6 +163,7 @@ impl Geometry {
             ray_origin: wide(leaf.ray.origin),
             ray_dir: wide(leaf.ray.dir),
             prim_to_model: DAffine3::IDENTITY,
+            gloss: DVec2::new(gloss.0 as f64, gloss.1 as f64),
         };
         for instance in leaf.frames.iter().rev() {
             s = instance.surface_to_outer(&s);

@@ -30,6 +30,28 @@ pub struct EyeRays {
     /// centres on integer screen points, 0 for NFF.
     shift_x: f32,
     shift_y: f32,
+    /// Depth of field (5.3): the lens's half-width along the unit right
+    /// and up vectors, and the focal distance; `None` for a pinhole.
+    lens: Option<Lens>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Lens {
+    right: Vec3,
+    up: Vec3,
+    focal_distance: f32,
+}
+
+impl Lens {
+    fn of(camera: &Camera, right: Vec3, up: Vec3) -> Option<Lens> {
+        (camera.aperture > 0.0).then(|| Lens {
+            right: right.normalize() * camera.aperture,
+            up: up.normalize() * camera.aperture,
+            focal_distance: camera
+                .focal_distance
+                .unwrap_or_else(|| (camera.at - camera.from).length()),
+        })
+    }
 }
 
 impl EyeRays {
@@ -52,6 +74,7 @@ impl EyeRays {
             half_height: height as f32 * 0.5,
             shift_x: 0.0,
             shift_y: 0.0,
+            lens: Lens::of(camera, right, up),
         }
     }
 
@@ -69,6 +92,7 @@ impl EyeRays {
         let screen_w = 2.0 * l * (hfov.to_radians() * 0.5).tan();
         let screen_h = 2.0 * l * (vfov.to_radians() * 0.5).tan();
         let g = |v: glam::DVec3| Vec3::new(v.x as f32, v.y as f32, v.z as f32);
+        let lens = Lens::of(camera, g(right), g(up));
         EyeRays {
             origin: camera.from,
             forward: g(d),
@@ -78,6 +102,7 @@ impl EyeRays {
             half_height: (h * 0.5) as f32,
             shift_x: -0.5,
             shift_y: 0.5,
+            lens,
         }
     }
 
@@ -90,6 +115,27 @@ impl EyeRays {
             + self.right * (x + self.shift_x - self.half_width)
             + self.up * (self.half_height - y - self.shift_y);
         Ray::new(self.origin, dir)
+    }
+
+    /// Whether the camera has a lens (an aperture above 0).
+    pub fn has_lens(&self) -> bool {
+        self.lens.is_some()
+    }
+
+    /// The eye ray through image point `(x, y)` from lens point `(ξ, η)`
+    /// of `[−1, 1]²` (5.3): it starts that far across the square lens and
+    /// passes through the point at the focal distance along the pinhole
+    /// ray, so what lies there stays sharp. A pinhole camera ignores the
+    /// lens point.
+    #[inline]
+    pub fn ray_through_lens(&self, x: f32, y: f32, (xi, eta): (f32, f32)) -> Ray {
+        let pinhole = self.ray(x, y);
+        let Some(lens) = self.lens else {
+            return pinhole;
+        };
+        let focus = pinhole.origin + pinhole.dir * lens.focal_distance;
+        let origin = pinhole.origin + lens.right * xi + lens.up * eta;
+        Ray::new(origin, focus - origin)
     }
 
     /// How far in front of the eye `p` lies, in units of the distance to
@@ -160,6 +206,32 @@ mod tests {
             }
             assert!(eye.depth(cam.from - (cam.at - cam.from)) < 0.0);
         }
+    }
+
+    #[test]
+    fn lens_rays_meet_at_the_focal_distance() {
+        let mut cam = camera();
+        cam.aperture = 0.5;
+        cam.focal_distance = Some(4.0);
+        let eye = EyeRays::new(&cam, 101, 101);
+        assert!(eye.has_lens() && !EyeRays::new(&camera(), 101, 101).has_lens());
+        let pinhole = eye.ray(30.0, 70.0);
+        let focus = pinhole.origin + pinhole.dir * 4.0;
+        for lens in [(-1.0, -1.0), (1.0, 0.0), (0.3, 0.9)] {
+            let r = eye.ray_through_lens(30.0, 70.0, lens);
+            // From the lens square, of half-width 0.5, in the eye's plane …
+            let off = r.origin - cam.from;
+            assert!(off.z.abs() < 1e-6 && off.x.abs() <= 0.5 + 1e-6 && off.length() > 0.1);
+            // … through the focus point.
+            let t = (focus - r.origin).dot(r.dir);
+            assert!((r.origin + r.dir * t - focus).length() < 1e-4);
+        }
+        // Without a focal distance: the distance to the look point (10).
+        cam.focal_distance = None;
+        let eye = EyeRays::new(&cam, 101, 101);
+        let centre = eye.ray_through_lens(50.5, 50.5, (1.0, 1.0));
+        let t = -centre.origin.z / centre.dir.z;
+        assert!((centre.origin + centre.dir * t).length() < 1e-4);
     }
 
     #[test]

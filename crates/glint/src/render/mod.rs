@@ -4,17 +4,24 @@
 //! only on its position and the seed, so the image is identical for any
 //! number of threads.
 //!
-//! Two sampling modes: pixel centres (with optional stratified jittered
-//! supersampling), and the SPD procedure, which shoots rays through the
-//! pixel corners — (w+1)·(h+1) eye rays — and averages each pixel's four.
+//! Two sampling modes: samples within each pixel (stratified, jittered,
+//! filter-weighted, all of them or adaptively: `pixels.rs`), and the SPD
+//! procedure, which shoots rays through the pixel corners — (w+1)·(h+1)
+//! eye rays — and averages each pixel's four.
 
+mod adaptive;
+mod any_tracer;
+mod atmosphere;
 mod camera;
 pub mod checkpoint;
 mod fnv;
 mod hidden_line;
 mod image;
 mod mode;
+mod pixel_sampler;
+mod pixels;
 mod rayshade_tracer;
+mod sample_stream;
 mod sampling;
 pub mod shadow_cache;
 pub mod stereo;
@@ -26,13 +33,19 @@ pub use camera::EyeRays;
 pub use checkpoint::{Checkpoint, CheckpointSpec};
 pub use image::{luminance, quantize, quantize16, Channels, Image};
 pub use mode::{brightest_light, RenderMode};
+pub use pixel_sampler::{PixelFilter, PixelSampler};
 pub use rayshade_tracer::{spot_factor, RayshadeTracer};
-pub use sampling::{random_pair, sample_offset, strata};
+pub use sample_stream::SampleStream;
+pub use sampling::{permute, random_draw, random_pair, sample_offset, strata};
 pub use shadow_cache::ShadowCacheMode;
 pub use trace_state::TraceState;
 pub use tracer::Tracer;
 
 use rayon::prelude::*;
+
+use adaptive::FirstSamples;
+use any_tracer::AnyTracer;
+use pixels::PixelJob;
 
 use crate::geometry::CompiledObject;
 use crate::math::Color;
@@ -49,6 +62,14 @@ pub struct RenderSettings {
     pub max_depth: u32,
     /// Samples per pixel (pixel-centre mode).
     pub samples: u32,
+    /// Samples jittered within their sub-cells (6.1).
+    pub jitter: bool,
+    /// The pixel filter the samples spread over and are weighed by (6.2).
+    pub filter: PixelFilter,
+    /// Adaptive supersampling (6.3): one sample a pixel, all of them
+    /// where the first samples differ by more than this in some channel;
+    /// `None` samples every pixel fully.
+    pub contrast: Option<Color>,
     /// Make opaque surfaces two-sided.
     pub two_sided: bool,
     pub seed: u64,
@@ -70,7 +91,8 @@ pub struct RenderSettings {
 impl RenderSettings {
     /// Defaults for a scene: its own resolution; for NFF depth 5 and one
     /// sample; for Rayshade what the file says, else its defaults (depth 5
-    /// counted from 0, so 6 here; 3 × 3 samples; cutoff 0.002).
+    /// counted from 0, so 6 here; 3 × 3 samples, jittered, adaptive with
+    /// contrast 0.2 0.15 0.3, a box filter; cutoff 0.002).
     pub fn for_scene(scene: &Scene) -> RenderSettings {
         let o = &scene.options;
         let rayshade = scene.rules == ShadingRules::Rayshade;
@@ -88,6 +110,11 @@ impl RenderSettings {
             } else {
                 1
             },
+            jitter: o.jitter.unwrap_or(true),
+            filter: o.filter.map_or(PixelFilter::BOX, |(kind, width)| {
+                PixelFilter::rayshade(kind, width)
+            }),
+            contrast: rayshade.then(|| o.contrast.unwrap_or(Color::new(0.2, 0.15, 0.3))),
             two_sided: false,
             seed: 0,
             threads: 0,
@@ -113,6 +140,9 @@ impl RenderSettings {
         } else {
             o.samples.unwrap_or(s.samples)
         };
+        s.jitter = o.jitter.unwrap_or(s.jitter);
+        s.filter = o.filter.unwrap_or(s.filter);
+        s.contrast = o.contrast.unwrap_or(s.contrast);
         s.seed = o.seed;
         s.two_sided = o.two_sided;
         s.threads = o.threads.unwrap_or(0) as usize;
@@ -139,6 +169,10 @@ pub struct SettingsOverrides {
     pub spd: bool,
     pub max_depth: Option<u32>,
     pub samples: Option<u32>,
+    pub jitter: Option<bool>,
+    pub filter: Option<PixelFilter>,
+    /// `Some(None)` turns adaptive sampling off.
+    pub contrast: Option<Option<Color>>,
     pub seed: u64,
     pub two_sided: bool,
     pub threads: Option<u32>,
@@ -289,6 +323,12 @@ pub fn render_resuming(
         )),
     };
     let eye = EyeRays::new(&scene.camera, settings.width, settings.height);
+    let rayshade = scene.rules == ShadingRules::Rayshade;
+    let shutter = scene
+        .options
+        .shutter
+        .map(|open| (scene.frame_time(0), open));
+    let sampler = PixelSampler::new(settings, rayshade, shutter);
     // In SPD mode the samples are the corners of the window's pixels.
     let grid = if settings.spd {
         Window {
@@ -299,7 +339,8 @@ pub fn render_resuming(
     } else {
         window
     };
-    let tiles = tiles_of(grid, settings.tile_size.max(1));
+    let tile_size = settings.tile_size.max(1);
+    let tiles = tiles_of(grid, tile_size);
     let saved = match checkpoint {
         Some(spec) => Some(Checkpoint::open(
             spec,
@@ -308,54 +349,65 @@ pub fn render_resuming(
         )?),
         None => None,
     };
-    progress.start(tiles.len());
-    let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
-        tiles
-            .par_iter()
-            .enumerate()
-            .map_init(
-                || tracer.new_state(),
-                |state, (index, tile)| {
-                    if let Some(colors) = saved.as_ref().and_then(|s| s.tile(index)) {
-                        progress.tile_done(0);
-                        return (colors.to_vec(), Counters::default());
-                    }
-                    let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
-                    for y in tile.y0..tile.y1 {
-                        // A tile's row is a piece of a scanline: caches start empty.
-                        state.start_scanline();
-                        for x in tile.x0..tile.x1 {
-                            colors.push(if settings.spd {
-                                tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), state)
-                            } else {
-                                pixel_color(&tracer, &eye, settings, x, y, state)
-                            });
-                        }
-                    }
-                    if let Some(s) = &saved {
-                        s.record(index, tile, &colors);
-                    }
-                    let c = std::mem::take(&mut state.scratch.counters);
-                    progress.tile_done(c.total_rays());
-                    (colors, c)
-                },
-            )
-            .collect()
+    let contrast = settings
+        .contrast
+        .filter(|_| !settings.spd && sampler.cells() > 1);
+    let first_tiles = match contrast {
+        Some(_) => tiles_of(
+            adaptive::ring(window, settings.width, settings.height),
+            tile_size,
+        ),
+        None => Vec::new(),
+    };
+    progress.start(first_tiles.len() + tiles.len());
+    let mut job = PixelJob {
+        tracer: &tracer,
+        eye: &eye,
+        sampler: &sampler,
+        width: settings.width,
+        height: settings.height,
+        adaptive: None,
+    };
+    let mut counters = Counters::default();
+    let first = contrast.map(|_| {
+        let ring = adaptive::ring(window, settings.width, settings.height);
+        let (image, c) = trace_tiles(
+            &pool,
+            &tracer,
+            ring,
+            &first_tiles,
+            progress,
+            None,
+            |x, y, state| job.first_sample(x, y, state),
+        );
+        counters += c;
+        FirstSamples {
+            window: ring,
+            colors: image.pixels,
+        }
     });
+    job.adaptive = first.as_ref().zip(contrast);
+    let (samples, c) = trace_tiles(
+        &pool,
+        &tracer,
+        grid,
+        &tiles,
+        progress,
+        saved.as_ref(),
+        |x, y, state| {
+            if settings.spd {
+                state.sample = SampleStream::single(settings.seed, (x, y));
+                tracer.trace_eye_ray(&eye.ray(x as f32, y as f32), state)
+            } else {
+                job.pixel(x, y, state)
+            }
+        },
+    );
+    counters += c;
     let tiles_resumed = match saved {
         Some(s) => s.finish()?,
         None => 0,
     };
-    let mut samples = Image::new(grid.width(), grid.height());
-    let mut counters = Counters::default();
-    for (tile, (colors, c)) in tiles.iter().zip(results) {
-        counters += c;
-        for (row, chunk) in colors.chunks(tile.width() as usize).enumerate() {
-            let start = (tile.y0 - grid.y0 + row as u32) as usize * grid.width() as usize
-                + (tile.x0 - grid.x0) as usize;
-            samples.pixels[start..start + chunk.len()].copy_from_slice(chunk);
-        }
-    }
     let image = if settings.spd {
         average_corners(&samples)
     } else {
@@ -369,64 +421,58 @@ pub fn render_resuming(
     })
 }
 
-/// The tracer of the scene's shading rules.
-enum AnyTracer<'a> {
-    Nff(Tracer<'a>),
-    Rayshade(RayshadeTracer<'a>),
-}
-
-impl AnyTracer<'_> {
-    fn new_state(&self) -> TraceState {
-        match self {
-            AnyTracer::Nff(t) => t.new_state(),
-            AnyTracer::Rayshade(_) => TraceState::new(ShadowCacheMode::Off, 0, 1),
-        }
-    }
-
-    /// Rayshade's unjittered sampling (6.1, with its quirk): each sample
-    /// at its sub-cell's lower-left corner, not the centre.
-    fn unjittered(&self) -> bool {
-        match self {
-            AnyTracer::Nff(_) => false,
-            AnyTracer::Rayshade(t) => t.unjittered(),
-        }
-    }
-
-    #[inline]
-    fn trace_eye_ray(&self, ray: &crate::math::Ray, state: &mut TraceState) -> Color {
-        match self {
-            AnyTracer::Nff(t) => t.trace_eye_ray(ray, state),
-            AnyTracer::Rayshade(t) => t.trace_eye_ray(ray, state),
-        }
-    }
-}
-
-/// The average of the pixel's samples (centre, or stratified jittered).
-fn pixel_color(
+/// Traces `tiles` of `grid` in parallel, `pixel` colouring each pixel,
+/// and pastes them into one image of the grid; tiles a checkpoint holds
+/// are taken from it instead, and finished ones recorded in it.
+fn trace_tiles(
+    pool: &rayon::ThreadPool,
     tracer: &AnyTracer,
-    eye: &EyeRays,
-    settings: &RenderSettings,
-    x: u32,
-    y: u32,
-    state: &mut TraceState,
-) -> Color {
-    let n = settings.samples.max(1);
-    let mut sum = Color::ZERO;
-    let corners = tracer.unjittered();
-    for s in 0..n {
-        let (u, v) = if corners {
-            // Image rows run down, Rayshade's sub-cell rows up.
-            let (cols, rows) = strata(n);
-            (
-                (s % cols) as f32 / cols as f32,
-                1.0 - (s / cols) as f32 / rows as f32,
+    grid: Window,
+    tiles: &[Window],
+    progress: &dyn Progress,
+    saved: Option<&Checkpoint>,
+    pixel: impl Fn(u32, u32, &mut TraceState) -> Color + Sync,
+) -> (Image, Counters) {
+    let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
+        tiles
+            .par_iter()
+            .enumerate()
+            .map_init(
+                || tracer.new_state(),
+                |state, (index, tile)| {
+                    if let Some(colors) = saved.and_then(|s| s.tile(index)) {
+                        progress.tile_done(0);
+                        return (colors.to_vec(), Counters::default());
+                    }
+                    let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
+                    for y in tile.y0..tile.y1 {
+                        // A tile's row is a piece of a scanline: caches start empty.
+                        state.start_scanline();
+                        for x in tile.x0..tile.x1 {
+                            colors.push(pixel(x, y, state));
+                        }
+                    }
+                    if let Some(s) = saved {
+                        s.record(index, tile, &colors);
+                    }
+                    let c = std::mem::take(&mut state.scratch.counters);
+                    progress.tile_done(c.total_rays());
+                    (colors, c)
+                },
             )
-        } else {
-            sample_offset(settings.seed, x, y, s, n)
-        };
-        sum += tracer.trace_eye_ray(&eye.ray(x as f32 + u, y as f32 + v), state);
+            .collect()
+    });
+    let mut image = Image::new(grid.width(), grid.height());
+    let mut counters = Counters::default();
+    for (tile, (colors, c)) in tiles.iter().zip(results) {
+        counters += c;
+        for (row, chunk) in colors.chunks(tile.width() as usize).enumerate() {
+            let start = (tile.y0 - grid.y0 + row as u32) as usize * grid.width() as usize
+                + (tile.x0 - grid.x0) as usize;
+            image.pixels[start..start + chunk.len()].copy_from_slice(chunk);
+        }
     }
-    sum / n as f32
+    (image, counters)
 }
 
 /// Pixels from a grid of corner samples one larger in each direction.

@@ -10,8 +10,13 @@
 //! Two of Rayshade's quirks are fixed as the spec recommends: a spotlight
 //! without angles lights its whole hemisphere (7.5), and translucency
 //! scales only the translucent light, not what earlier lights gave (10.1).
-//! Extended and area lights are lit from their centres until stochastic
-//! sampling lands.
+//!
+//! Soft shadows come from the sample being traced (`TraceState::sample`):
+//! an extended light shades from its centre but sends its shadow ray to a
+//! point of the sample's stratum of a square across it (7.6); an area
+//! light's cell is lit and shadowed from a fresh random point of the cell
+//! each time (7.7); `gloss` tilts the normal by the sample's stratified
+//! point (13.5).
 
 use super::mode::RenderMode;
 use super::trace_state::TraceState;
@@ -101,12 +106,6 @@ impl<'a> RayshadeTracer<'a> {
         }
     }
 
-    /// `sample … nojitter` (6.1): samples sit at their sub-cells'
-    /// lower-left corners.
-    pub fn unjittered(&self) -> bool {
-        self.scene.options.jitter == Some(false)
-    }
-
     /// The colour seen along an eye ray (counted here).
     pub fn trace_eye_ray(&self, ray: &Ray, state: &mut TraceState) -> Color {
         state.scratch.counters.eye += 1;
@@ -120,8 +119,27 @@ impl<'a> RayshadeTracer<'a> {
     }
 
     /// The colour along `ray` and the distance to what it hit (FAR if
-    /// nothing).
+    /// nothing), with the atmosphere's effects where the ray travels in
+    /// the outermost medium (9.1).
     fn trace(
+        &self,
+        ray: &Ray,
+        depth: u32,
+        weight: Color,
+        media: &Media,
+        state: &mut TraceState,
+    ) -> (Color, f32) {
+        let (color, t) = self.shade(ray, depth, weight, media, state);
+        let effects = &self.scene.atmosphere.effects;
+        if media.len == 0 && !effects.is_empty() {
+            (super::atmosphere::apply(effects, color, ray, t), t)
+        } else {
+            (color, t)
+        }
+    }
+
+    /// The colour along `ray`, before the atmosphere.
+    fn shade(
         &self,
         ray: &Ray,
         depth: u32,
@@ -142,11 +160,13 @@ impl<'a> RayshadeTracer<'a> {
         // any texture bumps the normal.
         let (s, textured, smooth);
         let surf = if self.root.geometry.is_textured() {
+            let gloss = state.sample.in_stratum_signed();
             (s, textured, smooth) = self.root.geometry.textured_surface(
                 &hit,
                 ray,
                 &self.scene.surfaces,
                 &self.default_surface,
+                gloss,
             );
             &textured
         } else {
@@ -241,7 +261,7 @@ impl<'a> RayshadeTracer<'a> {
         mirror: Vec3,
         state: &mut TraceState,
     ) -> Color {
-        let Some((to_light, distance, intensity)) = incidence(light, p) else {
+        let Some((to_light, distance, intensity)) = incidence(light, p, state) else {
             return Color::ZERO;
         };
         let mut cos = n.dot(to_light);
@@ -295,6 +315,12 @@ impl<'a> RayshadeTracer<'a> {
         if !self.shadows || !light.casts_shadows || surf.noshadow {
             return intensity;
         }
+        let (to_light, distance) = match light.kind {
+            LightKind::Extended { position, radius } => {
+                extended_shadow_ray(position - p, radius, state.sample.in_stratum_signed())
+            }
+            _ => (to_light, distance),
+        };
         let c = &mut state.scratch.counters;
         c.shadow += 1;
         let origin = leave(p, ng, to_light);
@@ -330,11 +356,13 @@ impl<'a> RayshadeTracer<'a> {
             }
             let textured;
             if self.root.geometry.is_textured() {
+                // Shadow rays have no use for a glossy normal.
                 (_, textured, _) = self.root.geometry.textured_surface(
                     &hit,
                     &ray,
                     &self.scene.surfaces,
                     &self.default_surface,
+                    (0.0, 0.0),
                 );
                 blocker = &textured;
             }
@@ -376,10 +404,29 @@ fn exceeds(c: Color, limit: Color) -> bool {
     c.x > limit.x || c.y > limit.y || c.z > limit.z
 }
 
+/// Where an extended light's shadow ray from a point goes (7.6): `l` from
+/// the point to the light's centre, moved by `(ξ, η)` of `[−1, 1]²` times
+/// the radius across a square perpendicular to it; its unit direction and
+/// length.
+fn extended_shadow_ray(l: Vec3, radius: f32, (xi, eta): (f32, f32)) -> (Vec3, f32) {
+    let a = Vec3::new(-l.y, l.x, 0.0);
+    let a = if a == Vec3::ZERO {
+        Vec3::new(l.z, 0.0, -l.x)
+    } else {
+        a
+    }
+    .normalize_or_zero();
+    let b = l.cross(a).normalize_or_zero();
+    let v = l + a * (radius * eta) + b * (radius * xi);
+    let d = v.length();
+    (if d > 0.0 { v / d } else { Vec3::Z }, d)
+}
+
 /// The unit direction to the light, its distance (FAR for directional
 /// lights) and the light's colour at `p` (with a spotlight's factor);
-/// `None` where it gives nothing.
-fn incidence(light: &Light, p: Vec3) -> Option<(Vec3, f32, Color)> {
+/// `None` where it gives nothing. An area light's cell is seen from a
+/// random point of it, drawn from the sample's stream.
+fn incidence(light: &Light, p: Vec3, state: &mut TraceState) -> Option<(Vec3, f32, Color)> {
     let towards = |position: Vec3| {
         let v = position - p;
         let d = v.length();
@@ -391,8 +438,9 @@ fn incidence(light: &Light, p: Vec3) -> Option<(Vec3, f32, Color)> {
             let (l, d) = towards(position)?;
             Some((l, d, light.color))
         }
-        LightKind::AreaCell { .. } => {
-            let (l, d) = towards(light.position()?)?;
+        LightKind::AreaCell { corner, u, v } => {
+            let (r1, r2) = state.sample.uniform();
+            let (l, d) = towards(corner + u * r1 + v * r2)?;
             Some((l, d, light.color))
         }
         LightKind::Spot {
@@ -450,6 +498,26 @@ mod tests {
         assert!((spot_factor(mid, 0.0, 10.0, 30.0) - 0.5).abs() < 1e-5);
         // Angles of 90° and more: no ramp at all.
         assert_eq!(spot_factor(0.3, 0.0, 180.0, 180.0), 1.0);
+    }
+
+    #[test]
+    fn extended_shadow_rays_cross_a_square_across_the_light() {
+        let l = Vec3::new(0.0, 0.0, 10.0);
+        // The centre of the square is the light's centre.
+        let (dir, d) = extended_shadow_ray(l, 2.0, (0.0, 0.0));
+        assert_eq!((dir, d), (Vec3::Z, 10.0));
+        // Its corners lie a radius off along two axes perpendicular to l.
+        let (dir, d) = extended_shadow_ray(l, 2.0, (1.0, -1.0));
+        let end = dir * d;
+        assert!(
+            (end.z - 10.0).abs() < 1e-5
+                && (end.x.abs() - 2.0).abs() < 1e-5
+                && (end.y.abs() - 2.0).abs() < 1e-5
+        );
+        // A light straight up the y axis uses Rayshade's other axis.
+        let (dir, _) =
+            extended_shadow_ray(Vec3::new(0.0, 0.0, 0.0) + Vec3::Y * 5.0, 1.0, (0.5, 0.5));
+        assert!(dir.is_finite() && dir.y > 0.9);
     }
 
     #[test]

@@ -1,8 +1,10 @@
 //! What one render thread owns while it traces: the accelerator's scratch
-//! (statistics counters, ray-id mailboxes) and the shadow caches. The tile
+//! (statistics counters, ray-id mailboxes), the shadow caches and the
+//! sample being traced. The tile
 //! driver makes one per worker and hands it to every eye ray, so nothing
 //! the tracer mutates is shared between threads.
 
+use super::sample_stream::SampleStream;
 use super::shadow_cache::{ShadowCache, ShadowCacheMode};
 use crate::accel::Scratch;
 
@@ -10,6 +12,9 @@ use crate::accel::Scratch;
 pub struct TraceState {
     pub scratch: Scratch,
     pub shadow_cache: ShadowCache,
+    /// The eye sample being traced: its strata, random numbers and time,
+    /// shared by every ray of its tree.
+    pub sample: SampleStream,
 }
 
 impl TraceState {
@@ -17,6 +22,7 @@ impl TraceState {
         TraceState {
             scratch: Scratch::new(),
             shadow_cache: ShadowCache::new(shadow_cache, lights, max_depth),
+            sample: SampleStream::single(0, (0, 0)),
         }
     }
 

@@ -1,7 +1,7 @@
 //! The medium around everything (Rayshade 9): its index of refraction and
 //! the effects applied to rays travelling through it, kept in the order
-//! written (Rayshade applies them last first). Parsed and kept; rendered
-//! once "textures and time" lands.
+//! written (Rayshade applies them last first). The Rayshade tracer
+//! renders them (`render/atmosphere.rs`).
 
 use crate::math::Color;
 

@@ -31,8 +31,7 @@ pub struct Camera {
     pub height: u32,
     pub projection: Projection,
     /// Lens half-width for depth of field (0: a pinhole), focal distance
-    /// (`None`: the distance to `at`), eye separation for stereo. Kept;
-    /// rendered with the stochastic effects.
+    /// (`None`: the distance to `at`), eye separation for stereo.
     pub aperture: f32,
     pub focal_distance: Option<f32>,
     pub eye_separation: Option<f32>,

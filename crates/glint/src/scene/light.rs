@@ -25,8 +25,7 @@ pub enum LightKind {
         outer: f32,
     },
     /// A sphere of `radius` at `position`: shaded as its centre, shadow
-    /// rays sent to a square around it (soft shadows, once stochastic
-    /// effects render; until then its centre).
+    /// rays sent to a jittered point of a square across it (soft shadows).
     Extended {
         position: Vec3,
         radius: f32,

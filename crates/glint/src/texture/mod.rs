@@ -54,6 +54,9 @@ pub struct TextureHit {
     pub ray_origin: DVec3,
     pub ray_dir: DVec3,
     pub prim_to_model: DAffine3,
+    /// A point of [−1, 1]² for `gloss`: the stratified, jittered point of
+    /// the sample being traced (13.5, 6.1).
+    pub gloss: DVec2,
 }
 
 /// The textures of one node, ready to evaluate.
@@ -353,22 +356,6 @@ pub(crate) fn blend(own: &mut Surface, given: &Surface, w: f64) {
     };
 }
 
-/// A point of [−1, 1]² for `gloss`, fixed by the hit point: glint has no
-/// sample number at hand here, so the blur is a deterministic hash of the
-/// position rather than Rayshade's stratified sample.
-fn gloss_offset(p: DVec3) -> (f64, f64) {
-    let mut h = p.x.to_bits() ^ p.y.to_bits().rotate_left(21) ^ p.z.to_bits().rotate_left(42);
-    let mut next = || {
-        // SplitMix64.
-        h = h.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = h;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    (next(), next())
-}
-
 impl PreparedTexture {
     /// (u, v) of the hit by `mapping`, moved by the texture's
     /// transformations (14.1: the inverse maps (u, v, 0)).
@@ -436,8 +423,7 @@ impl PreparedTexture {
                 surf.diffuse *= w;
             }
             Kind::Gloss { glossiness } => {
-                let (xi, eta) = gloss_offset(hit.point);
-                hit.normal = bumps::gloss(hit.normal, *glossiness, xi, eta);
+                hit.normal = bumps::gloss(hit.normal, *glossiness, hit.gloss.x, hit.gloss.y);
             }
             Kind::Cloud(c) => {
                 // Rayshade's ray "in primitive space": the model-space ray

@@ -49,7 +49,6 @@ impl Parser<'_> {
             Kw::Extended => {
                 let radius = self.real32("extended light radius")?;
                 let position = self.vec3("extended light position")?;
-                self.warn_once("extended", at, "extended lights are parsed but rendered as point lights at their centre (no soft shadows yet)");
                 kinds.push(LightKind::Extended { position, radius });
             }
             Kw::Spot => {
@@ -105,7 +104,6 @@ impl Parser<'_> {
                         "the area light is degenerate (its edges are zero or parallel)",
                     ));
                 }
-                self.warn_once("area", at, "area lights are parsed but rendered as the centres of their cells (no soft shadows yet)");
                 area = Some((p1, p2, p3, (nu as u32, nv as u32)));
             }
             _ => {

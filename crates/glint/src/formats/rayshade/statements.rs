@@ -293,7 +293,6 @@ impl Parser<'_> {
     }
 
     pub(super) fn atmosphere_statement(&mut self) -> PResult<()> {
-        let at = self.offset();
         self.bump();
         let mut index = self.atmosphere.as_ref().map_or(1.0, |a| a.index);
         if self.at_real() {
@@ -346,13 +345,6 @@ impl Parser<'_> {
                 _ => break,
             };
             effects.push(effect);
-        }
-        if !effects.is_empty() || index != 1.0 {
-            self.warn_once(
-                "atmosphere",
-                at,
-                "atmosphere (index and fog, mist, fogdeck) is parsed but not rendered yet",
-            );
         }
         self.atmosphere = Some(Atmosphere { index, effects });
         Ok(())
@@ -409,9 +401,6 @@ impl Parser<'_> {
                 ));
             }
             self.b.options().window = Some(w.map(|x| x as u32));
-        }
-        if let Some((_, o)) = v.aperture.filter(|a| a.0 > 0.0) {
-            self.warn_once("aperture", o, "aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used");
         }
         if let Some((s, o)) = v.shutter.filter(|s| s.0 > 0.0) {
             self.warn_once(

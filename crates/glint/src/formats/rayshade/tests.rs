@@ -429,7 +429,7 @@ fn view_and_options_are_kept() {
     assert_eq!(s.background, Color::new(0.1, 0.2, 0.3));
     assert_eq!(s.atmosphere.index, 1.5);
     assert_eq!(r.messages, vec!["6.283185"]);
-    assert_eq!(r.warnings.len(), 4, "{:?}", r.warnings);
+    assert_eq!(r.warnings.len(), 2, "{:?}", r.warnings);
     assert_eq!(
         r.warnings[0],
         "t.ray:3:46: warning: outfile 'b.png' ignored: an earlier outfile already set the name"
@@ -489,17 +489,8 @@ fn textures_and_mappings_are_parsed_into_the_model() {
     assert!(
         matches!(&t[4].kind, TextureKind::Stripe { width, mapping: Mapping::Planar(None), .. } if *width == 0.1)
     );
-    // Every kind renders: no warnings, but for gloss's approximation.
+    // Every kind renders: no warnings.
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
-    let g = read_text(
-        "sphere 1 0 0 0 texture gloss 0.5 texture gloss 0.2",
-        "t.ray",
-        dir.path(),
-        &LoadOptions::default(),
-    )
-    .unwrap();
-    assert_eq!(g.warnings.len(), 1, "{:?}", g.warnings);
-    assert!(g.warnings[0].starts_with("t.ray:1:24: warning: texture 'gloss'"));
     let e = read_text(
         "sphere 1 0 0 0 texture image no.png",
         "t.ray",
@@ -620,20 +611,12 @@ fn extensions_capped_hyperboloid_and_quoted_names() {
 }
 
 #[test]
-fn unrendered_features_warn_once_per_kind() {
+fn soft_shadows_fog_and_depth_of_field_read_without_warnings() {
     let w = warnings(
         "light 1 extended 1 0 0 5 light 1 extended 1 0 0 6\n\
          light 1 area 0 0 0 1 0 0 2 0 1 0 2 light 1 area 0 0 0 1 0 0 2 0 1 0 2\n\
          atmosphere fog 1 1 1 1 1 1 atmosphere mist 1 1 1 1 1 1 0 1\n\
          aperture 0.1 sphere 1 0 0 0",
     );
-    assert_eq!(
-        w,
-        vec![
-            "t.ray:1:9: warning: extended lights are parsed but rendered as point lights at their centre (no soft shadows yet)",
-            "t.ray:2:9: warning: area lights are parsed but rendered as the centres of their cells (no soft shadows yet)",
-            "t.ray:3:1: warning: atmosphere (index and fog, mist, fogdeck) is parsed but not rendered yet",
-            "t.ray:4:1: warning: aperture (depth of field) is parsed but not rendered yet: a pinhole camera is used",
-        ]
-    );
+    assert!(w.is_empty(), "{w:?}");
 }

@@ -196,13 +196,6 @@ impl Parser<'_> {
         if let TextureKind::Image(im) = &kind {
             self.check_image(at, im)?;
         }
-        if let TextureKind::Gloss { .. } = kind {
-            self.warn_once(
-                "gloss",
-                at,
-                "texture 'gloss' tilts the normal by a fixed offset per hit point: its blur is not yet stratified by the sample number as Rayshade's is",
-            );
-        }
         let transform = self.transforms()?;
         Ok(Texture { kind, transform })
     }

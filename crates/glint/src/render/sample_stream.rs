@@ -1,0 +1,131 @@
+//! What one eye sample carries down its ray tree: which stratum of the
+//! secondary effects it takes (Rayshade's sample number, 6.1), its random
+//! numbers, and its time. The lens point (5.3), the point of an extended
+//! light (7.6) and the tilt of a glossy surface (13.5 `gloss`) each take
+//! one jittered point of the sample's stratum of the unit square; area
+//! light cells (7.7) take fresh uniform points; the shutter (16) takes the
+//! stratum as its slot. Reflected, refracted and shadow rays inherit all of
+//! it, as in Rayshade.
+//!
+//! Every number is a hash of (seed, pixel, sample, draw), so a pixel comes
+//! out the same whatever thread or tile traces it.
+
+use super::sampling::random_draw;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleStream {
+    seed: u64,
+    x: u32,
+    y: u32,
+    /// Which sample of the pixel this is (its sub-pixel cell).
+    cell: u32,
+    /// The stratum of the secondary effects, `0..cols·rows`.
+    stratum: u32,
+    cols: u32,
+    rows: u32,
+    draws: u32,
+    /// The time of the sample's rays (16).
+    pub time: f64,
+}
+
+impl SampleStream {
+    /// Sample `cell` of pixel `(x, y)`, taking `stratum` of a `cols ×
+    /// rows` division of the secondary effects' squares.
+    pub fn new(
+        seed: u64,
+        (x, y): (u32, u32),
+        cell: u32,
+        stratum: u32,
+        (cols, rows): (u32, u32),
+    ) -> Self {
+        SampleStream {
+            seed,
+            x,
+            y,
+            cell,
+            stratum,
+            cols: cols.max(1),
+            rows: rows.max(1),
+            draws: 0,
+            time: 0.0,
+        }
+    }
+
+    /// A lone sample: the whole square is its stratum.
+    pub fn single(seed: u64, pixel: (u32, u32)) -> Self {
+        SampleStream::new(seed, pixel, 0, 0, (1, 1))
+    }
+
+    /// The next pair of uniform numbers in `[0, 1)`.
+    #[inline]
+    pub fn uniform(&mut self) -> (f32, f32) {
+        let r = random_draw(self.seed, self.x, self.y, self.cell, self.draws);
+        self.draws = self.draws.wrapping_add(1);
+        r
+    }
+
+    /// A point of `[0, 1)²` inside this sample's stratum, jittered.
+    #[inline]
+    pub fn in_stratum(&mut self) -> (f32, f32) {
+        let (r1, r2) = self.uniform();
+        let (u, v) = (self.stratum % self.cols, self.stratum / self.cols);
+        (
+            (u as f32 + r1) / self.cols as f32,
+            (v as f32 + r2) / self.rows as f32,
+        )
+    }
+
+    /// `in_stratum` stretched over `[−1, 1)²`: the lens and gloss square.
+    #[inline]
+    pub fn in_stratum_signed(&mut self) -> (f32, f32) {
+        let (u, v) = self.in_stratum();
+        (u * 2.0 - 1.0, v * 2.0 - 1.0)
+    }
+
+    /// The sample's slot of the shutter, `[0, 1)`, jittered within it
+    /// when `jitter`, else its start (16).
+    pub fn shutter_fraction(&mut self, jitter: bool) -> f64 {
+        let r = if jitter { self.uniform().0 as f64 } else { 0.0 };
+        (self.stratum as f64 + r) / (self.cols * self.rows) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stratified_points_stay_in_their_stratum_and_vary() {
+        for stratum in 0..6 {
+            let mut s = SampleStream::new(3, (4, 5), 2, stratum, (3, 2));
+            let first = s.in_stratum();
+            for _ in 0..50 {
+                let (u, v) = s.in_stratum();
+                assert_eq!(
+                    ((u * 3.0) as u32, (v * 2.0) as u32),
+                    (stratum % 3, stratum / 3)
+                );
+            }
+            assert_ne!(first, s.in_stratum());
+        }
+    }
+
+    #[test]
+    fn the_stream_is_a_function_of_pixel_and_sample() {
+        let draw = |x, cell| SampleStream::new(1, (x, 0), cell, 0, (1, 1)).uniform();
+        assert_eq!(draw(1, 2), draw(1, 2));
+        assert_ne!(draw(1, 2), draw(2, 2));
+        assert_ne!(draw(1, 2), draw(1, 3));
+    }
+
+    #[test]
+    fn shutter_slots_cover_the_interval_once() {
+        let mut starts: Vec<f64> = (0..4)
+            .map(|k| SampleStream::new(0, (0, 0), 0, k, (2, 2)).shutter_fraction(false))
+            .collect();
+        starts.sort_by(f64::total_cmp);
+        assert_eq!(starts, [0.0, 0.25, 0.5, 0.75]);
+        let t = SampleStream::new(0, (0, 0), 0, 3, (2, 2)).shutter_fraction(true);
+        assert!((0.75..1.0).contains(&t));
+    }
+}
