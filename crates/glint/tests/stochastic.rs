@@ -280,3 +280,70 @@ fn stochastic_images_are_the_same_for_any_threads_tiles_and_window() {
         .eye;
     assert!(adaptive < full && full == 40 * 30 * 9, "{adaptive} {full}");
 }
+
+#[test]
+fn a_moving_sphere_smears_over_its_path_while_the_shutter_is_open() {
+    // A sphere of radius 0.5 moving from x = 0 to x = 2 while the shutter
+    // is open (time 0 to 1), seen from far above: a pixel shows it for
+    // the share of the shutter that the sphere covers its ray.
+    let p = prepare(
+        "eyep 1 0 20 lookp 1 0 0 up 0 1 0 fov 12 screen 64 8 sample 8\n\
+         shutter 1\n\
+         surface white ambient 1 1 1 diffuse 0 0 0 specular 0 0 0\n\
+         light 1 directional 0 0 1\n\
+         sphere white 0.5 0 0 0 translate (2 * time) 0 0\n",
+    );
+    let settings = full_sampling(&p);
+    let image = render(&p, &settings, None);
+    let eye = EyeRays::new(&p.scene.camera, settings.width, settings.height);
+    let covered = |x: u32, y: u32| {
+        let r = eye.ray(x as f32 + 0.5, y as f32 + 0.5);
+        let steps = 2000;
+        (0..steps)
+            .filter(|k| {
+                let t = (*k as f32 + 0.5) / steps as f32;
+                let to_centre = Vec3::new(2.0 * t, 0.0, 0.0) - r.origin;
+                (to_centre - r.dir * to_centre.dot(r.dir)).length() < 0.5
+            })
+            .count() as f64
+            / steps as f64
+    };
+    let (mut worst, mut smeared) = (0.0f64, 0);
+    for y in 3..5 {
+        for x in 0..image.width {
+            let want = covered(x, y);
+            worst = worst.max((image.get(x, y).x as f64 - want).abs());
+            smeared += (want > 0.3 && want < 0.7) as u32;
+        }
+    }
+    // Most of the path shows the sphere about half the time.
+    assert!(smeared > 20, "{smeared}");
+    assert!(
+        worst < 0.05,
+        "pixels differ from the sphere's share of the shutter by {worst}"
+    );
+    // A frame without a shutter shows the sphere at the frame's start.
+    let mut still = read_text(
+        "eyep 1 0 20 lookp 1 0 0 up 0 1 0 fov 12 screen 64 8 sample 1\n\
+         surface white ambient 1 1 1 diffuse 0 0 0 specular 0 0 0\n\
+         sphere white 0.5 0 0 0 translate (2 * time) 0 0\n",
+        "t.ray",
+        Path::new("."),
+        &LoadOptions::default(),
+    )
+    .unwrap()
+    .scene;
+    still = still.at_frame(0).unwrap();
+    let p = PreparedScene::new(
+        still,
+        AccelKind::Bvh,
+        CompileOptions::default(),
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let image = render(&p, &full_sampling(&p), None);
+    let lit: Vec<u32> = (0..64).filter(|x| image.get(*x, 4).x > 0.5).collect();
+    // x from −0.5 to 0.5: columns 9.1 to 24.3 of a picture from x = −1.1
+    // (4.2 units over 64 columns).
+    assert!(lit.len() == 15 && lit[0] == 10 && lit[14] == 24, "{lit:?}");
+}

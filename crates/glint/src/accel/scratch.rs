@@ -10,6 +10,9 @@ use crate::stats::Counters;
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub counters: Counters,
+    /// The time of the rays being traced (16): moving instances take
+    /// their transforms at it.
+    pub time: f32,
     /// The paths of the hits of the current top-level query (instances
     /// and CSG operands passed), which its hits refer to.
     pub paths: PathArena,

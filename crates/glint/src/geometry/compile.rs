@@ -107,11 +107,19 @@ impl Compiler<'_> {
                     let surface = i.surface.unwrap_or(inherited);
                     let textures =
                         TextureList::prepare(&i.textures, &self.scene.surfaces, &mut self.files)?;
-                    geometry.add_instance(
-                        InstancePrim::new(object, &i.transform.matrix, surface)
-                            .with_textures(textures),
-                        &mut built,
-                    );
+                    let instance = match (&i.transform.animated, self.scene.shutter_interval()) {
+                        (Some(animated), Some(shutter)) => {
+                            let frame = self.scene.options.frame;
+                            InstancePrim::moving(object, animated.clone(), frame, shutter, surface)
+                                .map_err(|(time, e)| {
+                                    crate::Error::Invalid(format!(
+                                        "frame {frame} (time {time}, while the shutter is open): {e}"
+                                    ))
+                                })?
+                        }
+                        _ => InstancePrim::new(object, &i.transform.matrix, surface),
+                    };
+                    geometry.add_instance(instance.with_textures(textures), &mut built);
                 }
                 Node::Csg(g) => {
                     let (a, ha) = self.object(std::slice::from_ref(&g.operands[0]), depth + 1)?;

@@ -144,7 +144,7 @@ impl CsgPrim {
         let found = object.nearest_nested(&query, f32::INFINITY, s);
         s.ray_id = outer_id;
         let mut hit = found?;
-        let entering = object.geometry.enters(&hit, &query, &s.paths);
+        let entering = object.geometry.enters(&hit, &query, &s.paths, s.time);
         hit.t += start;
         Some(Crossing { hit, entering })
     }

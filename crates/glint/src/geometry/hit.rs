@@ -178,16 +178,18 @@ impl Hit {
 pub struct SceneHit {
     pub hit: Hit,
     pub path: HitPath,
+    /// The time of the ray that found it (where moving instances were).
+    pub time: f32,
 }
 
 impl SceneHit {
-    pub fn new(hit: Hit, paths: &PathArena) -> SceneHit {
+    pub fn new(hit: Hit, paths: &PathArena, time: f32) -> SceneHit {
         let path = if hit.path.is_empty() {
             HitPath::EMPTY
         } else {
             HitPath::of(hit.path, paths)
         };
-        SceneHit { hit, path }
+        SceneHit { hit, path, time }
     }
 
     /// A hit on a primitive of the queried geometry itself.
@@ -198,6 +200,7 @@ impl SceneHit {
                 ..hit
             },
             path: HitPath::EMPTY,
+            time: 0.0,
         }
     }
 }
@@ -253,7 +256,7 @@ mod tests {
             path: kept,
             ..Hit::new(1.0, PrimId::new(PrimKind::Sphere, 0), 0.0, 0.0, 0)
         };
-        let scene_hit = SceneHit::new(hit, &paths);
+        let scene_hit = SceneHit::new(hit, &paths, 0.0);
         paths.clear();
         // Taken out of the arena: still whole after it is cleared.
         let steps: Vec<_> = scene_hit.path.outer_to_inner().collect();

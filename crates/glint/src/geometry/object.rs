@@ -26,7 +26,7 @@ impl CompiledObject {
     pub fn nearest(&self, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<SceneHit> {
         s.paths.clear();
         let hit = self.nearest_nested(ray, t_max, s)?;
-        Some(SceneHit::new(hit, &s.paths))
+        Some(SceneHit::new(hit, &s.paths, s.time))
     }
 
     /// `nearest` as part of an enclosing query (an instance's object, a

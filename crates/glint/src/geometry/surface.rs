@@ -24,7 +24,7 @@ impl Geometry {
         if hit.path.is_empty() {
             return self.flat_surface(&hit.hit, ray);
         }
-        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, false)
+        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, false, hit.time)
     }
 
     /// `surface` for a hit on a primitive of this geometry itself, the
@@ -33,7 +33,7 @@ impl Geometry {
     fn flat_surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
         match self.classic_surface(hit, ray.at(hit.t)) {
             Some((s, surface)) => point_of(s, s.point, bound_surface(surface), hit.csg_entering),
-            None => self.surface_at(hit, std::iter::empty(), ray, false),
+            None => self.surface_at(hit, std::iter::empty(), ray, false, 0.0),
         }
     }
 
@@ -116,7 +116,7 @@ impl Geometry {
 
     /// As `surface`, with the primitive's uv and its directions.
     pub fn surface_with_uv(&self, hit: &SceneHit, ray: &Ray) -> SurfacePoint {
-        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, true)
+        self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, true, hit.time)
     }
 
     /// As `surface_with_uv`, with the textures on the hit's path applied
@@ -133,7 +133,7 @@ impl Geometry {
         default: &Surface,
         gloss: (f32, f32),
     ) -> (SurfacePoint, Surface, bool) {
-        let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
+        let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray, hit.time);
         let (mut s, surface) = leaf
             .geometry
             .leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
@@ -166,8 +166,8 @@ impl Geometry {
             gloss: DVec2::new(gloss.0 as f64, gloss.1 as f64),
         };
         for instance in leaf.frames.iter().rev() {
-            s = instance.surface_to_outer(&s);
-            th.prim_to_model = *instance.transform() * th.prim_to_model;
+            s = instance.surface_to_outer(&s, hit.time);
+            th.prim_to_model = instance.transform_at(hit.time) * th.prim_to_model;
             if let Some(list) = instance.textures() {
                 th.point = wide(s.point);
                 th.normal = wide(s.shading_normal);
@@ -193,12 +193,13 @@ impl Geometry {
         mut path: impl Iterator<Item = PathStep>,
         ray: &Ray,
         want_uv: bool,
+        time: f32,
     ) -> SurfacePoint {
         let Some(outermost) = path.next() else {
             let (s, surface) = self.leaf_surface(hit, ray, hit.t, want_uv);
             return point_of(s, s.point, bound_surface(surface), hit.csg_entering);
         };
-        let leaf = self.descend(hit, std::iter::once(outermost).chain(path), ray);
+        let leaf = self.descend(hit, std::iter::once(outermost).chain(path), ray, time);
         let (geometry, ray, t, bound, frames) =
             (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
         let (s, surface) = geometry.leaf_surface(hit, &ray, t, want_uv);
@@ -206,7 +207,7 @@ impl Geometry {
         let mut s = s;
         // Back out, innermost first.
         for instance in frames.iter().rev() {
-            s = instance.surface_to_outer(&s);
+            s = instance.surface_to_outer(&s, time);
         }
         point_of(
             s,
@@ -217,12 +218,13 @@ impl Geometry {
     }
 
     /// Follows a hit's path down to the geometry of its primitive, moving
-    /// the ray (and the hit's distance) into each level.
+    /// the ray (of time `time`) and the hit's distance into each level.
     fn descend<'g>(
         &'g self,
         hit: &Hit,
         path: impl Iterator<Item = PathStep>,
         ray: &Ray,
+        time: f32,
     ) -> Leaf<'g> {
         let mut leaf = Leaf {
             geometry: self,
@@ -239,7 +241,7 @@ impl Geometry {
                         break;
                     };
                     leaf.bound = bound_surface(instance.surface()).or(leaf.bound);
-                    if let Some((inner, scale)) = instance.ray_to_object(&leaf.ray) {
+                    if let Some((inner, scale)) = instance.ray_to_object(&leaf.ray, time) {
                         leaf.ray = inner;
                         leaf.t *= scale;
                     }
@@ -262,11 +264,11 @@ impl Geometry {
     /// Rayshade 11.4): spheres and boxes ask whether the ray starts outside
     /// them, every other primitive answers by the sign of the direction
     /// against its geometric normal (a sign no transform changes).
-    pub(crate) fn enters(&self, hit: &Hit, ray: &Ray, paths: &PathArena) -> bool {
+    pub(crate) fn enters(&self, hit: &Hit, ray: &Ray, paths: &PathArena, time: f32) -> bool {
         if let Some(e) = hit.csg_entering {
             return e;
         }
-        let leaf = self.descend(hit, paths.outer_to_inner(hit.path), ray);
+        let leaf = self.descend(hit, paths.outer_to_inner(hit.path), ray, time);
         let g = leaf.geometry;
         let i = hit.prim.index();
         match hit.prim.kind() {

@@ -26,6 +26,7 @@ impl PixelJob<'_> {
     /// Sample `cell` of pixel `(x, y)`.
     pub fn trace_sample(&self, x: u32, y: u32, cell: u32, state: &mut TraceState) -> Color {
         state.sample = self.sampler.stream(x, y, cell);
+        state.scratch.time = state.sample.time as f32;
         let (px, py) = self.sampler.position(x, y, cell);
         let ray = if self.eye.has_lens() {
             let lens = state.sample.in_stratum_signed();

@@ -5,8 +5,10 @@
 //! (3.1): camera, lights, surfaces and primitives stay as they are, so an
 //! instance still shares its object's geometry at every frame.
 //!
-//! The shutter (motion blur within a frame) is the stochastic renderer's;
-//! a frame here is what a shutter of 0 shows: everything at its start.
+//! With the shutter open (`shutter` > 0), a frame keeps its time-varying
+//! object transforms: the geometry moves them to each ray's time within
+//! the shutter (motion blur); texture transforms are taken at the
+//! frame's start.
 
 use std::fmt;
 
@@ -81,12 +83,30 @@ impl Scene {
         failure.map_or(Ok(()), Err)
     }
 
-    /// The scene as frame `frame` shows it, every transform still.
+    /// Whether the shutter is open: rays spread over a time interval.
+    pub fn has_shutter(&self) -> bool {
+        self.options.shutter.is_some_and(|s| s > 0.0)
+    }
+
+    /// The times the shutter of the scene's frame is open, when it is.
+    pub fn shutter_interval(&self) -> Option<(f64, f64)> {
+        let start = self.frame_time(self.options.frame);
+        self.options
+            .shutter
+            .filter(|s| *s > 0.0)
+            .map(|s| (start, start + s))
+    }
+
+    /// The scene as frame `frame` shows it, every transform still at the
+    /// frame's start, but for object transforms under an open shutter,
+    /// which keep their motion (with their start value).
     pub fn at_frame(&self, frame: u32) -> Result<Scene, FrameError> {
         let time = self.frame_time(frame);
         let mut scene = self.clone();
+        scene.options.frame = frame;
+        let moving = self.has_shutter();
         let mut failure = None;
-        let mut settle = |t: &mut Transform| {
+        let mut settle = |t: &mut Transform, object: bool| {
             if t.animated.is_none() || failure.is_some() {
                 return;
             }
@@ -94,7 +114,11 @@ impl Scene {
                 Ok(matrix) => {
                     *t = Transform {
                         matrix,
-                        animated: None,
+                        animated: if moving && object {
+                            t.animated.take()
+                        } else {
+                            None
+                        },
                     }
                 }
                 Err(e) => {
@@ -133,14 +157,18 @@ fn instance_transforms(i: &Instance) -> impl Iterator<Item = &Transform> {
     std::iter::once(&i.transform).chain(i.textures.iter().map(|t| &t.transform))
 }
 
-fn visit_mut(node: &mut Node, f: &mut impl FnMut(&mut Transform)) {
+/// Every transform under `node`, told whether it is an object's (true)
+/// or a texture's.
+fn visit_mut(node: &mut Node, f: &mut impl FnMut(&mut Transform, bool)) {
     match node {
         Node::Primitive(_) => {}
         Node::Aggregate(a) => a.children.iter_mut().for_each(|c| visit_mut(c, f)),
         Node::Csg(c) => c.operands.iter_mut().for_each(|o| visit_mut(o, f)),
         Node::Instance(i) => {
-            f(&mut i.transform);
-            i.textures.iter_mut().for_each(|t| f(&mut t.transform));
+            f(&mut i.transform, true);
+            i.textures
+                .iter_mut()
+                .for_each(|t| f(&mut t.transform, false));
         }
     }
 }
@@ -227,6 +255,23 @@ mod tests {
         assert_eq!(translation(&a.children[0]), DVec3::new(0.5, 3.0, 0.0));
         // The scene itself is left as it was.
         assert!(s.is_animated());
+    }
+
+    #[test]
+    fn under_an_open_shutter_a_frame_keeps_its_object_motion() {
+        let mut s = Scene::default();
+        s.options.shutter = Some(0.5);
+        s.options.frame_length = Some(2.0);
+        s.world = vec![sliding(2.0)];
+        let f1 = s.at_frame(1).unwrap();
+        assert!(f1.is_animated() && f1.options.frame == 1);
+        let Node::Instance(i) = &f1.world[0] else {
+            panic!("an instance")
+        };
+        // The still value is the frame's start (time 2), the motion kept.
+        assert_eq!(i.transform.matrix.translation, DVec3::new(4.0, 1.0, 0.0));
+        assert_eq!(f1.shutter_interval(), Some((2.0, 2.5)));
+        assert_eq!(Scene::default().shutter_interval(), None);
     }
 
     #[test]

@@ -32,6 +32,9 @@ pub struct SceneOptions {
     pub start_time: Option<f64>,
     pub frame_length: Option<f64>,
     pub shutter: Option<f64>,
+    /// The frame this scene shows (`Scene::at_frame` sets it; 0 else): its
+    /// shutter opens at that frame's start time.
+    pub frame: u32,
     /// Rayshade's `window xmin xmax ymin ymax` (rows from the bottom).
     pub window: Option<[u32; 4]>,
     /// `crop left right bottom top`.

@@ -253,13 +253,6 @@ impl<'a> Parser<'a> {
         }
     }
 
-    /// A warning given once per read for each `kind`.
-    pub fn warn_once(&mut self, kind: &'static str, offset: usize, message: impl AsRef<str>) {
-        if self.once.insert(kind) {
-            self.warn_at(offset, message);
-        }
-    }
-
     /// An advisory given once per read for each `kind`.
     pub fn advise_once(&mut self, kind: &'static str, offset: usize, message: impl AsRef<str>) {
         if self.once.insert(kind) {

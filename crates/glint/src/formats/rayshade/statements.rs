@@ -28,7 +28,6 @@ pub struct View {
     window: Option<([i64; 4], usize)>,
     background: Option<Color>,
     frames: Option<(u32, usize)>,
-    shutter: Option<(f64, usize)>,
 }
 
 /// `crop` as kept: clamped to 0..1 and each pair sorted, as Rayshade does
@@ -265,7 +264,6 @@ impl Parser<'_> {
             Kw::Shutter => {
                 let s = self.real("shutter")?;
                 self.b.options().shutter = Some(s);
-                self.view.shutter = Some((s, at));
             }
             _ => {}
         }
@@ -401,13 +399,6 @@ impl Parser<'_> {
                 ));
             }
             self.b.options().window = Some(w.map(|x| x as u32));
-        }
-        if let Some((s, o)) = v.shutter.filter(|s| s.0 > 0.0) {
-            self.warn_once(
-                "shutter",
-                o,
-                format!("motion blur (shutter {s}) is not rendered yet: each frame shows the scene at its start time"),
-            );
         }
         let background = v.background.unwrap_or(Color::ZERO);
         self.b.view(&camera);

@@ -243,11 +243,8 @@ fn time_varying_transforms_are_animated() {
         DVec3::new(4.0, 0.0, 0.0)
     );
     assert!(warnings("frames 3 frames 2").is_empty());
-    let w = warnings("frames 3 shutter 0.5 frames 2 shutter 0.25");
-    assert_eq!(
-        w,
-        vec!["t.ray:1:31: warning: motion blur (shutter 0.25) is not rendered yet: each frame shows the scene at its start time"]
-    );
+    // Motion blur renders: no warning.
+    assert!(warnings("frames 3 shutter 0.5 frames 2 shutter 0.25").is_empty());
 }
 
 #[test]
