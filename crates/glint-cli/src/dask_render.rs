@@ -143,6 +143,14 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
         (args.modes.checkpoint.is_some(), "--checkpoint"),
         (args.camera.is_some(), "--camera"),
         (args.eye.is_some(), "--eye"),
+        (
+            args.aperture.is_some() || args.focal_distance.is_some(),
+            "--aperture and --focal-distance",
+        ),
+        (
+            args.trace.contrast.is_some() || args.trace.filter.is_some() || args.trace.no_jitter,
+            "--contrast, --filter and --no-jitter",
+        ),
     ];
     match refused.iter().find(|(used, _)| *used) {
         Some((_, what)) => {

@@ -34,6 +34,15 @@ pub struct TraceOptions {
     /// Samples per pixel: stratified and jittered, seeded (ignored with --spd; default 1, Rayshade scenes n² for their `sample n`, else 9)
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
+    /// Adaptive supersampling: one sample a pixel, all of them where neighbours differ by more than R,G,B (Rayshade's contrast; default for Rayshade scenes 0.2,0.15,0.3), or off to sample every pixel fully (the default for other scenes)
+    #[arg(long, value_name = "R,G,B|off", value_parser = parse_contrast)]
+    pub contrast: Option<Contrast>,
+    /// Pixel filter the samples spread over: box or gauss, with an optional width in pixels (box:1 by default, gauss:1.8)
+    #[arg(long, value_name = "box|gauss[:WIDTH]", value_parser = parse_filter)]
+    pub filter: Option<glint::render::PixelFilter>,
+    /// Put each sample at its sub-cell's corner instead of jittering it (Rayshade's nojitter)
+    #[arg(long)]
+    pub no_jitter: bool,
     /// Seed of the sample jitter
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -165,6 +174,58 @@ fn parse_scale(s: &str) -> Result<f32, String> {
 }
 
 /// `NAME=VALUE`, or `NAME` for the value 1 (as cpp's -D).
+/// `--contrast`: thresholds, or `None` for off (a type of its own, as
+/// clap reads a bare `Option<Option<_>>` as an optional value).
+#[derive(Clone, Copy, Debug)]
+pub struct Contrast(pub Option<glint::Color>);
+
+fn parse_contrast(s: &str) -> Result<Contrast, String> {
+    if s == "off" {
+        return Ok(Contrast(None));
+    }
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f32>()
+                .ok()
+                .filter(|v| v.is_finite() && *v >= 0.0)
+        })
+        .collect::<Option<_>>()
+        .ok_or_else(|| format!("'{s}' is not off nor three numbers R,G,B of 0 or more"))?;
+    match v.as_slice() {
+        [r, g, b] => Ok(Contrast(Some(glint::Color::new(*r, *g, *b)))),
+        [c] => Ok(Contrast(Some(glint::Color::splat(*c)))),
+        _ => Err(format!(
+            "'{s}' is not off nor three numbers R,G,B of 0 or more"
+        )),
+    }
+}
+
+fn parse_filter(s: &str) -> Result<glint::render::PixelFilter, String> {
+    let (kind, width) = match s.split_once(':') {
+        Some((k, w)) => (k, Some(w)),
+        None => (s, None),
+    };
+    let kind = match kind {
+        "box" => glint::scene::Filter::Box,
+        "gauss" => glint::scene::Filter::Gauss,
+        _ => return Err(format!("unknown filter '{kind}': box or gauss")),
+    };
+    let width = match width {
+        None => None,
+        Some(w) => match w.parse::<f64>() {
+            Ok(w) if w > 0.0 && w <= 16.0 => Some(w),
+            _ => {
+                return Err(format!(
+                    "the filter width '{w}' is not a number of pixels above 0 and at most 16"
+                ))
+            }
+        },
+    };
+    Ok(glint::render::PixelFilter::rayshade(kind, width))
+}
+
 fn parse_accel(s: &str) -> Result<AccelKind, String> {
     s.parse().map_err(|e: glint::Error| e.to_string())
 }
@@ -332,6 +393,9 @@ impl TraceOptions {
                 spd: self.spd,
                 max_depth: self.max_depth,
                 samples: self.samples,
+                contrast: self.contrast.map(|c| c.0),
+                filter: self.filter,
+                jitter: self.no_jitter.then_some(false),
                 seed: self.seed,
                 two_sided: self.two_sided,
                 threads: self.threads,

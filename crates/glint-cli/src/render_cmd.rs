@@ -26,6 +26,12 @@ pub struct RenderArgs {
     /// Replace the scene's view (any format; meshes are otherwise framed automatically): eye and look-at point, optionally the up vector and the field of view in degrees (vertical for NFF and meshes, horizontal for Rayshade), points as X,Y,Z; e.g. --camera 10,5,8:0,0,0:0,0,1:40
     #[arg(long, value_name = "EYE:LOOK[:UP[:FOV]]", value_parser = glint::scene::CameraOverride::parse)]
     pub camera: Option<glint::scene::CameraOverride>,
+    /// Depth of field: the half-width of the camera's square lens, in scene units (Rayshade's aperture; 0 for a pinhole)
+    #[arg(long, value_name = "A", value_parser = parse_length)]
+    pub aperture: Option<f32>,
+    /// With a lens: the distance at which the picture is sharp (default: the scene's focaldist, else the distance to the look-at point)
+    #[arg(long, value_name = "F", value_parser = parse_length)]
+    pub focal_distance: Option<f32>,
     /// Output image; the format follows the extension (.png, .ppm, .pgm, .pfm, .exr, .rle; default glint.png). With --stereo the eyes go to OUT-left.EXT and OUT-right.EXT
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -156,6 +162,12 @@ fn render_frame(
     // The camera as asked: --camera's, then moved to one eye.
     if let Some(camera) = &args.camera {
         camera.apply(&mut scene.camera);
+    }
+    if let Some(a) = args.aperture {
+        scene.camera.aperture = a;
+    }
+    if let Some(f) = args.focal_distance {
+        scene.camera.focal_distance = Some(f);
     }
     let mut settings = args.trace.settings(&scene, scheme);
     settings.mode = args.modes.mode;
@@ -313,5 +325,13 @@ fn parse_separation(s: &str) -> Result<f32, String> {
     match s.trim().parse::<f32>() {
         Ok(d) if d.is_finite() && d > 0.0 => Ok(d),
         _ => Err(format!("'{s}' is not a positive eye separation")),
+    }
+}
+
+/// A finite distance of 0 or more.
+fn parse_length(s: &str) -> Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("'{s}' is not a distance of 0 or more")),
     }
 }

@@ -1,0 +1,105 @@
+//! `glint render --contrast`, `--filter`, `--no-jitter`, `--aperture` and
+//! `--focal-distance` as a user meets them: what each changes (counted in
+//! the statistics, or seen in the picture) and the values refused.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use std::path::Path;
+
+fn glint() -> Command {
+    Command::cargo_bin("glint").unwrap()
+}
+
+/// A 24 × 24 Rayshade scene: a sphere on a plane, 3 × 3 samples.
+const SCENE: &str = "eyep 0 -6 2 lookp 0 0 0 up 0 0 1 fov 40 screen 24 24 sample 3\n\
+    light 1 point 3 -4 5\n\
+    plane 0 0 -1 0 0 1\n\
+    sphere 1 0 0 0\n";
+
+fn eye_rays(dir: &Path, args: &[&str]) -> u64 {
+    let json = dir.join("s.json");
+    glint()
+        .arg("render")
+        .arg(dir.join("s.ray"))
+        .args(["-q", "-o"])
+        .arg(dir.join("o.ppm"))
+        .arg("--stats-json")
+        .arg(&json)
+        .args(args)
+        .assert()
+        .success();
+    let stats: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+    stats["rays"]["eye"].as_u64().unwrap()
+}
+
+fn pixels(dir: &Path) -> Vec<u8> {
+    std::fs::read(dir.join("o.ppm")).unwrap()
+}
+
+#[test]
+fn contrast_decides_how_many_pixels_get_all_their_samples() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.ray"), SCENE).unwrap();
+    // Every pixel fully: 24 · 24 · 9.
+    assert_eq!(eye_rays(dir.path(), &["--contrast", "off"]), 24 * 24 * 9);
+    // Rayshade's default thresholds refine edges only; a lower threshold
+    // refines more, and a threshold of 2 (never exceeded) only the
+    // picture's border, on top of one first sample a pixel.
+    let default = eye_rays(dir.path(), &[]);
+    let low = eye_rays(dir.path(), &["--contrast", "0.01"]);
+    let never = eye_rays(dir.path(), &["--contrast", "2,2,2"]);
+    let border = 4 * 23;
+    assert_eq!(never, 24 * 24 + border * 8);
+    assert!(
+        never < default && default < low && low <= 24 * 24 * 9,
+        "{never} {default} {low}"
+    );
+}
+
+#[test]
+fn filter_jitter_and_lens_change_the_picture() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.ray"), SCENE).unwrap();
+    let picture = |args: &[&str]| {
+        eye_rays(dir.path(), args);
+        pixels(dir.path())
+    };
+    let plain = picture(&[]);
+    assert_eq!(
+        plain,
+        picture(&[]),
+        "the same settings give the same picture"
+    );
+    for args in [
+        &["--filter", "gauss"][..],
+        &["--filter", "box:2"],
+        &["--no-jitter"],
+        &["--aperture", "0.3"],
+        &["--aperture", "0.3", "--focal-distance", "3"],
+    ] {
+        assert_ne!(plain, picture(args), "{args:?}");
+    }
+    // A lens of 0 is a pinhole.
+    assert_eq!(plain, picture(&["--aperture", "0"]));
+}
+
+#[test]
+fn bad_sampling_values_are_refused_by_name() {
+    for (args, message) in [
+        (&["--contrast", "1,2"][..], "is not off nor three numbers"),
+        (&["--contrast=-1,0,0"], "is not off nor three numbers"),
+        (&["--filter", "tent"], "unknown filter 'tent'"),
+        (&["--filter", "gauss:0"], "the filter width '0'"),
+        (&["--aperture=-1"], "is not a distance of 0 or more"),
+        (&["--focal-distance", "x"], "is not a distance of 0 or more"),
+    ] {
+        glint()
+            .args(["render", "spd:tetra:1", "-o", "never.png"])
+            .args(args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(message));
+        assert!(!Path::new("never.png").exists());
+    }
+}
