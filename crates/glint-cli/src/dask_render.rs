@@ -164,13 +164,13 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
 /// (the workers' working directories are their own), `spd:` as given.
 fn scene_for_workers(scene: Option<&str>) -> glint::Result<String> {
     Ok(match scene {
-        None => "spd:balls".to_string(),
+        None => crate::source::DEFAULT_SCENE.to_string(),
         Some("-") => {
             return Err(Error::Invalid(
                 "--dask: the workers cannot read standard input; name the scene's file".to_string(),
             ))
         }
-        Some(s) if s.starts_with("spd:") => s.to_string(),
+        Some(s) if s.starts_with("spd:") || s == glint::formats::showcase::NAME => s.to_string(),
         Some(s) => absolute(Path::new(s)),
     })
 }

@@ -7,7 +7,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
-    /// NFF or Rayshade (.ray) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF or Rayshade (.ray) file, - for NFF on standard input, spd:NAME[:SIZE], or glint:showcase, glint's own scene (the default)
     pub scene: Option<String>,
     #[command(flatten)]
     pub reading: ReadOptions,

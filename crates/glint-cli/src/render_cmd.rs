@@ -21,7 +21,7 @@ use crate::source;
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// NFF, Rayshade (.ray) or mesh (.off, .obj, .ply) file, - for NFF on standard input, or spd:NAME[:SIZE] (default: spd:balls)
+    /// NFF, Rayshade (.ray) or mesh (.off, .obj, .ply) file, - for NFF on standard input, spd:NAME[:SIZE], or glint:showcase, glint's own scene (the default)
     pub scene: Option<String>,
     /// Replace the scene's view (any format; meshes are otherwise framed automatically): eye and look-at point, optionally the up vector and the field of view in degrees (vertical for NFF and meshes, horizontal for Rayshade), points as X,Y,Z; e.g. --camera 10,5,8:0,0,0:0,0,1:40
     #[arg(long, value_name = "EYE:LOOK[:UP[:FOV]]", value_parser = glint::scene::CameraOverride::parse)]

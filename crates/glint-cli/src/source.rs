@@ -1,11 +1,11 @@
 //! Where a scene comes from: the library's `formats::load` reads any scene
-//! name; with none named, `render` and `info` use `spd:balls` (the
-//! sphereflake).
+//! name; with none named, `render` and `info` use glint's own showcase
+//! (`glint:showcase`, built in).
 
 use glint::formats::load::{LoadOptions, Loaded};
 
 /// What `render` and `info` use when no scene is named.
-pub const DEFAULT_SCENE: &str = "spd:balls";
+pub const DEFAULT_SCENE: &str = glint::formats::showcase::NAME;
 
 pub fn load(source: Option<&str>, options: &LoadOptions) -> glint::Result<Loaded> {
     glint::formats::load::load(source.unwrap_or(DEFAULT_SCENE), options)

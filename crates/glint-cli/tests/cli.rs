@@ -25,7 +25,16 @@ fn ppm_output_and_size_override() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("small.ppm");
     glint()
-        .args(["render", "--width", "40", "--height", "30", "--quiet", "-o"])
+        .args([
+            "render",
+            "spd:balls",
+            "--width",
+            "40",
+            "--height",
+            "30",
+            "--quiet",
+            "-o",
+        ])
         .arg(&out)
         .assert()
         .success();
@@ -79,12 +88,53 @@ fn scene_from_standard_input() {
 }
 
 #[test]
+fn with_no_scene_render_draws_the_built_in_showcase() {
+    let dir = tempfile::tempdir().unwrap();
+    glint()
+        .current_dir(dir.path())
+        .args([
+            "render",
+            "--width",
+            "48",
+            "--height",
+            "30",
+            "-q",
+            "--stats-json",
+            "s.json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("s.json")).unwrap()).unwrap();
+    assert_eq!(v["scene"], "glint:showcase");
+    assert!(
+        v["rays"]["refract"].as_u64().unwrap() > 0,
+        "the lens refracts"
+    );
+    assert!(dir.path().join("glint.png").exists());
+    // The same scene by name, for info.
+    glint()
+        .args(["info", "glint:showcase"])
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("480"));
+}
+
+#[test]
 fn stats_json_has_the_schema_keys() {
     let dir = tempfile::tempdir().unwrap();
     let json_path = dir.path().join("stats.json");
     glint()
         .current_dir(dir.path())
-        .args(["render", "--width", "64", "--height", "48", "--stats-json"])
+        .args([
+            "render",
+            "spd:balls",
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--stats-json",
+        ])
         .arg(&json_path)
         .assert()
         .success();
@@ -150,7 +200,15 @@ fn stats_report_is_readable_and_says_what_the_json_says() {
     let json = dir.path().join("stats.json");
     let out = glint()
         .current_dir(dir.path())
-        .args(["render", "--width", "32", "--height", "24", "--stats"])
+        .args([
+            "render",
+            "spd:balls",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--stats",
+        ])
         .arg("--stats-json")
         .arg(&json)
         .assert()
@@ -305,7 +363,7 @@ fn unwritable_output_exits_1() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("missing").join("x.png");
     glint()
-        .args(["render", "--width", "8", "--height", "8", "-o"])
+        .args(["render", "spd:balls", "--width", "8", "--height", "8", "-o"])
         .arg(&out)
         .assert()
         .code(1)
@@ -320,6 +378,7 @@ fn grid_and_shadow_cache_statistics_in_json_and_text() {
         .current_dir(dir.path())
         .args([
             "render",
+            "spd:balls",
             "--width",
             "64",
             "--height",
@@ -360,7 +419,15 @@ fn grid_and_shadow_cache_statistics_in_json_and_text() {
     // Without a cache there is no cache section, and the settings say off.
     glint()
         .current_dir(dir.path())
-        .args(["render", "--width", "16", "--height", "12", "--quiet"])
+        .args([
+            "render",
+            "spd:balls",
+            "--width",
+            "16",
+            "--height",
+            "12",
+            "--quiet",
+        ])
         .args(["--accel", "grid", "--grid-density", "2", "--stats-json"])
         .arg(&json_path)
         .assert()
@@ -371,7 +438,15 @@ fn grid_and_shadow_cache_statistics_in_json_and_text() {
     assert!(v["grid"]["cells"].as_u64().unwrap() >= 1);
     glint()
         .current_dir(dir.path())
-        .args(["render", "--width", "32", "--height", "24", "--stats"])
+        .args([
+            "render",
+            "spd:balls",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--stats",
+        ])
         .args(["--accel", "grid", "--shadow-cache", "object"])
         .assert()
         .success()
@@ -702,7 +777,15 @@ fn slab_hierarchy_reports_its_section_and_the_same_rays_as_the_bvh() {
         let json_path = dir.path().join(format!("{accel}.json"));
         let out = glint()
             .current_dir(dir.path())
-            .args(["render", "--width", "64", "--height", "48", "--quiet"])
+            .args([
+                "render",
+                "spd:balls",
+                "--width",
+                "64",
+                "--height",
+                "48",
+                "--quiet",
+            ])
             .args(["--accel", accel, "--stats", "--stats-json"])
             .arg(&json_path)
             .assert()

@@ -1,6 +1,7 @@
 //! The one entry point for reading a scene: `load` picks the reader from
 //! the name — `spd:NAME[:SIZE]` for a Standard Procedural Database
-//! generated in memory, `-` for NFF on standard input, a file by its
+//! generated in memory, `glint:showcase` for glint's own built-in scene,
+//! `-` for NFF on standard input, a file by its
 //! extension (`.ray` Rayshade, `.off`, `.obj` and `.ply` meshes, anything
 //! else NFF) — and times it. Front ends only call this.
 
@@ -50,6 +51,7 @@ pub struct Loaded {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SceneFormat {
     Spd,
+    Showcase,
     Nff,
     Rayshade,
     Off,
@@ -61,6 +63,9 @@ impl SceneFormat {
     pub fn of(source: &str) -> SceneFormat {
         if source.starts_with("spd:") {
             return SceneFormat::Spd;
+        }
+        if source == super::showcase::NAME {
+            return SceneFormat::Showcase;
         }
         let extension = Path::new(source)
             .extension()
@@ -80,6 +85,10 @@ pub fn load(source: &str, options: &LoadOptions) -> crate::Result<Loaded> {
     let start = Instant::now();
     let (scene, warnings) = match SceneFormat::of(source) {
         SceneFormat::Spd => (generate(&source["spd:".len()..])?, Vec::new()),
+        SceneFormat::Showcase => {
+            let read = super::showcase::read(options)?;
+            (read.scene, read.warnings)
+        }
         SceneFormat::Rayshade => {
             let read = super::rayshade::read_path(Path::new(source), options)?;
             (read.scene, read.warnings)

@@ -23,3 +23,4 @@ pub mod printf_g;
 pub mod rayshade;
 pub mod rayshade_write;
 pub mod rle;
+pub mod showcase;
