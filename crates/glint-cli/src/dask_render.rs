@@ -73,6 +73,17 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
             "include": trace.reading.include.iter().map(|p| absolute(p)).collect::<Vec<_>>(),
             "strict": trace.reading.strict,
             "lenient": trace.reading.lenient,
+            "contrast": trace.contrast.map(|c| match c.0 {
+                None => json!("off"),
+                Some(c) => json!([c.x, c.y, c.z]),
+            }),
+            "filter": trace.filter.map(|f| format!("{}:{}", match f.kind {
+                glint::scene::Filter::Box => "box",
+                glint::scene::Filter::Gauss => "gauss",
+            }, f.width)),
+            "jitter": trace.no_jitter.then_some(false),
+            "aperture": args.aperture,
+            "focal_distance": args.focal_distance,
         },
     });
     // A range of frames is a task a frame (each frame whole); one frame,
@@ -143,14 +154,6 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
         (args.modes.checkpoint.is_some(), "--checkpoint"),
         (args.camera.is_some(), "--camera"),
         (args.eye.is_some(), "--eye"),
-        (
-            args.aperture.is_some() || args.focal_distance.is_some(),
-            "--aperture and --focal-distance",
-        ),
-        (
-            args.trace.contrast.is_some() || args.trace.filter.is_some() || args.trace.no_jitter,
-            "--contrast, --filter and --no-jitter",
-        ),
     ];
     match refused.iter().find(|(used, _)| *used) {
         Some((_, what)) => {

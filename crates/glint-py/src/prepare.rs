@@ -24,8 +24,8 @@ use crate::progress::PyProgress;
 use crate::scene::PyScene;
 use crate::{image_array, read};
 
-/// The default scene of `glint render`: the sphereflake.
-const DEFAULT_SCENE: &str = "spd:balls";
+/// The default scene of `glint render`: glint's showcase.
+const DEFAULT_SCENE: &str = glint::formats::showcase::NAME;
 
 /// A scene ready to trace with fixed options: `render` it as often as
 /// wanted, whole or a window at a time, from any thread.
@@ -83,11 +83,83 @@ fn trace_options(
 /// Where the scene is seen from and when: `frame`, `camera` (the CLI's
 /// `--camera EYE:LOOK[:UP[:FOV]]`), `eye` ("left" or "right", one eye of a
 /// stereo pair `eye_separation` apart, else the scene's eyesep).
+/// `aperture` and `focal_distance` give the camera a lens (the CLI's
+/// `--aperture` and `--focal-distance`).
 pub struct View {
     pub frame: Option<u32>,
     pub camera: Option<String>,
     pub eye: Option<String>,
     pub eye_separation: Option<f32>,
+    pub aperture: Option<f32>,
+    pub focal_distance: Option<f32>,
+}
+
+/// A distance keyword: finite and 0 or more.
+fn length(name: &str, v: Option<f32>) -> PyResult<Option<f32>> {
+    match v {
+        Some(d) if !(d.is_finite() && d >= 0.0) => Err(PyValueError::new_err(format!(
+            "{name}: {d} is not a distance of 0 or more"
+        ))),
+        _ => Ok(v),
+    }
+}
+
+/// `contrast=`: "off", one threshold, or three (r, g, b), each 0 or more.
+fn contrast_of(v: &Bound<'_, PyAny>) -> PyResult<Option<glint::Color>> {
+    let bad =
+        || PyValueError::new_err("contrast: expected 'off', a number or (r, g, b), each 0 or more");
+    if let Ok(s) = v.extract::<String>() {
+        return if s == "off" { Ok(None) } else { Err(bad()) };
+    }
+    let c = if let Ok(x) = v.extract::<f32>() {
+        glint::Color::splat(x)
+    } else {
+        match v.extract::<Vec<f32>>().map_err(|_| bad())?.as_slice() {
+            [r, g, b] => glint::Color::new(*r, *g, *b),
+            _ => return Err(bad()),
+        }
+    };
+    if !(c.is_finite() && c.min_element() >= 0.0) {
+        return Err(bad());
+    }
+    Ok(Some(c))
+}
+
+/// `filter=`: "box" or "gauss", "KIND:WIDTH", or (kind, width in pixels).
+fn filter_of(v: &Bound<'_, PyAny>) -> PyResult<glint::render::PixelFilter> {
+    let bad_width = |w: &str| {
+        PyValueError::new_err(format!("filter: the width {w:?} is not a number of pixels"))
+    };
+    let (kind, width) = match v.extract::<String>() {
+        Ok(k) => match k.split_once(':') {
+            Some((k, w)) => (
+                k.to_string(),
+                Some(w.parse::<f64>().map_err(|_| bad_width(w))?),
+            ),
+            None => (k, None),
+        },
+        Err(_) => {
+            let (k, w) = v.extract::<(String, f64)>().map_err(|_| {
+                PyValueError::new_err("filter: expected 'box', 'gauss' or (kind, width)")
+            })?;
+            (k, Some(w))
+        }
+    };
+    let kind = match kind.as_str() {
+        "box" => glint::scene::Filter::Box,
+        "gauss" => glint::scene::Filter::Gauss,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "filter: {other:?} is not 'box' or 'gauss'"
+            )))
+        }
+    };
+    if let Some(w) = width.filter(|w| !(*w > 0.0 && *w <= 16.0)) {
+        return Err(PyValueError::new_err(format!(
+            "filter: the width {w} is not above 0 and at most 16 pixels"
+        )));
+    }
+    Ok(glint::render::PixelFilter::rayshade(kind, width))
 }
 
 impl View {
@@ -96,6 +168,12 @@ impl View {
             let camera = glint::scene::CameraOverride::parse(text)
                 .map_err(|e| PyValueError::new_err(format!("camera: {e}")))?;
             camera.apply(&mut scene.camera);
+        }
+        if let Some(a) = self.aperture {
+            scene.camera.aperture = a;
+        }
+        if let Some(f) = self.focal_distance {
+            scene.camera.focal_distance = Some(f);
         }
         let eye = match self.eye.as_deref() {
             None => {
@@ -280,7 +358,8 @@ impl PyPrepared {
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", mode = "full", window = None, progress = None, stats = false,
     defines = None, include = None, strict = false, lenient = false, frame = None,
-    camera = None, eye = None, eye_separation = None
+    camera = None, eye = None, eye_separation = None, contrast = None, filter = None,
+    jitter = None, aperture = None, focal_distance = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -312,6 +391,11 @@ pub fn render<'py>(
     camera: Option<String>,
     eye: Option<String>,
     eye_separation: Option<f32>,
+    contrast: Option<&Bound<'py, PyAny>>,
+    filter: Option<&Bound<'py, PyAny>>,
+    jitter: Option<bool>,
+    aperture: Option<f32>,
+    focal_distance: Option<f32>,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_progress(py, &progress)?;
     // One way in: render is prepare, then one trace.
@@ -341,6 +425,11 @@ pub fn render<'py>(
         camera,
         eye,
         eye_separation,
+        contrast,
+        filter,
+        jitter,
+        aperture,
+        focal_distance,
     )?;
     prepared.trace(py, window_of(window), progress, stats)
 }
@@ -353,7 +442,8 @@ pub fn render<'py>(
     samples = None, max_depth = None, seed = 0, accel = "bvh", shadow_cache = "off",
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", mode = "full", defines = None, include = None, strict = false, lenient = false,
-    frame = None, camera = None, eye = None, eye_separation = None
+    frame = None, camera = None, eye = None, eye_separation = None, contrast = None,
+    filter = None, jitter = None, aperture = None, focal_distance = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn prepare(
@@ -382,8 +472,13 @@ pub fn prepare(
     camera: Option<String>,
     eye: Option<String>,
     eye_separation: Option<f32>,
+    contrast: Option<&Bound<'_, PyAny>>,
+    filter: Option<&Bound<'_, PyAny>>,
+    jitter: Option<bool>,
+    aperture: Option<f32>,
+    focal_distance: Option<f32>,
 ) -> PyResult<PyPrepared> {
-    let trace = trace_options(
+    let mut trace = trace_options(
         spd,
         threads,
         width,
@@ -400,12 +495,17 @@ pub fn prepare(
         triangle_test,
         mode,
     )?;
+    trace.overrides.contrast = contrast.map(contrast_of).transpose()?;
+    trace.overrides.filter = filter.map(filter_of).transpose()?;
+    trace.overrides.jitter = jitter;
     let reading = load_options(defines, include, strict, lenient)?;
     let view = View {
         frame,
         camera,
         eye,
         eye_separation,
+        aperture: length("aperture", aperture)?,
+        focal_distance: length("focal_distance", focal_distance)?,
     };
     prepare_scene(py, scene, &trace, &reading, &view)
 }

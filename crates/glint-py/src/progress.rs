@@ -2,7 +2,8 @@
 //! worker threads: each call takes the GIL for itself (the render runs
 //! with it released). An exception in the callable stops further calls
 //! and is raised when the render returns; the render itself goes on, as
-//! nothing can stop a tile half-way.
+//! nothing can stop a tile half-way. Calls are made one at a time, in
+//! the order of the counts they report.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -31,13 +32,17 @@ impl PyProgress {
         self.failure.lock().ok()?.take()
     }
 
-    fn call(&self, done: usize) {
+    /// Calls the callable with the count `done` gives, taken under the
+    /// lock that orders the calls: so the counts it sees only go up.
+    fn call(&self, done: impl FnOnce() -> usize) {
         let Some(callback) = &self.callback else {
+            done();
             return;
         };
         let Ok(mut failure) = self.failure.lock() else {
             return;
         };
+        let done = done();
         if failure.is_some() {
             return;
         }
@@ -53,11 +58,10 @@ impl PyProgress {
 impl glint::render::Progress for PyProgress {
     fn start(&self, tiles: usize) {
         self.total.store(tiles, Ordering::SeqCst);
-        self.call(0);
+        self.call(|| 0);
     }
 
     fn tile_done(&self, _rays: u64) {
-        let done = self.done.fetch_add(1, Ordering::SeqCst) + 1;
-        self.call(done);
+        self.call(|| self.done.fetch_add(1, Ordering::SeqCst) + 1);
     }
 }

@@ -130,16 +130,7 @@ sphere shiny 0.3 0 0 0 scale 2 1 1 translate -0.5 -1 1.5
 def file_form(tmp_path, text, name="scene.ray"):
     path = tmp_path / name
     path.write_text(text)
-    with pytest.warns(UserWarning) if "area" in text or "extended" in text else _nothing():
-        return glint.load(str(path))
-
-
-class _nothing:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
+    return glint.load(str(path))
 
 
 @pytest.mark.parametrize("build, text", [

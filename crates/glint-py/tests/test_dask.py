@@ -111,6 +111,12 @@ def test_the_command_line_renders_on_the_cluster_byte_for_byte(client, dask_cli,
     dask_cli("render", ray, "--bit-depth", "16", "-q", "-o", local)
     dask_cli("render", ray, "--bit-depth", "16", "--dask", address, "-o", remote)
     assert remote.read_bytes() == local.read_bytes()
+    # Adaptive sampling, the filter and the lens reach them too.
+    sampling = ["--contrast", "0.05", "--filter", "gauss", "--aperture", "0.1", "--no-jitter"]
+    dask_cli("render", ray, *sampling, "-q", "-o", local)
+    run = dask_cli("render", ray, *sampling, "--dask", address, "--tiles", "5", "-o", remote)
+    assert run.returncode == 0, run.stderr
+    assert remote.read_bytes() == local.read_bytes()
 
 
 def test_the_command_line_names_what_goes_wrong_on_the_cluster(client, dask_cli, tmp_path):

@@ -20,6 +20,9 @@ from conftest import read_ppm
         ("spd:balls", ["--spd"]),
         ("spd:gears", ["--spd", "--accel", "grid", "--shadow-cache", "voxel"]),
         ("spd:teapot", ["--two-sided", "--samples", "4", "--seed", "3"]),
+        ("glint:showcase", ["--contrast", "0.1,0.1,0.1", "--filter", "gauss:1.5"]),
+        ("glint:showcase", ["--contrast", "off", "--samples", "4", "--no-jitter"]),
+        ("glint:showcase", ["--aperture", "0.2", "--focal-distance", "9"]),
     ],
 )
 def test_images_are_the_command_lines(cli, tmp_path, scene, options):
@@ -30,10 +33,18 @@ def test_images_are_the_command_lines(cli, tmp_path, scene, options):
     args = iter(options)
     for flag in args:
         name = flag[2:].replace("-", "_")
+        if name == "no_jitter":
+            kwargs["jitter"] = False
+            continue
         kwargs[name] = True if name in ("spd", "two_sided") else next(args)
     for key in ("samples", "seed"):
         if key in kwargs:
             kwargs[key] = int(kwargs[key])
+    for key in ("aperture", "focal_distance"):
+        if key in kwargs:
+            kwargs[key] = float(kwargs[key])
+    if kwargs.get("contrast", "off") != "off":
+        kwargs["contrast"] = tuple(float(c) for c in kwargs["contrast"].split(","))
     img = glint.render(scene, **kwargs)
     assert img.shape == (height, width, 3) and img.dtype == np.float32
     assert glint.to_uint8(img).tobytes() == pixels
@@ -72,7 +83,8 @@ def test_progress_is_told_every_tile():
     total = seen[0][1]
     assert total == 16  # 16 × 16 pixel tiles
     assert seen[0] == (0, total) and seen[-1] == (total, total)
-    assert sorted(d for d, _ in seen) == list(range(total + 1))
+    # One call a tile, in order, whichever thread finished it.
+    assert [d for d, _ in seen] == list(range(total + 1))
 
 
 def test_an_exception_in_progress_is_raised():
@@ -151,6 +163,13 @@ def test_a_missing_file_is_file_not_found(tmp_path):
         ({"grid_res": 8}, "grid_res"),
         ({"polygons": "fan"}, "polygons"),
         ({"window": (0, 0, 99, 4), "width": 8, "height": 8}, "window"),
+        ({"contrast": "on"}, "contrast"),
+        ({"contrast": (1, 2)}, "contrast"),
+        ({"contrast": -1}, "contrast"),
+        ({"filter": "tent"}, "filter"),
+        ({"filter": ("gauss", 0)}, "filter"),
+        ({"aperture": -1.0}, "aperture"),
+        ({"focal_distance": float("nan")}, "focal_distance"),
     ],
 )
 def test_bad_values_are_value_errors_naming_the_option(kwargs, name):
