@@ -35,6 +35,17 @@ for ray in "$data"/rayshade/*.ray; do
     # render_tiny: an odd first byte picks Rayshade.
     { printf '1'; cat "$ray"; } > "corpus/render_tiny/$name"
 done
+# glint's showcase (soft shadows, glass, fog), and a scene with every
+# other stochastic effect: a lens, an extended light, gloss, motion blur.
+cp ../crates/glint/src/formats/showcase.ray corpus/rayshade/
+{ printf '1'; cat ../crates/glint/src/formats/showcase.ray; } > corpus/render_tiny/showcase.ray
+stochastic='aperture 0.2 focaldist 6 sample 2 filter gauss contrast 0.1 0.1 0.1 shutter 0.5
+light 1 extended 0.5 2 -3 4 light 1 area 0 0 5 1 0 5 2 0 1 5 2
+atmosphere mist 1 1 1 5 5 5 0 1 fog .5 .5 .5 9 9 9
+sphere 1 0 0 0 translate (time) 0 0 texture gloss 0.7
+plane 0 0 -1 0 0 1'
+printf '%s\n' "$stochastic" > corpus/rayshade/stochastic.ray
+{ printf '1'; printf '%s\n' "$stochastic"; } > corpus/render_tiny/stochastic.ray
 # Inputs that use the sandbox's files (fuzz/sandbox).
 printf '#include "inc.ray"\nheightfield hf.bin\n' > corpus/rayshade/sandbox.ray
 cp corpus/rayshade/sandbox.ray corpus/rayshade_preprocess/

@@ -1,6 +1,9 @@
 //! Whatever parses is rendered at 4 × 4 pixels, one sample, depth 2, with
-//! every acceleration scheme. The first byte picks the reader (even: NFF,
-//! odd: Rayshade); the rest is the scene.
+//! every acceleration scheme, then once more with the hierarchy at 2 × 2
+//! samples, adaptively (Rayshade scenes), so that the stochastic paths
+//! (adaptive refinement, filters, lens, soft shadows, motion) run too.
+//! The first byte picks the reader (even: NFF, odd: Rayshade); the rest is
+//! the scene.
 //!
 //! The schemes must agree on which eye rays hit something: they run the
 //! same primitive tests on the same rays (tests/grid.rs asserts the same
@@ -51,6 +54,7 @@ fuzz_target!(|data: &[u8]| {
     };
     let mut eye_hits = Vec::new();
     let mut moderate = true;
+    let mut hierarchy = None;
     for scheme in SCHEMES {
         let prepared = match PreparedScene::from_scene(
             &scene,
@@ -70,6 +74,18 @@ fuzz_target!(|data: &[u8]| {
         let bounds = prepared.root().bounds;
         moderate &= (bounds.max - bounds.min).max_element() <= AGREE_EXTENT;
         eye_hits.push(out.counters.eye_hit);
+        if scheme == AccelKind::Bvh {
+            hierarchy = Some(prepared);
+        }
+    }
+    if let Some(prepared) = hierarchy {
+        let sampled = RenderSettings {
+            samples: 4,
+            ..settings.clone()
+        };
+        if let Ok(out) = prepared.render(&sampled, None, &NoProgress) {
+            assert_eq!(out.image.pixels.len(), 16);
+        }
     }
     assert!(
         !moderate || eye_hits.iter().all(|&n| n == eye_hits[0]),
