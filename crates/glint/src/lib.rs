@@ -6,6 +6,7 @@
 //! The library never prints and never exits; errors are `glint::Error`.
 
 pub mod accel;
+pub mod compare;
 pub mod error;
 pub mod formats;
 pub mod geometry;
