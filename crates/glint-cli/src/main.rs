@@ -16,6 +16,7 @@ macro_rules! outln {
 
 mod animate_cmd;
 mod bench_cmd;
+mod compare_cmd;
 mod convert_cmd;
 mod dask_render;
 mod frame_args;
@@ -56,6 +57,8 @@ enum Command {
     Info(info_cmd::InfoArgs),
     /// Convert an image to another format (.png, .ppm, .pgm, .pfm, .exr, .rle)
     Convert(convert_cmd::ConvertArgs),
+    /// Compare two images of one size: PSNR, largest difference, background mask agreement
+    Compare(compare_cmd::CompareArgs),
     /// Combine a left and a right eye's images into an anaglyph
     Stereo(stereo_cmd::StereoArgs),
     /// Play frames back as one animated GIF or PNG
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => bench_cmd::run(a),
         Command::Info(a) => info_cmd::run(a),
         Command::Convert(a) => convert_cmd::run(a),
+        Command::Compare(a) => compare_cmd::run(a),
         Command::Stereo(a) => stereo_cmd::run(a),
         Command::Animate(a) => animate_cmd::run(a),
     };
