@@ -112,8 +112,11 @@ fn text(c: &Comparison) -> String {
         psnr_text(c.psnr_db),
         c.max_difference
     );
-    if let Some(mask) = c.mask_agreement {
-        outln!(out, "background mask agreement {mask:.2} %");
+    if let (Some(mask), Some((a, b))) = (c.mask_agreement, c.background_share) {
+        outln!(
+            out,
+            "background mask agreement {mask:.2} % (background: {a:.2} % of A, {b:.2} % of B)"
+        );
     }
     out
 }
@@ -133,6 +136,7 @@ fn json_line(args: &CompareArgs, c: &Comparison) -> String {
         "max_difference": c.max_difference,
         "background": args.background.map(|b| b.to_array()),
         "mask_agreement_percent": c.mask_agreement,
+        "background_percent": c.background_share.map(|(a, b)| [a, b]),
     });
     format!("{value}\n")
 }

@@ -142,7 +142,7 @@ fn background_mask_agreement_at_full_resolution() {
         .assert()
         .success()
         .stdout(predicate::str::ends_with(
-            "background mask agreement 96.88 %\n",
+            "background mask agreement 96.88 % (background: 100.00 % of A, 96.88 % of B)\n",
         ));
     glint()
         .arg("compare")
@@ -153,6 +153,9 @@ fn background_mask_agreement_at_full_resolution() {
         .success()
         .stdout(predicate::str::contains(
             r#""mask_agreement_percent":100.0"#,
+        ))
+        .stdout(predicate::str::contains(
+            r#""background_percent":[100.0,100.0]"#,
         ));
 }
 

@@ -61,6 +61,10 @@ pub struct Comparison {
     /// Percentage of pixels that both images call background, or both
     /// not, when a background was given.
     pub mask_agreement: Option<f64>,
+    /// Percentage of each image's pixels that are background: where
+    /// neither shows any (a scene closed by a floor or walls), agreement
+    /// is 100 % and says nothing.
+    pub background_share: Option<(f64, f64)>,
 }
 
 /// Compares two images of the same size.
@@ -95,9 +99,18 @@ pub fn compare(a: &Image, b: &Image, options: &CompareOptions) -> Result<Compari
         .map(|(x, y)| (x - y) * (x - y))
         .sum::<f64>()
         / da.len() as f64;
-    let mask_agreement = options
-        .background
-        .map(|c| mask_agreement(&la, &lb, background_levels(c)));
+    let masks = options.background.map(|c| {
+        let levels = background_levels(c);
+        (mask(&la, levels), mask(&lb, levels))
+    });
+    let percent = |count: usize| 100.0 * count as f64 / a.pixels.len() as f64;
+    let mask_agreement = masks
+        .as_ref()
+        .map(|(ma, mb)| percent(ma.iter().zip(mb).filter(|(p, q)| p == q).count()));
+    let background_share = masks.as_ref().map(|(ma, mb)| {
+        let count = |m: &[bool]| percent(m.iter().filter(|&&p| p).count());
+        (count(ma), count(mb))
+    });
     Ok(Comparison {
         width: a.width,
         height: a.height,
@@ -106,6 +119,7 @@ pub fn compare(a: &Image, b: &Image, options: &CompareOptions) -> Result<Compari
         psnr_db: psnr(mse),
         max_difference,
         mask_agreement,
+        background_share,
     })
 }
 
@@ -157,15 +171,11 @@ pub fn is_background(pixel: &[u8], levels: [i32; 3]) -> bool {
         .all(|(&v, l)| (i32::from(v) - l).abs() <= 1)
 }
 
-/// Percentage of pixels two interleaved RGB rasters classify alike.
-fn mask_agreement(a: &[u8], b: &[u8], levels: [i32; 3]) -> f64 {
-    let pixels = a.len() / 3;
-    let alike = a
-        .chunks_exact(3)
-        .zip(b.chunks_exact(3))
-        .filter(|(p, q)| is_background(p, levels) == is_background(q, levels))
-        .count();
-    100.0 * alike as f64 / pixels as f64
+/// Which pixels of an interleaved RGB raster are the background.
+fn mask(rgb: &[u8], levels: [i32; 3]) -> Vec<bool> {
+    rgb.chunks_exact(3)
+        .map(|p| is_background(p, levels))
+        .collect()
 }
 
 #[cfg(test)]
@@ -186,7 +196,7 @@ mod tests {
             (c.mse, c.psnr_db, c.max_difference),
             (0.0, f64::INFINITY, 0)
         );
-        assert_eq!(c.mask_agreement, None);
+        assert_eq!((c.mask_agreement, c.background_share), (None, None));
     }
 
     #[test]
@@ -241,6 +251,7 @@ mod tests {
         };
         let c = compare(&a, &b, &options).unwrap();
         assert_eq!(c.mask_agreement, Some(75.0));
+        assert_eq!(c.background_share, Some((100.0, 75.0)));
     }
 
     #[test]
