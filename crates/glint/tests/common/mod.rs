@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod rayshade;
 pub mod small_scenes;
 
 use std::path::{Path, PathBuf};

@@ -1,0 +1,147 @@
+//! glint's renders of Rayshade 4.0's complete examples against Rayshade's
+//! own pictures (tests/data/rayshade/reference, made by Rayshade at each
+//! file's own settings): each example is rendered by the library at its
+//! file's own settings and compared with `glint::compare`, the computation
+//! behind `glint compare` and docs/rayshade.md. The two renderers sample
+//! differently (Rayshade adaptively, jittered from its own random numbers;
+//! its noise tables are machine-dependent, spec 13.3), so the pictures
+//! cannot be equal; what must hold is that the same pixels show the
+//! background (≥ 98 % agree, at full resolution) and that the pictures are
+//! close once sampling noise is averaged out (PSNR ≥ 30 dB after a 4×4 box
+//! downsample; two runs of Rayshade itself with different seeds are 33–66
+//! dB apart). ashtray, balls, csg and glass show no background at all
+//! (a floor or walls fill the frame), so there the mask agrees trivially
+//! and the PSNR is what bites; blob, boxball, mtv and planet show 1–70 %.
+//!
+//! To look at glint's renders: GLINT_RAYSHADE_RENDERS=DIR writes them.
+
+mod common;
+
+use std::path::Path;
+
+use common::rayshade::{data, example, stand_in, EXAMPLES};
+use common::small_scenes::run;
+use glint::accel::AccelKind;
+use glint::compare::{compare, CompareOptions, Comparison};
+use glint::formats::image::read_image;
+use glint::RenderSettings;
+
+const MIN_MASK_PERCENT: f64 = 98.0;
+const MIN_PSNR_DB: f64 = 30.0;
+
+/// The slow examples are drawn with 2×2 samples a pixel instead of their
+/// own 3×3, to keep the test near ten seconds rather than forty on two
+/// cores (glass alone took 25 s at 3×3). They pass either way; measured
+/// with the release build: glass 48.4 dB at 3×3, 46.7 at 2×2, 38.4 at 1;
+/// csg 49.1, 48.6, 47.5; masks 100 % at every rate.
+const REDUCED_SAMPLES: [(&str, u32); 2] = [("csg", 4), ("glass", 4)];
+
+/// Renders `name` at its own settings (but `REDUCED_SAMPLES`) and
+/// compares it with Rayshade's.
+fn against_reference(name: &str) -> Comparison {
+    let scene = example(name);
+    let mut settings = RenderSettings::for_scene(&scene);
+    if let Some(&(_, samples)) = REDUCED_SAMPLES.iter().find(|(n, _)| *n == name) {
+        settings.samples = samples;
+    }
+    let (image, _) = run(&scene, &settings, AccelKind::Bvh);
+    if let Ok(dir) = std::env::var("GLINT_RAYSHADE_RENDERS") {
+        let _ = glint::formats::image::write_image(
+            &image,
+            &Path::new(&dir).join(format!("{name}.png")),
+        );
+    }
+    let reference = read_image(&data().join(format!("reference/{name}.png"))).unwrap();
+    let options = CompareOptions {
+        downsample: 4,
+        background: Some(scene.background),
+    };
+    compare(&image, &reference, &options).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn check(name: &str) {
+    let c = against_reference(name);
+    let mask = c.mask_agreement.unwrap();
+    assert!(
+        mask >= MIN_MASK_PERCENT && c.psnr_db >= MIN_PSNR_DB,
+        "{name}: background masks agree on {mask:.2} % (at least {MIN_MASK_PERCENT}), \
+         PSNR {:.1} dB after a 4×4 downsample (at least {MIN_PSNR_DB})",
+        c.psnr_db
+    );
+}
+
+#[test]
+fn ashtray() {
+    check("ashtray");
+}
+
+#[test]
+fn balls() {
+    check("balls");
+}
+
+#[test]
+fn blob() {
+    check("blob");
+}
+
+#[test]
+fn boxball() {
+    check("boxball");
+}
+
+#[test]
+fn csg() {
+    check("csg");
+}
+
+#[test]
+fn glass() {
+    check("glass");
+}
+
+#[test]
+fn mtv() {
+    check("mtv");
+}
+
+#[test]
+fn planet() {
+    check("planet");
+}
+
+/// Every complete example has a test above and a reference picture.
+#[test]
+fn every_example_has_its_reference() {
+    for name in EXAMPLES {
+        let path = data().join(format!("reference/{name}.png"));
+        let reference = read_image(&path).unwrap_or_else(|e| panic!("{e}"));
+        let scene = example(name);
+        assert_eq!(
+            (reference.width, reference.height),
+            (scene.camera.width, scene.camera.height),
+            "{name}"
+        );
+    }
+}
+
+/// The committed stand-in is the picture the references were made with
+/// (README): R = x, G = 255 − y (y from the top), B = 255 on the even
+/// squares of a 32-pixel checkerboard.
+#[test]
+fn the_stand_in_texture_is_the_one_described() {
+    let image = read_image(&stand_in()).unwrap();
+    assert_eq!((image.width, image.height), (256, 256));
+    let rgb = image.to_rgb8();
+    for y in 0..256usize {
+        for x in 0..256usize {
+            let blue = if (x / 32 + y / 32) % 2 == 0 { 255 } else { 0 };
+            let at = (y * 256 + x) * 3;
+            assert_eq!(
+                rgb[at..at + 3],
+                [x as u8, 255 - y as u8, blue],
+                "pixel ({x}, {y})"
+            );
+        }
+    }
+}
