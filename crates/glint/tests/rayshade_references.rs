@@ -29,21 +29,12 @@ use glint::RenderSettings;
 const MIN_MASK_PERCENT: f64 = 98.0;
 const MIN_PSNR_DB: f64 = 30.0;
 
-/// The slow examples are drawn with 2×2 samples a pixel instead of their
-/// own 3×3, to keep the test near ten seconds rather than forty on two
-/// cores (glass alone took 25 s at 3×3). They pass either way; measured
-/// with the release build: glass 48.4 dB at 3×3, 46.7 at 2×2, 38.4 at 1;
-/// csg 49.1, 48.6, 47.5; masks 100 % at every rate.
-const REDUCED_SAMPLES: [(&str, u32); 2] = [("csg", 4), ("glass", 4)];
 
-/// Renders `name` at its own settings (but `REDUCED_SAMPLES`) and
-/// compares it with Rayshade's.
+/// Renders `name` at its own settings (adaptive, up to 3 × 3 samples, as
+/// Rayshade rendered it) and compares it with Rayshade's.
 fn against_reference(name: &str) -> Comparison {
     let scene = example(name);
-    let mut settings = RenderSettings::for_scene(&scene);
-    if let Some(&(_, samples)) = REDUCED_SAMPLES.iter().find(|(n, _)| *n == name) {
-        settings.samples = samples;
-    }
+    let settings = RenderSettings::for_scene(&scene);
     let (image, _) = run(&scene, &settings, AccelKind::Bvh);
     if let Ok(dir) = std::env::var("GLINT_RAYSHADE_RENDERS") {
         let _ = glint::formats::image::write_image(
