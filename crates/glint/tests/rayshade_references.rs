@@ -29,7 +29,6 @@ use glint::RenderSettings;
 const MIN_MASK_PERCENT: f64 = 98.0;
 const MIN_PSNR_DB: f64 = 30.0;
 
-
 /// Renders `name` at its own settings (adaptive, up to 3 × 3 samples, as
 /// Rayshade rendered it) and compares it with Rayshade's.
 fn against_reference(name: &str) -> Comparison {

@@ -23,6 +23,29 @@ mod options;
 mod prim_id;
 mod simple;
 mod surface;
+
+/// The normal a piece of a polygon is intersected with: the polygon's
+/// (its first corner's), so that the pieces of a flat polygon are one
+/// flat surface; but a piece whose corners lie off the plane that normal
+/// gives (a polygon that is not flat, as made-up or mangled input can
+/// be) keeps its own, so that its hits lie on it and inside its bounds.
+/// Off by more than a millionth of the piece's size: the digits SPD files
+/// print keep a flat polygon within that.
+fn planar_normal([a, b, c]: [Vec3; 3], normal: Vec3) -> Vec3 {
+    let n = normal.normalize_or_zero();
+    let size = (b - a).abs().max((c - a).abs()).max_element();
+    let off = n.dot(b - a).abs().max(n.dot(c - a).abs());
+    if off <= 1e-6 * size {
+        return normal;
+    }
+    let own = (b - a).cross(c - a);
+    if own.dot(normal) < 0.0 {
+        -own
+    } else {
+        own
+    }
+}
+
 #[cfg(test)]
 mod tests;
 
@@ -257,7 +280,7 @@ impl Geometry {
         shading: Option<[Vec3; 3]>,
         surface: u32,
     ) -> Option<PrimBox> {
-        let badouel = Triangle::with_normal(a, b, c, normal)?;
+        let badouel = Triangle::with_normal(a, b, c, planar_normal([a, b, c], normal))?;
         let front = badouel.normal();
         let flat = shading.is_none();
         let index = if flat {
