@@ -5,7 +5,7 @@
 //! its innermost holder's). Texture coordinates cost a few transcendental
 //! functions, so they are worked out only when asked for.
 
-use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint};
+use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint, MAX_NESTING};
 use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
@@ -163,7 +163,7 @@ impl Geometry {
             ray_dir: wide(leaf.ray.dir),
             prim_to_model: DAffine3::IDENTITY,
         };
-        for instance in leaf.frames.iter().rev() {
+        for instance in leaf.frames.inner_to_outer() {
             s = instance.surface_to_outer(&s);
             th.prim_to_model = *instance.transform() * th.prim_to_model;
             if let Some(list) = instance.textures() {
@@ -203,7 +203,7 @@ impl Geometry {
         let object_point = s.point;
         let mut s = s;
         // Back out, innermost first.
-        for instance in frames.iter().rev() {
+        for instance in frames.inner_to_outer() {
             s = instance.surface_to_outer(&s);
         }
         point_of(
@@ -227,7 +227,7 @@ impl Geometry {
             ray: *ray,
             t: hit.t,
             bound: None,
-            frames: Vec::new(),
+            frames: Frames::default(),
         };
         for step in path {
             let geometry = leaf.geometry;
@@ -361,5 +361,29 @@ struct Leaf<'g> {
     ray: Ray,
     t: f32,
     bound: Option<u32>,
-    frames: Vec<&'g InstancePrim>,
+    frames: Frames<'g>,
+}
+
+/// The instances on a hit's path, outermost first, kept in place: a path
+/// holds at most `MAX_NESTING` steps, and a heap list here cost a
+/// `malloc` and a `free` per CSG crossing and per shaded hit.
+#[derive(Default)]
+struct Frames<'g> {
+    len: usize,
+    at: [Option<&'g InstancePrim>; MAX_NESTING],
+}
+
+impl<'g> Frames<'g> {
+    fn push(&mut self, instance: &'g InstancePrim) {
+        // `descend` takes at most `MAX_NESTING` steps.
+        if let Some(slot) = self.at.get_mut(self.len) {
+            *slot = Some(instance);
+            self.len += 1;
+        }
+    }
+
+    /// Innermost first.
+    fn inner_to_outer(&self) -> impl Iterator<Item = &'g InstancePrim> + '_ {
+        self.at[..self.len].iter().rev().flatten().copied()
+    }
 }
