@@ -14,7 +14,7 @@ use glam::{DAffine3, DVec2, DVec3};
 use crate::math::{Ray, Vec3};
 use crate::scene::Surface;
 use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
-use crate::texture::TextureHit;
+use crate::texture::{TextureHit, TextureList};
 
 impl Geometry {
     /// Point, normals and surface of a hit found along `ray` (in the space
@@ -133,9 +133,15 @@ impl Geometry {
         default: &Surface,
     ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray);
+        // Most hits of a textured scene have no texture on their path (the
+        // glass in `glass.ray`, every shadow crossing of it) and few
+        // textures read uv: its transcendentals are paid only for those.
+        let lists = || leaf.frames.inner_to_outer().filter_map(|i| i.textures());
+        let textured = lists().next().is_some();
+        let want_uv = lists().any(TextureList::reads_uv);
         let (mut s, surface) = leaf
             .geometry
-            .leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
+            .leaf_surface(&hit.hit, &leaf.ray, leaf.t, want_uv);
         let smooth = s.shading_normal != s.geometric_normal;
         // Textures see the normal already turned to face the ray, as in
         // Rayshade (its sign is the same in every space); it is turned
@@ -152,6 +158,17 @@ impl Geometry {
             .and_then(|id| surfaces.get(id as usize))
             .unwrap_or(default)
             .clone();
+        if !textured {
+            for instance in leaf.frames.inner_to_outer() {
+                s = instance.surface_to_outer(&s);
+            }
+            s.shading_normal *= side;
+            return (
+                point_of(s, object_point, bound, hit.hit.csg_entering),
+                surf,
+                smooth,
+            );
+        }
         let wide = |v: Vec3| DVec3::new(v.x as f64, v.y as f64, v.z as f64);
         let mut th = TextureHit {
             point: wide(s.point),

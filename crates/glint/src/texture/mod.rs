@@ -311,6 +311,15 @@ impl TextureList {
         Ok(Some(TextureList { textures: out }))
     }
 
+    /// Whether some texture here reads the hit's uv or its directions
+    /// (the mapped ones); the others see only the point, the normal and
+    /// the ray.
+    pub fn reads_uv(&self) -> bool {
+        self.textures
+            .iter()
+            .any(|t| matches!(t.kind, Kind::Stripe { .. } | Kind::Image(_)))
+    }
+
     /// Applies every texture in order to `surf` and `hit.normal`.
     pub fn apply(&self, hit: &mut TextureHit, surf: &mut Surface) {
         for t in &self.textures {
