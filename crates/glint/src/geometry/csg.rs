@@ -78,10 +78,21 @@ impl CsgPrim {
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn intersect(&self, index: u32, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
         s.counters.csg_tests += 1;
-        let mut next = [self.crossing(0, ray, 0.0, s), self.crossing(1, ray, 0.0, s)];
+        // An intersection or difference has no surface where A has none
+        // left, an intersection none where B has none left: B is not asked
+        // at all when A is missed, as in Rayshade, and the walk stops
+        // there instead of going through B's remaining crossings, none of
+        // which could be a boundary.
+        let a = self.crossing(0, ray, 0.0, s);
+        if a.is_none() && self.op != CsgOp::Union {
+            return None;
+        }
+        let mut next = [a, self.crossing(1, ray, 0.0, s)];
         for _ in 0..MAX_CROSSINGS {
             let pick = match (&next[0], &next[1]) {
                 (None, None) => return None,
+                (Some(_), None) if self.op == CsgOp::Intersection => return None,
+                (None, Some(_)) if self.op != CsgOp::Union => return None,
                 (Some(_), None) => 0,
                 (None, Some(_)) => 1,
                 (Some(a), Some(b)) => {
