@@ -99,8 +99,9 @@ fn value_table() -> [f64; VALUES] {
     v
 }
 
-/// §5: the lattice hash, reduced to the 8 bits the noise uses.
-#[inline]
+/// §5: the lattice hash, reduced to the 8 bits the noise uses, as the
+/// spec writes it (`cell` shares its inner lookups between corners).
+#[cfg(test)]
 fn hash(t: &Tables, a: i32, b: i32, c: i32) -> usize {
     let p = &t.perm;
     let h =
@@ -139,17 +140,6 @@ fn axis(x: f64) -> Axis {
 /// A corner (cx, cy, cz), each 0 (lower) or 1 (upper).
 type Corner = [usize; 3];
 
-const NOISE_ORDER: [Corner; 8] = [
-    [0, 0, 0],
-    [1, 0, 0],
-    [0, 1, 0],
-    [1, 1, 0],
-    [0, 0, 1],
-    [1, 0, 1],
-    [0, 1, 1],
-    [1, 1, 1],
-];
-
 const DNOISE_ORDER: [Corner; 8] = [
     [0, 0, 0],
     [1, 0, 0],
@@ -161,29 +151,66 @@ const DNOISE_ORDER: [Corner; 8] = [
     [0, 0, 1],
 ];
 
-/// A corner's weight, hash and offsets.
-#[inline]
-fn corner(t: &Tables, a: &[Axis; 3], c: Corner) -> (f64, usize, [f64; 3]) {
-    let [x, y, z] = a;
-    let w = (x.weight[c[0]] * y.weight[c[1]]) * z.weight[c[2]];
-    let h = hash(t, x.cell[c[0]], y.cell[c[1]], z.cell[c[2]]);
-    (w, h, [x.offset[c[0]], y.offset[c[1]], z.offset[c[2]]])
+/// The eight corners of a lattice cell: hash, weight and offsets, indexed
+/// [cx][cy][cz]. The hash of §5 nests three lookups, so the two x lookups
+/// and four xy lookups are shared by the corners that have them, 14
+/// lookups instead of 24; the weight keeps its product order (x·y)·z.
+struct Cell {
+    hash: [[[usize; 2]; 2]; 2],
+    weight: [[[f64; 2]; 2]; 2],
+    offset: [[f64; 2]; 3],
 }
 
-#[inline]
+#[inline(always)]
+fn cell(t: &Tables, p: DVec3) -> Cell {
+    let [x, y, z] = [axis(p.x), axis(p.y), axis(p.z)];
+    let perm = &t.perm;
+    // Entries of the permutation are below 4096: masking them again
+    // changes nothing and lets the lookups go unchecked.
+    let at = |i: i32| perm[(i & 4095) as usize] as i32;
+    let mut hash = [[[0; 2]; 2]; 2];
+    let mut weight = [[[0.0; 2]; 2]; 2];
+    for i in 0..2 {
+        let px = at(x.cell[i]);
+        for j in 0..2 {
+            let pxy = at(px ^ (y.cell[j] & 4095));
+            let wxy = x.weight[i] * y.weight[j];
+            for k in 0..2 {
+                hash[i][j][k] = (at(pxy ^ (z.cell[k] & 4095)) & 255) as usize;
+                weight[i][j][k] = wxy * z.weight[k];
+            }
+        }
+    }
+    Cell {
+        hash,
+        weight,
+        offset: [x.offset, y.offset, z.offset],
+    }
+}
+
+#[inline(always)]
 fn term(v: &[f64; VALUES], base: usize, w: f64, d: [f64; 3]) -> f64 {
     w * (((v[base] * 0.5 + v[base + 1] * d[0]) + v[base + 2] * d[1]) + v[base + 3] * d[2])
 }
 
-/// Rayshade's `Noise3` (§6).
+/// Rayshade's `Noise3` (§6): the corners summed x fastest, then y, then z.
 pub fn noise(p: DVec3) -> f64 {
     let t = tables();
-    let a = [axis(p.x), axis(p.y), axis(p.z)];
+    let c = cell(t, p);
+    let o = &c.offset;
     let mut sum = 0.0;
-    for (k, &c) in NOISE_ORDER.iter().enumerate() {
-        let (w, h, d) = corner(t, &a, c);
-        let x = term(&t.values, h, w, d);
-        sum = if k == 0 { x } else { sum + x };
+    for k in 0..2 {
+        for j in 0..2 {
+            for i in 0..2 {
+                let x = term(
+                    &t.values,
+                    c.hash[i][j][k],
+                    c.weight[i][j][k],
+                    [o[0][i], o[1][j], o[2][k]],
+                );
+                sum = if i + j + k == 0 { x } else { sum + x };
+            }
+        }
     }
     sum
 }
@@ -192,10 +219,15 @@ pub fn noise(p: DVec3) -> f64 {
 /// and h + 8, in their own corner order.
 pub fn dnoise(p: DVec3) -> DVec3 {
     let t = tables();
-    let a = [axis(p.x), axis(p.y), axis(p.z)];
+    let c = cell(t, p);
+    let o = &c.offset;
     let mut sum = [0.0; 3];
-    for (k, &c) in DNOISE_ORDER.iter().enumerate() {
-        let (w, h, d) = corner(t, &a, c);
+    for (k, &[i, j, l]) in DNOISE_ORDER.iter().enumerate() {
+        let (h, w, d) = (
+            c.hash[i][j][l],
+            c.weight[i][j][l],
+            [o[0][i], o[1][j], o[2][l]],
+        );
         for (axis, s) in sum.iter_mut().enumerate() {
             let x = term(&t.values, h + 4 * axis, w, d);
             *s = if k == 0 { x } else { *s + x };
@@ -255,6 +287,27 @@ mod tests {
         let crcs: f64 = v.iter().map(|x| (x + 1.0) * 32768.0).sum();
         assert_eq!(crcs, 8627911.0);
         assert_eq!((v[266] + 1.0) * 32768.0, 7960.0);
+    }
+
+    #[test]
+    fn shared_lookups_give_each_corner_its_hash() {
+        let t = tables();
+        for p in [
+            DVec3::new(0.5, -2.25, 7.0),
+            DVec3::new(-4095.5, 4096.25, 1e5),
+            DVec3::new(-1e6, 3.0, -0.1),
+        ] {
+            let c = cell(t, p);
+            let a = [axis(p.x), axis(p.y), axis(p.z)];
+            for i in 0..2 {
+                for j in 0..2 {
+                    for k in 0..2 {
+                        let h = hash(t, a[0].cell[i], a[1].cell[j], a[2].cell[k]);
+                        assert_eq!(c.hash[i][j][k], h, "{p} corner {i}{j}{k}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
