@@ -339,7 +339,12 @@ impl Geometry {
                             .get(i)
                             .copied()
                             .unwrap_or(NO_SURFACE);
-                        (prim.surface(ray, &h), surface)
+                        let s = if want_uv {
+                            prim.surface(ray, &h)
+                        } else {
+                            prim.surface_without_uv(ray, &h)
+                        };
+                        (s, surface)
                     }
                     None => (flat(p, -ray.dir), NO_SURFACE),
                 }

@@ -88,6 +88,13 @@ impl Disc {
         let dpdv = q * (self.radius / dist);
         (Vec2::new(u, v), dpdu, dpdv)
     }
+
+    fn point_of(&self, ray: &Ray, hit: &PrimHit) -> Vec3 {
+        let p = ray.at(hit.t);
+        // Back onto the disc's plane, which `origin + t·dir` misses by
+        // rounding.
+        p - self.normal * (p - self.centre).dot(self.normal)
+    }
 }
 
 impl Primitive for Disc {
@@ -119,10 +126,7 @@ impl Primitive for Disc {
     }
 
     fn surface(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
-        let p = ray.at(hit.t);
-        // Back onto the disc's plane, which `origin + t·dir` misses by
-        // rounding.
-        let p = p - self.normal * (p - self.centre).dot(self.normal);
+        let p = self.point_of(ray, hit);
         let (uv, dpdu, dpdv) = self.uv_at(p);
         SurfaceInteraction {
             point: p,
@@ -132,6 +136,10 @@ impl Primitive for Disc {
             dpdu,
             dpdv,
         }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
+        SurfaceInteraction::flat(self.point_of(ray, hit), self.normal)
     }
 }
 

@@ -86,6 +86,13 @@ pub trait Primitive {
     /// The surface at `hit`, found along `ray` by `intersect`.
     fn surface(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction;
 
+    /// `surface` with uv and its directions left zero, for hits shaded
+    /// without textures and for CSG's question of which side a ray meets:
+    /// the kinds whose uv costs transcendentals skip them.
+    fn surface_without_uv(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
+        self.surface(ray, hit)
+    }
+
     /// Whether the primitive bounds a solid (usable as a CSG operand
     /// without a warning).
     fn is_closed(&self) -> bool {
@@ -129,6 +136,10 @@ impl<T: Primitive + ?Sized> Primitive for Box<T> {
 
     fn surface(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
         (**self).surface(ray, hit)
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
+        (**self).surface_without_uv(ray, hit)
     }
 
     fn is_closed(&self) -> bool {

@@ -103,6 +103,43 @@ impl Torus {
         let [x, y, a] = self.local;
         x * v.x + y * v.y + a * v.z
     }
+
+    /// The hit moved onto the tube, and its normal; what uv is made from.
+    fn tube_point(&self, ray: &Ray, hit: &PrimHit) -> TubePoint {
+        let big = self.swept_radius as f64;
+        let small = self.tube_radius as f64;
+        let p = ray.origin.as_dvec3() + ray.dir.as_dvec3() * hit.t as f64 - self.centre.as_dvec3();
+        let local = self.local_of(p);
+        let rho = local.x.hypot(local.y);
+        // The direction from the axis towards the point; on the axis itself
+        // (a tube wider than the hole) every direction is nearest, take u = 0.
+        let radial = if rho > 0.0 {
+            DVec3::new(local.x / rho, local.y / rho, 0.0)
+        } else {
+            DVec3::X
+        };
+        let from_circle = local - radial * big;
+        let n = from_circle.try_normalize().unwrap_or(radial);
+        // Projected onto the tube, so that secondary rays start on it.
+        let on_tube = radial * big + n * small;
+        TubePoint {
+            radial,
+            n,
+            on_tube,
+            point: (self.world_of(on_tube) + self.centre.as_dvec3()).as_vec3(),
+            normal: self.world_of(n).normalize_or(DVec3::Z).as_vec3(),
+        }
+    }
+}
+
+/// A hit on the torus in its own frame (radial direction, unit normal,
+/// point on the tube) and in the world's.
+struct TubePoint {
+    radial: DVec3,
+    n: DVec3,
+    on_tube: DVec3,
+    point: Vec3,
+    normal: Vec3,
 }
 
 impl Primitive for Torus {
@@ -174,24 +211,14 @@ impl Primitive for Torus {
     }
 
     fn surface(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
-        let big = self.swept_radius as f64;
         let small = self.tube_radius as f64;
-        let p = ray.origin.as_dvec3() + ray.dir.as_dvec3() * hit.t as f64 - self.centre.as_dvec3();
-        let local = self.local_of(p);
-        let rho = local.x.hypot(local.y);
-        // The direction from the axis towards the point; on the axis itself
-        // (a tube wider than the hole) every direction is nearest, take u = 0.
-        let radial = if rho > 0.0 {
-            DVec3::new(local.x / rho, local.y / rho, 0.0)
-        } else {
-            DVec3::X
-        };
-        let from_circle = local - radial * big;
-        let n = from_circle.try_normalize().unwrap_or(radial);
-        // Projected onto the tube, so that secondary rays start on it.
-        let on_tube = radial * big + n * small;
-        let point = (self.world_of(on_tube) + self.centre.as_dvec3()).as_vec3();
-        let normal = self.world_of(n).normalize_or(DVec3::Z).as_vec3();
+        let TubePoint {
+            radial,
+            n,
+            on_tube,
+            point,
+            normal,
+        } = self.tube_point(ray, hit);
 
         let u = turn_around(self.world_of(on_tube).as_vec3(), self.frame);
         // With α = 2πv the tube is ρ = R − r·cos α, z = −r·sin α, so the
@@ -210,6 +237,11 @@ impl Primitive for Torus {
             dpdu: self.world_of(dpdu).as_vec3(),
             dpdv: self.world_of(dpdv).as_vec3(),
         }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, hit: &PrimHit) -> SurfaceInteraction {
+        let t = self.tube_point(ray, hit);
+        SurfaceInteraction::flat(t.point, t.normal)
     }
 
     fn is_closed(&self) -> bool {
