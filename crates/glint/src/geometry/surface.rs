@@ -5,7 +5,7 @@
 //! its innermost holder's). Texture coordinates cost a few transcendental
 //! functions, so they are worked out only when asked for.
 
-use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint};
+use super::hit::{Hit, PathArena, PathStep, SceneHit, SurfacePoint, MAX_NESTING};
 use super::instance::InstancePrim;
 use super::prim_id::PrimKind;
 use super::{bound_surface, Geometry, NO_SURFACE};
@@ -14,7 +14,7 @@ use glam::{DAffine3, DVec2, DVec3};
 use crate::math::{Ray, Vec3};
 use crate::scene::Surface;
 use crate::shapes::{interpolate_normal, uv, InsideTest, PrimHit, SurfaceInteraction};
-use crate::texture::TextureHit;
+use crate::texture::{TextureHit, TextureList};
 
 impl Geometry {
     /// Point, normals and surface of a hit found along `ray` (in the space
@@ -134,9 +134,15 @@ impl Geometry {
         gloss: (f32, f32),
     ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray, hit.time);
+        // Most hits of a textured scene have no texture on their path (the
+        // glass in `glass.ray`, every shadow crossing of it) and few
+        // textures read uv: its transcendentals are paid only for those.
+        let lists = || leaf.frames.inner_to_outer().filter_map(|i| i.textures());
+        let textured = lists().next().is_some();
+        let want_uv = lists().any(TextureList::reads_uv);
         let (mut s, surface) = leaf
             .geometry
-            .leaf_surface(&hit.hit, &leaf.ray, leaf.t, true);
+            .leaf_surface(&hit.hit, &leaf.ray, leaf.t, want_uv);
         let smooth = s.shading_normal != s.geometric_normal;
         // Textures see the normal already turned to face the ray, as in
         // Rayshade (its sign is the same in every space); it is turned
@@ -153,6 +159,17 @@ impl Geometry {
             .and_then(|id| surfaces.get(id as usize))
             .unwrap_or(default)
             .clone();
+        if !textured {
+            for instance in leaf.frames.inner_to_outer() {
+                s = instance.surface_to_outer(&s, hit.time);
+            }
+            s.shading_normal *= side;
+            return (
+                point_of(s, object_point, bound, hit.hit.csg_entering),
+                surf,
+                smooth,
+            );
+        }
         let wide = |v: Vec3| DVec3::new(v.x as f64, v.y as f64, v.z as f64);
         let mut th = TextureHit {
             point: wide(s.point),
@@ -165,7 +182,7 @@ impl Geometry {
             prim_to_model: DAffine3::IDENTITY,
             gloss: DVec2::new(gloss.0 as f64, gloss.1 as f64),
         };
-        for instance in leaf.frames.iter().rev() {
+        for instance in leaf.frames.inner_to_outer() {
             s = instance.surface_to_outer(&s, hit.time);
             th.prim_to_model = instance.transform_at(hit.time) * th.prim_to_model;
             if let Some(list) = instance.textures() {
@@ -206,7 +223,7 @@ impl Geometry {
         let object_point = s.point;
         let mut s = s;
         // Back out, innermost first.
-        for instance in frames.iter().rev() {
+        for instance in frames.inner_to_outer() {
             s = instance.surface_to_outer(&s, time);
         }
         point_of(
@@ -231,7 +248,7 @@ impl Geometry {
             ray: *ray,
             t: hit.t,
             bound: None,
-            frames: Vec::new(),
+            frames: Frames::default(),
         };
         for step in path {
             let geometry = leaf.geometry;
@@ -326,7 +343,12 @@ impl Geometry {
                             .get(i)
                             .copied()
                             .unwrap_or(NO_SURFACE);
-                        (prim.surface(ray, &h), surface)
+                        let s = if want_uv {
+                            prim.surface(ray, &h)
+                        } else {
+                            prim.surface_without_uv(ray, &h)
+                        };
+                        (s, surface)
                     }
                     None => (flat(p, -ray.dir), NO_SURFACE),
                 }
@@ -365,5 +387,29 @@ struct Leaf<'g> {
     ray: Ray,
     t: f32,
     bound: Option<u32>,
-    frames: Vec<&'g InstancePrim>,
+    frames: Frames<'g>,
+}
+
+/// The instances on a hit's path, outermost first, kept in place: a path
+/// holds at most `MAX_NESTING` steps, and a heap list here cost a
+/// `malloc` and a `free` per CSG crossing and per shaded hit.
+#[derive(Default)]
+struct Frames<'g> {
+    len: usize,
+    at: [Option<&'g InstancePrim>; MAX_NESTING],
+}
+
+impl<'g> Frames<'g> {
+    fn push(&mut self, instance: &'g InstancePrim) {
+        // `descend` takes at most `MAX_NESTING` steps.
+        if let Some(slot) = self.at.get_mut(self.len) {
+            *slot = Some(instance);
+            self.len += 1;
+        }
+    }
+
+    /// Innermost first.
+    fn inner_to_outer(&self) -> impl Iterator<Item = &'g InstancePrim> + '_ {
+        self.at[..self.len].iter().rev().flatten().copied()
+    }
 }
