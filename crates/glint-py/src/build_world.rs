@@ -294,4 +294,107 @@ impl PyScene {
         self.base.ambient = crate::values::color("color", color)?;
         Ok(())
     }
+
+    /// Fog in the air around everything (Rayshade's `atmosphere fog`): a
+    /// ray's colour blends towards `color` with the distance it travels
+    /// outside every object, half of it gone at `thinness` (per channel).
+    fn fog(&mut self, color: &Bound<'_, PyAny>, thinness: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.building()?;
+        let effect = glint::scene::AtmosphereEffect::Fog {
+            color: crate::values::color("color", color)?,
+            thinness: crate::values::color("thinness", thinness)?,
+        };
+        self.base.atmosphere.effects.push(effect);
+        Ok(())
+    }
+
+    /// Mist (Rayshade's `atmosphere mist`): fog whose density is
+    /// e^(zero − z/scale) at height z.
+    #[pyo3(signature = (color, thinness, zero = 0.0, scale = 1.0))]
+    fn mist(
+        &mut self,
+        color: &Bound<'_, PyAny>,
+        thinness: &Bound<'_, PyAny>,
+        zero: f64,
+        scale: f64,
+    ) -> PyResult<()> {
+        self.building()?;
+        crate::values::real("zero", zero)?;
+        if !(scale.is_finite() && scale != 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "scale: {scale} is not a finite height other than 0"
+            )));
+        }
+        let effect = glint::scene::AtmosphereEffect::Mist {
+            color: crate::values::color("color", color)?,
+            thinness: crate::values::color("thinness", thinness)?,
+            zero,
+            scale,
+        };
+        self.base.atmosphere.effects.push(effect);
+        Ok(())
+    }
+
+    /// What the scene asks of a render (Rayshade's `sample n [jitter]`,
+    /// `contrast`, `filter`, `maxdepth`, `cutoff`); what is not given keeps
+    /// its value. A render's keywords override them.
+    #[pyo3(signature = (*, sample = None, jitter = None, contrast = None, filter = None,
+        filter_width = None, maxdepth = None, cutoff = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn options(
+        &mut self,
+        sample: Option<u32>,
+        jitter: Option<bool>,
+        contrast: Option<&Bound<'_, PyAny>>,
+        filter: Option<&str>,
+        filter_width: Option<f64>,
+        maxdepth: Option<u32>,
+        cutoff: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        self.building()?;
+        if let Some(n) = sample {
+            if !(1..=8).contains(&n) {
+                return Err(PyValueError::new_err(format!(
+                    "sample: {n} is not between 1 and 8 (n × n samples a pixel)"
+                )));
+            }
+        }
+        let filter = match filter {
+            None => None,
+            Some("box") => Some(glint::scene::Filter::Box),
+            Some("gauss") => Some(glint::scene::Filter::Gauss),
+            Some(other) => {
+                return Err(PyValueError::new_err(format!(
+                    "filter: {other:?} is not 'box' or 'gauss'"
+                )))
+            }
+        };
+        if let Some(w) = filter_width.filter(|w| !(*w > 0.0 && w.is_finite())) {
+            return Err(PyValueError::new_err(format!(
+                "filter_width: {w} is not a positive number of pixels"
+            )));
+        }
+        if filter_width.is_some() && filter.is_none() && self.base.options.filter.is_none() {
+            return Err(PyValueError::new_err("filter_width: give the filter too"));
+        }
+        let o = &mut self.base.options;
+        o.samples = sample.or(o.samples);
+        o.jitter = jitter.or(o.jitter);
+        if let Some(c) = contrast {
+            o.contrast = Some(crate::values::color("contrast", c)?);
+        }
+        if let Some(kind) = filter.or(o.filter.map(|f| f.0)) {
+            let width = filter_width.or(if filter.is_some() {
+                None
+            } else {
+                o.filter.and_then(|f| f.1)
+            });
+            o.filter = Some((kind, width));
+        }
+        o.max_depth = maxdepth.or(o.max_depth);
+        if let Some(c) = cutoff {
+            o.cutoff = Some(crate::values::color("cutoff", c)?);
+        }
+        Ok(())
+    }
 }

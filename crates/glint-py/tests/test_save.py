@@ -13,8 +13,8 @@ from test_build import every_kind, issue_example
 
 def loaded(path):
     with warnings.catch_warnings():
-        # Area and extended lights warn that they render as points.
-        warnings.simplefilter("ignore")
+        # Reading a saved scene warns of nothing.
+        warnings.simplefilter("error")
         return glint.load(str(path))
 
 
@@ -86,3 +86,36 @@ def test_a_heightfield_is_saved_beside_the_scene_but_not_pickled(tmp_path):
     assert read == s
     with pytest.raises(TypeError, match="heightfield"):
         pickle.dumps(s)
+
+
+def test_fog_mist_and_render_options_are_kept_saved_and_rendered(tmp_path):
+    s = issue_example()
+    plain, before = glint.render(s, stats=True)
+    s.fog((0.5, 0.6, 0.7), (4, 4, 4))
+    s.mist((1, 1, 1), (9, 9, 9), zero=0.5, scale=2)
+    s.options(sample=2, jitter=False, contrast=(0.1, 0.1, 0.1), filter="gauss",
+              filter_width=1.2, maxdepth=3)
+    foggy, after = glint.render(s, stats=True)
+    assert not np.array_equal(foggy, plain)
+    assert after["settings"]["samples"] == 4 and after["settings"]["max_depth"] == 4
+    text = s.to_rayshade()
+    for words in ("fog 0.5 0.6 0.7", "mist", "sample 2 nojitter", "filter gauss 1.2",
+                  "contrast 0.1 0.1 0.1", "maxdepth 3"):
+        assert words in text, words
+    path = tmp_path / "fog.ray"
+    s.save(str(path))
+    read = loaded(path)
+    assert read == s
+    assert glint.render(read).tobytes() == foggy.tobytes()
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda s: s.mist((1, 1, 1), (1, 1, 1), scale=0), "scale"),
+    (lambda s: s.options(sample=9), "sample"),
+    (lambda s: s.options(filter="tent"), "filter"),
+    (lambda s: s.options(filter_width=2), "filter_width"),
+    (lambda s: s.fog((1, 1), (1, 1, 1)), "color"),
+])
+def test_bad_atmosphere_and_options_are_value_errors_naming_them(call, name):
+    with pytest.raises((ValueError, TypeError), match=name):
+        call(glint.Scene())

@@ -36,6 +36,8 @@ same tree the readers fill (``help(glint.Scene)`` lists every method):
 >>> s.difference(s.box(red, (-1, -1, -1), (1, 1, 1)), s.sphere(red, 1.3, (0, 0, 0)))
 >>> ball = s.define("ball", s.sphere(red, 0.1, (0, 0, 0)))
 >>> s.instance(ball, translate=(1, 2, 0), rotate=((0, 0, 1), 30))
+>>> s.fog((.6, .7, .9), (30, 30, 30))     # also s.mist(...)
+>>> s.options(sample=3, filter="gauss")   # sample, jitter, contrast, filter, maxdepth, cutoff
 >>> img = glint.render(s)
 >>> s.save("x.ray")            # Rayshade text that glint.load reads back equal
 
