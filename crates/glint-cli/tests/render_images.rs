@@ -43,7 +43,7 @@ fn assert_same_picture(file: &Path, want: &image::RgbImage) {
 }
 
 #[test]
-fn render_with_no_arguments_writes_the_sphereflake() {
+fn render_with_no_arguments_writes_the_showcase() {
     let dir = tempfile::tempdir().unwrap();
     glint()
         .current_dir(dir.path())
@@ -51,14 +51,13 @@ fn render_with_no_arguments_writes_the_sphereflake() {
         .assert()
         .success();
     let file = dir.path().join("glint.png");
-    let balls = glint::spd::find("balls").unwrap();
-    let scene = balls.generate(&balls.default_options()).unwrap();
+    let scene = glint::formats::showcase::read(&Default::default())
+        .unwrap()
+        .scene;
     let want = library_picture(&scene);
-    assert_eq!(want.dimensions(), (512, 512));
+    assert_eq!(want.dimensions(), (480, 300));
     assert_same_picture(&file, &want);
-    // Every eye ray of balls hits a surface (spd-procedure.md's table:
-    // 263,169 of 513²), and every surface has Kd > 0 and a colour with no
-    // zero channel: each pixel shows at least its ambient term, none is black.
+    // The floor and the fogged sky fill the frame: no pixel is black.
     assert!(want.pixels().all(|p| p.0 != [0, 0, 0]));
 }
 
