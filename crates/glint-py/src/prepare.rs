@@ -18,7 +18,8 @@ use pyo3::prelude::*;
 
 use crate::errors::to_py;
 use crate::options::{
-    bounded, compile_options, grid_resolution, load_options, named, TraceOptions,
+    bounded, compile_options, contrast_of, filter_of, grid_resolution, length, load_options, named,
+    TraceOptions,
 };
 use crate::progress::PyProgress;
 use crate::scene::PyScene;
@@ -92,74 +93,6 @@ pub struct View {
     pub eye_separation: Option<f32>,
     pub aperture: Option<f32>,
     pub focal_distance: Option<f32>,
-}
-
-/// A distance keyword: finite and 0 or more.
-fn length(name: &str, v: Option<f32>) -> PyResult<Option<f32>> {
-    match v {
-        Some(d) if !(d.is_finite() && d >= 0.0) => Err(PyValueError::new_err(format!(
-            "{name}: {d} is not a distance of 0 or more"
-        ))),
-        _ => Ok(v),
-    }
-}
-
-/// `contrast=`: "off", one threshold, or three (r, g, b), each 0 or more.
-fn contrast_of(v: &Bound<'_, PyAny>) -> PyResult<Option<glint::Color>> {
-    let bad =
-        || PyValueError::new_err("contrast: expected 'off', a number or (r, g, b), each 0 or more");
-    if let Ok(s) = v.extract::<String>() {
-        return if s == "off" { Ok(None) } else { Err(bad()) };
-    }
-    let c = if let Ok(x) = v.extract::<f32>() {
-        glint::Color::splat(x)
-    } else {
-        match v.extract::<Vec<f32>>().map_err(|_| bad())?.as_slice() {
-            [r, g, b] => glint::Color::new(*r, *g, *b),
-            _ => return Err(bad()),
-        }
-    };
-    if !(c.is_finite() && c.min_element() >= 0.0) {
-        return Err(bad());
-    }
-    Ok(Some(c))
-}
-
-/// `filter=`: "box" or "gauss", "KIND:WIDTH", or (kind, width in pixels).
-fn filter_of(v: &Bound<'_, PyAny>) -> PyResult<glint::render::PixelFilter> {
-    let bad_width = |w: &str| {
-        PyValueError::new_err(format!("filter: the width {w:?} is not a number of pixels"))
-    };
-    let (kind, width) = match v.extract::<String>() {
-        Ok(k) => match k.split_once(':') {
-            Some((k, w)) => (
-                k.to_string(),
-                Some(w.parse::<f64>().map_err(|_| bad_width(w))?),
-            ),
-            None => (k, None),
-        },
-        Err(_) => {
-            let (k, w) = v.extract::<(String, f64)>().map_err(|_| {
-                PyValueError::new_err("filter: expected 'box', 'gauss' or (kind, width)")
-            })?;
-            (k, Some(w))
-        }
-    };
-    let kind = match kind.as_str() {
-        "box" => glint::scene::Filter::Box,
-        "gauss" => glint::scene::Filter::Gauss,
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "filter: {other:?} is not 'box' or 'gauss'"
-            )))
-        }
-    };
-    if let Some(w) = width.filter(|w| !(*w > 0.0 && *w <= 16.0)) {
-        return Err(PyValueError::new_err(format!(
-            "filter: the width {w} is not above 0 and at most 16 pixels"
-        )));
-    }
-    Ok(glint::render::PixelFilter::rayshade(kind, width))
 }
 
 impl View {

@@ -20,11 +20,13 @@ mod image;
 mod mode;
 mod pixel_sampler;
 mod pixels;
+mod rayshade_lights;
 mod rayshade_tracer;
 mod sample_stream;
 mod sampling;
 pub mod shadow_cache;
 pub mod stereo;
+mod tiles;
 mod trace_state;
 mod tracer;
 pub mod wireframe;
@@ -34,18 +36,18 @@ pub use checkpoint::{Checkpoint, CheckpointSpec};
 pub use image::{luminance, quantize, quantize16, Channels, Image};
 pub use mode::{brightest_light, RenderMode};
 pub use pixel_sampler::{PixelFilter, PixelSampler};
-pub use rayshade_tracer::{spot_factor, RayshadeTracer};
+pub use rayshade_lights::spot_factor;
+pub use rayshade_tracer::RayshadeTracer;
 pub use sample_stream::SampleStream;
 pub use sampling::{permute, random_draw, random_pair, sample_offset, strata};
 pub use shadow_cache::ShadowCacheMode;
 pub use trace_state::TraceState;
 pub use tracer::Tracer;
 
-use rayon::prelude::*;
-
 use adaptive::FirstSamples;
 use any_tracer::AnyTracer;
 use pixels::PixelJob;
+use tiles::{average_corners, tiles_of, trace_tiles};
 
 use crate::geometry::CompiledObject;
 use crate::math::Color;
@@ -419,127 +421,4 @@ pub fn render_resuming(
         tiles: tiles.len(),
         tiles_resumed,
     })
-}
-
-/// Traces `tiles` of `grid` in parallel, `pixel` colouring each pixel,
-/// and pastes them into one image of the grid; tiles a checkpoint holds
-/// are taken from it instead, and finished ones recorded in it.
-fn trace_tiles(
-    pool: &rayon::ThreadPool,
-    tracer: &AnyTracer,
-    grid: Window,
-    tiles: &[Window],
-    progress: &dyn Progress,
-    saved: Option<&Checkpoint>,
-    pixel: impl Fn(u32, u32, &mut TraceState) -> Color + Sync,
-) -> (Image, Counters) {
-    let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
-        tiles
-            .par_iter()
-            .enumerate()
-            .map_init(
-                || tracer.new_state(),
-                |state, (index, tile)| {
-                    if let Some(colors) = saved.and_then(|s| s.tile(index)) {
-                        progress.tile_done(0);
-                        return (colors.to_vec(), Counters::default());
-                    }
-                    let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
-                    for y in tile.y0..tile.y1 {
-                        // A tile's row is a piece of a scanline: caches start empty.
-                        state.start_scanline();
-                        for x in tile.x0..tile.x1 {
-                            colors.push(pixel(x, y, state));
-                        }
-                    }
-                    if let Some(s) = saved {
-                        s.record(index, tile, &colors);
-                    }
-                    let c = std::mem::take(&mut state.scratch.counters);
-                    progress.tile_done(c.total_rays());
-                    (colors, c)
-                },
-            )
-            .collect()
-    });
-    let mut image = Image::new(grid.width(), grid.height());
-    let mut counters = Counters::default();
-    for (tile, (colors, c)) in tiles.iter().zip(results) {
-        counters += c;
-        for (row, chunk) in colors.chunks(tile.width() as usize).enumerate() {
-            let start = (tile.y0 - grid.y0 + row as u32) as usize * grid.width() as usize
-                + (tile.x0 - grid.x0) as usize;
-            image.pixels[start..start + chunk.len()].copy_from_slice(chunk);
-        }
-    }
-    (image, counters)
-}
-
-/// Pixels from a grid of corner samples one larger in each direction.
-fn average_corners(corners: &Image) -> Image {
-    let (w, h) = (corners.width - 1, corners.height - 1);
-    let mut image = Image::new(w, h);
-    for y in 0..h {
-        for x in 0..w {
-            let sum = corners.get(x, y)
-                + corners.get(x + 1, y)
-                + corners.get(x, y + 1)
-                + corners.get(x + 1, y + 1);
-            image.pixels[(y * w + x) as usize] = sum * 0.25;
-        }
-    }
-    image
-}
-
-/// Tiles covering `w` in rows from the top.
-pub(crate) fn tiles_of(w: Window, size: u32) -> Vec<Window> {
-    let mut tiles = Vec::new();
-    let mut y = w.y0;
-    while y < w.y1 {
-        let mut x = w.x0;
-        while x < w.x1 {
-            tiles.push(Window {
-                x0: x,
-                y0: y,
-                x1: (x + size).min(w.x1),
-                y1: (y + size).min(w.y1),
-            });
-            x += size;
-        }
-        y += size;
-    }
-    tiles
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn tiles_cover_the_window_once() {
-        let w = Window {
-            x0: 3,
-            y0: 5,
-            x1: 40,
-            y1: 22,
-        };
-        let tiles = tiles_of(w, 16);
-        let area: u32 = tiles.iter().map(|t| t.width() * t.height()).sum();
-        assert_eq!(area, w.width() * w.height());
-        assert!(tiles
-            .iter()
-            .all(|t| t.x0 >= 3 && t.x1 <= 40 && t.y0 >= 5 && t.y1 <= 22));
-    }
-
-    #[test]
-    fn corners_average_into_pixels() {
-        let mut corners = Image::new(3, 2);
-        for (i, p) in corners.pixels.iter_mut().enumerate() {
-            *p = Color::splat(i as f32);
-        }
-        let img = average_corners(&corners);
-        assert_eq!((img.width, img.height), (2, 1));
-        assert_eq!(img.get(0, 0), Color::splat((0.0 + 1.0 + 3.0 + 4.0) / 4.0));
-        assert_eq!(img.get(1, 0), Color::splat((1.0 + 2.0 + 4.0 + 5.0) / 4.0));
-    }
 }
