@@ -18,7 +18,7 @@ pub fn apply(effects: &[AtmosphereEffect], mut colour: Color, ray: &Ray, distanc
     let (origin, dir, d) = (wide(ray.origin), wide(ray.dir), distance as f64);
     for effect in effects.iter().rev() {
         colour = match *effect {
-            AtmosphereEffect::Fog { color, thinness } => blend(colour, color, thinness, |_| d),
+            AtmosphereEffect::Fog { color, thinness } => blend(colour, color, thinness, d),
             AtmosphereEffect::Mist {
                 color,
                 thinness,
@@ -32,7 +32,7 @@ pub fn apply(effects: &[AtmosphereEffect], mut colour: Color, ray: &Ray, distanc
                 } else {
                     (density(z0) - density(z1)) * scale / (z1 - z0)
                 };
-                blend(colour, color, thinness, |_| d * mean)
+                blend(colour, color, thinness, d * mean)
             }
             AtmosphereEffect::FogDeck {
                 altitude,
@@ -54,7 +54,7 @@ pub fn apply(effects: &[AtmosphereEffect], mut colour: Color, ray: &Ray, distanc
                     continue;
                 }
                 let thicker = thinness * (1.0 / denominator) as f32;
-                blend(colour, color, thicker, |_| d - h)
+                blend(colour, color, thicker, d - h)
             }
         };
     }
@@ -62,10 +62,10 @@ pub fn apply(effects: &[AtmosphereEffect], mut colour: Color, ray: &Ray, distanc
 }
 
 /// Each channel k: att·colour + (1 − att)·fog, att = ½^(distance/τ_k).
-fn blend(colour: Color, fog: Color, thinness: Color, distance: impl Fn(usize) -> f64) -> Color {
+fn blend(colour: Color, fog: Color, thinness: Color, distance: f64) -> Color {
     let mut out = colour;
     for k in 0..3 {
-        let a = attenuation(distance(k), thinness[k] as f64) as f32;
+        let a = attenuation(distance, thinness[k] as f64) as f32;
         out[k] = a * colour[k] + (1.0 - a) * fog[k];
     }
     out

@@ -39,7 +39,7 @@ pub use pixel_sampler::{PixelFilter, PixelSampler};
 pub use rayshade_lights::spot_factor;
 pub use rayshade_tracer::RayshadeTracer;
 pub use sample_stream::SampleStream;
-pub use sampling::{permute, random_draw, random_pair, sample_offset, strata};
+pub use sampling::{random_pair, strata};
 pub use shadow_cache::ShadowCacheMode;
 pub use trace_state::TraceState;
 pub use tracer::Tracer;
@@ -354,11 +354,11 @@ pub fn render_resuming(
     let contrast = settings
         .contrast
         .filter(|_| !settings.spd && sampler.cells() > 1);
+    // With adaptive sampling, the first samples of the window and the
+    // ring around it that the contrast test reads.
+    let ring = adaptive::ring(window, settings.width, settings.height);
     let first_tiles = match contrast {
-        Some(_) => tiles_of(
-            adaptive::ring(window, settings.width, settings.height),
-            tile_size,
-        ),
+        Some(_) => tiles_of(ring, tile_size),
         None => Vec::new(),
     };
     progress.start(first_tiles.len() + tiles.len());
@@ -372,7 +372,6 @@ pub fn render_resuming(
     };
     let mut counters = Counters::default();
     let first = contrast.map(|_| {
-        let ring = adaptive::ring(window, settings.width, settings.height);
         let (image, c) = trace_tiles(
             &pool,
             &tracer,

@@ -1,6 +1,8 @@
-//! Where in a pixel the samples go, and the seeded random numbers that
-//! jitter them. Every random number is a hash of (seed, pixel, sample), so a
-//! render is the same bit for bit whatever the threads or the tile order.
+//! The seeded random numbers of sampling, the strata of a pixel's
+//! samples, and the shuffle that pairs them with the secondary strata
+//! (`pixel_sampler.rs` places the samples). Every random number is a hash
+//! of (seed, pixel, sample), so a render is the same bit for bit whatever
+//! the threads or the tile order.
 
 /// SplitMix64's finaliser: a good 64-bit mix of any input.
 #[inline]
@@ -70,22 +72,6 @@ pub fn strata(n: u32) -> (u32, u32) {
     (n / rows, rows)
 }
 
-/// Offset in `[0,1)²` of sample `s` of `n` within pixel `(x, y)`: one
-/// jittered point per stratum; a single sample sits at the pixel centre.
-#[inline]
-pub fn sample_offset(seed: u64, x: u32, y: u32, s: u32, n: u32) -> (f32, f32) {
-    if n <= 1 {
-        return (0.5, 0.5);
-    }
-    let (cols, rows) = strata(n);
-    let (jx, jy) = random_pair(seed, x, y, s);
-    let (cx, cy) = (s % cols, s / cols);
-    (
-        (cx as f32 + jx) / cols as f32,
-        (cy as f32 + jy) / rows as f32,
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,19 +83,6 @@ mod tests {
         assert_eq!(strata(6), (3, 2));
         assert_eq!(strata(7), (7, 1));
         assert_eq!(strata(16), (4, 4));
-    }
-
-    #[test]
-    fn each_sample_lies_in_its_own_stratum() {
-        let n = 6;
-        let (cols, rows) = strata(n);
-        for s in 0..n {
-            let (u, v) = sample_offset(7, 3, 4, s, n);
-            assert_eq!(
-                ((u * cols as f32) as u32, (v * rows as f32) as u32),
-                (s % cols, s / cols)
-            );
-        }
     }
 
     #[test]
