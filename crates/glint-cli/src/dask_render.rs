@@ -77,10 +77,7 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
                 None => json!("off"),
                 Some(c) => json!([c.x, c.y, c.z]),
             }),
-            "filter": trace.filter.map(|f| format!("{}:{}", match f.kind {
-                glint::scene::Filter::Box => "box",
-                glint::scene::Filter::Gauss => "gauss",
-            }, f.width)),
+            "filter": trace.filter.map(|f| format!("{}:{}", f.kind.name(), f.width)),
             "jitter": trace.no_jitter.then_some(false),
             "aperture": args.aperture,
             "focal_distance": args.focal_distance,

@@ -38,7 +38,7 @@ pub struct TraceOptions {
     #[arg(long, value_name = "R,G,B|off", value_parser = parse_contrast)]
     pub contrast: Option<Contrast>,
     /// Pixel filter the samples spread over: box or gauss, with an optional width in pixels (box:1 by default, gauss:1.8)
-    #[arg(long, value_name = "box|gauss[:WIDTH]", value_parser = parse_filter)]
+    #[arg(long, value_name = "box|gauss[:WIDTH]", value_parser = glint::render::PixelFilter::parse)]
     pub filter: Option<glint::render::PixelFilter>,
     /// Put each sample at its sub-cell's corner instead of jittering it (Rayshade's nojitter)
     #[arg(long)]
@@ -200,30 +200,6 @@ fn parse_contrast(s: &str) -> Result<Contrast, String> {
             "'{s}' is not off nor three numbers R,G,B of 0 or more"
         )),
     }
-}
-
-fn parse_filter(s: &str) -> Result<glint::render::PixelFilter, String> {
-    let (kind, width) = match s.split_once(':') {
-        Some((k, w)) => (k, Some(w)),
-        None => (s, None),
-    };
-    let kind = match kind {
-        "box" => glint::scene::Filter::Box,
-        "gauss" => glint::scene::Filter::Gauss,
-        _ => return Err(format!("unknown filter '{kind}': box or gauss")),
-    };
-    let width = match width {
-        None => None,
-        Some(w) => match w.parse::<f64>() {
-            Ok(w) if w > 0.0 && w <= 16.0 => Some(w),
-            _ => {
-                return Err(format!(
-                    "the filter width '{w}' is not a number of pixels above 0 and at most 16"
-                ))
-            }
-        },
-    };
-    Ok(glint::render::PixelFilter::rayshade(kind, width))
 }
 
 fn parse_accel(s: &str) -> Result<AccelKind, String> {

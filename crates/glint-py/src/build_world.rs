@@ -361,13 +361,9 @@ impl PyScene {
         }
         let filter = match filter {
             None => None,
-            Some("box") => Some(glint::scene::Filter::Box),
-            Some("gauss") => Some(glint::scene::Filter::Gauss),
-            Some(other) => {
-                return Err(PyValueError::new_err(format!(
-                    "filter: {other:?} is not 'box' or 'gauss'"
-                )))
-            }
+            Some(name) => Some(glint::scene::Filter::named(name).ok_or_else(|| {
+                PyValueError::new_err(format!("filter: {name:?} is not 'box' or 'gauss'"))
+            })?),
         };
         if let Some(w) = filter_width.filter(|w| !(*w > 0.0 && w.is_finite())) {
             return Err(PyValueError::new_err(format!(

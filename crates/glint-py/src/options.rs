@@ -176,37 +176,15 @@ pub fn contrast_of(v: &Bound<'_, PyAny>) -> PyResult<Option<glint::Color>> {
 
 /// `filter=`: "box" or "gauss", "KIND:WIDTH", or (kind, width in pixels).
 pub fn filter_of(v: &Bound<'_, PyAny>) -> PyResult<glint::render::PixelFilter> {
-    let bad_width = |w: &str| {
-        PyValueError::new_err(format!("filter: the width {w:?} is not a number of pixels"))
-    };
-    let (kind, width) = match v.extract::<String>() {
-        Ok(k) => match k.split_once(':') {
-            Some((k, w)) => (
-                k.to_string(),
-                Some(w.parse::<f64>().map_err(|_| bad_width(w))?),
-            ),
-            None => (k, None),
-        },
+    let text = match v.extract::<String>() {
+        Ok(text) => text,
         Err(_) => {
-            let (k, w) = v.extract::<(String, f64)>().map_err(|_| {
+            let (kind, width) = v.extract::<(String, f64)>().map_err(|_| {
                 PyValueError::new_err("filter: expected 'box', 'gauss' or (kind, width)")
             })?;
-            (k, Some(w))
+            format!("{kind}:{width}")
         }
     };
-    let kind = match kind.as_str() {
-        "box" => glint::scene::Filter::Box,
-        "gauss" => glint::scene::Filter::Gauss,
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "filter: {other:?} is not 'box' or 'gauss'"
-            )))
-        }
-    };
-    if let Some(w) = width.filter(|w| !(*w > 0.0 && *w <= 16.0)) {
-        return Err(PyValueError::new_err(format!(
-            "filter: the width {w} is not above 0 and at most 16 pixels"
-        )));
-    }
-    Ok(glint::render::PixelFilter::rayshade(kind, width))
+    glint::render::PixelFilter::parse(&text)
+        .map_err(|e| PyValueError::new_err(format!("filter: {e}")))
 }

@@ -30,6 +30,29 @@ impl PixelFilter {
         width: 1.0,
     };
 
+    /// The form front ends take, `KIND[:WIDTH]` (`box`, `gauss:1.5`): the
+    /// width in pixels, above 0 and at most 16.
+    pub fn parse(text: &str) -> Result<PixelFilter, String> {
+        let (name, width) = match text.split_once(':') {
+            Some((k, w)) => (k, Some(w)),
+            None => (text, None),
+        };
+        let kind =
+            Filter::named(name).ok_or_else(|| format!("unknown filter '{name}': box or gauss"))?;
+        let width = match width {
+            None => None,
+            Some(w) => match w.parse::<f64>() {
+                Ok(v) if v > 0.0 && v <= 16.0 => Some(v),
+                _ => {
+                    return Err(format!(
+                        "the filter width '{w}' is not a number of pixels above 0 and at most 16"
+                    ))
+                }
+            },
+        };
+        Ok(PixelFilter::rayshade(kind, width))
+    }
+
     /// Rayshade's `filter KIND [width]` (6.2): box 1 and gauss 1.8 by default.
     pub fn rayshade(kind: Filter, width: Option<f64>) -> PixelFilter {
         let default = match kind {
@@ -181,6 +204,22 @@ mod tests {
         let rs = PixelSampler::new(&settings(1, PixelFilter::BOX, true), true, None);
         let (x, y) = rs.position(3, 4, 0);
         assert!((3.0..4.0).contains(&x) && (4.0..5.0).contains(&y) && (x, y) != (3.5, 4.5));
+    }
+
+    #[test]
+    fn filters_parse_from_their_names_and_widths() {
+        assert_eq!(PixelFilter::parse("box"), Ok(PixelFilter::BOX));
+        assert_eq!(PixelFilter::parse("gauss").unwrap().width, 1.8);
+        assert_eq!(
+            PixelFilter::parse("gauss:1.5"),
+            Ok(PixelFilter {
+                kind: Filter::Gauss,
+                width: 1.5
+            })
+        );
+        for bad in ["tent", "box:0", "gauss:17", "gauss:x", ""] {
+            assert!(PixelFilter::parse(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

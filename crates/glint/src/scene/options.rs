@@ -13,6 +13,22 @@ pub enum Filter {
     Gauss,
 }
 
+impl Filter {
+    /// Its name in Rayshade's language and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Filter::Box => "box",
+            Filter::Gauss => "gauss",
+        }
+    }
+
+    pub fn named(name: &str) -> Option<Filter> {
+        [Filter::Box, Filter::Gauss]
+            .into_iter()
+            .find(|f| f.name() == name)
+    }
+}
+
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneOptions {
     /// `sample n`: n × n samples per pixel.

@@ -6,7 +6,7 @@
 
 use super::numbers::{real, real32, triple, triple64};
 use crate::formats::rayshade::statements::{crop_as_read, MAX_SCREEN};
-use crate::scene::{Atmosphere, AtmosphereEffect, Camera, Filter, Projection, Scene};
+use crate::scene::{Atmosphere, AtmosphereEffect, Camera, Projection, Scene};
 
 /// Lines for the camera (5.1), and `Err` with what cannot be written.
 pub(super) fn camera_lines(c: &Camera, window: Option<[u32; 4]>) -> Result<Vec<String>, String> {
@@ -108,10 +108,7 @@ pub(super) fn option_lines(scene: &Scene) -> Result<Vec<String>, String> {
         lines.push(format!("sample {n}{jitter}"));
     }
     if let Some((kind, width)) = o.filter {
-        let kind = match kind {
-            Filter::Box => "box",
-            Filter::Gauss => "gauss",
-        };
+        let kind = kind.name();
         lines.push(match width {
             None => format!("filter {kind}"),
             Some(w) if w > 0.0 => format!("filter {kind} {}", real(w, "filter width")?),
