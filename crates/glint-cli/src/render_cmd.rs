@@ -86,7 +86,7 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         args.image.check(path)?;
     }
     args.trace.scheme()?;
-    let loaded = source::load(args.scene.as_deref(), &args.trace.reading.load())?;
+    let mut loaded = source::load(args.scene.as_deref(), &args.trace.reading.load())?;
     if !args.quiet {
         for w in &loaded.warnings {
             source::print_warning(w);
@@ -118,13 +118,18 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
             .check_frame(frame)
             .map_err(|e| Error::Invalid(format!("{name}: {e}")))?;
     }
-    for &frame in &frames {
-        // A still scene is every frame; an animated one is evaluated at each.
-        let scene = if loaded.scene.is_animated() {
+    let still = !loaded.scene.is_animated();
+    for (k, &frame) in frames.iter().enumerate() {
+        // A still scene is every frame; an animated one is evaluated at
+        // each. The last frame of a still scene takes the scene itself: a
+        // copy of a big scene's tree would double the memory it needs.
+        let scene = if !still {
             loaded
                 .scene
                 .at_frame(frame)
                 .map_err(|e| Error::Invalid(format!("{}: {e}", loaded.scene.name)))?
+        } else if k + 1 == frames.len() {
+            std::mem::take(&mut loaded.scene)
         } else {
             loaded.scene.clone()
         };

@@ -8,7 +8,9 @@
 use std::time::Instant;
 
 use crate::accel::{AccelKind, AccelOptions};
-use crate::geometry::{compile_scene, CompileOptions, CompiledObject, CompiledScene};
+use crate::geometry::{
+    compile_scene, compile_scene_releasing, CompileOptions, CompiledObject, CompiledScene,
+};
 use crate::render::stereo::{eye_camera, Eye};
 use crate::render::{CheckpointSpec, Progress, RenderOutput, RenderSettings, Window};
 use crate::scene::{PrimitiveCounts, Scene, TreeCounts};
@@ -36,10 +38,21 @@ impl PreparedScene {
         compile: impl Into<CompileOptions>,
         options: &AccelOptions,
     ) -> crate::Result<PreparedScene> {
-        let mut prepared = PreparedScene::new_keeping_tree(scene, accel, compile, options)?;
-        prepared.scene.world = Vec::new();
-        prepared.scene.objects = Vec::new();
-        Ok(prepared)
+        let mut scene = scene;
+        let compile = compile.into();
+        let counts = scene.tree_counts();
+        let start = Instant::now();
+        // The tree is released as soon as its shapes are compiled, before
+        // the world's structure is built.
+        let compiled = compile_scene_releasing(&mut scene, compile, accel, options)?;
+        Ok(PreparedScene {
+            scene,
+            compiled,
+            counts,
+            accel,
+            compile,
+            build_seconds: start.elapsed().as_secs_f64(),
+        })
     }
 
     /// As `new`, leaving `scene` as it is (for renders of one scene with

@@ -1,13 +1,19 @@
-//! Top-down construction of a binary hierarchy with the binned surface area
-//! heuristic (Wald, "On fast Construction of SAH-based Bounding Volume
-//! Hierarchies", 2007): centroids are binned along each axis, the split with
-//! the least estimated cost is taken, and a node becomes a leaf when
-//! splitting would cost more than testing its primitives. The binary tree is
-//! an intermediate form: `Bvh` collapses it into a 4-wide tree for tracing.
+//! The binned surface area heuristic (Wald, "On fast Construction of
+//! SAH-based Bounding Volume Hierarchies", 2007): where to split a group of
+//! primitives in two. Centroids are binned along each axis, the split with
+//! the least estimated cost is taken, and a group stays a leaf when
+//! splitting would cost more than testing its primitives. The wide BVH's
+//! build (`bvh/build.rs`) asks this for every binary split it makes.
+//!
+//! Each split costs two passes over the group's items: one fills the bins
+//! (over both cores for big groups), one partitions the items and gathers
+//! the two halves' boxes and centroid boxes, so the halves need no pass of
+//! their own before they are split in turn.
 
-use crate::geometry::{PrimBox, PrimId};
+use crate::geometry::PrimBox;
 use crate::math::{Aabb, Vec3};
-use glam::UVec3;
+use glam::{UVec3, Vec3A};
+use rayon::prelude::*;
 
 /// Estimated cost of visiting a node, relative to one primitive test.
 /// Measured against 2.0 (bigger leaves, fewer 4-wide nodes) on the seven
@@ -18,233 +24,322 @@ const INTERSECTION_COST: f32 = 1.2;
 const BINS: usize = 16;
 /// Leaves hold at most this many primitives unless they cannot be split.
 pub const MAX_LEAF: usize = 8;
-/// Deeper than this, nodes become leaves.
-pub const MAX_DEPTH: usize = 60;
+/// Deeper than this, groups become leaves.
+pub const MAX_DEPTH: u32 = 60;
+/// Groups of at least this many items are binned over every core.
+const PARALLEL_BINNING: usize = 1 << 16;
+/// The pieces they are binned in.
+const BINNING_CHUNK: usize = 1 << 14;
 
-#[derive(Clone, Copy, Debug)]
-pub struct BinaryNode {
+/// A range of the build's items (`start..start + len`, in the final
+/// primitive order), with the box of their boxes and of their centroids,
+/// at `depth` binary splits below the root.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Group {
+    pub start: usize,
+    pub len: usize,
     pub bounds: Aabb,
-    /// Leaf: index of the first primitive. Interior: index of second child
-    /// (the first child follows its parent).
-    pub first_or_second: u32,
-    /// Number of primitives; 0 for an interior node.
-    pub count: u32,
+    pub centroids: Aabb,
+    pub depth: u32,
 }
 
-/// A binary SAH tree in depth-first order, and the primitives in leaf order.
-pub struct BinaryTree {
-    pub nodes: Vec<BinaryNode>,
-    pub prims: Vec<PrimId>,
+impl Group {
+    /// The group of `items`, which start at `start`, at `depth`.
+    pub fn of(items: &[PrimBox], start: usize, depth: u32) -> Group {
+        let fold = |(b, c): (Aabb, Aabb), i: &PrimBox| {
+            (b.union(&i.bounds), c.grow_point(i.bounds.centroid()))
+        };
+        let merge = |(b0, c0): (Aabb, Aabb), (b1, c1): (Aabb, Aabb)| (b0.union(&b1), c0.union(&c1));
+        let empty = (Aabb::EMPTY, Aabb::EMPTY);
+        let (bounds, centroids) = if items.len() >= PARALLEL_BINNING {
+            items
+                .par_chunks(BINNING_CHUNK)
+                .map(|chunk| chunk.iter().fold(empty, fold))
+                .reduce(|| empty, merge)
+        } else {
+            items.iter().fold(empty, fold)
+        };
+        Group {
+            start,
+            len: items.len(),
+            bounds,
+            centroids,
+            depth,
+        }
+    }
 }
 
-/// Below this many primitives a subtree is built on the current thread.
-const PARALLEL_MIN: usize = 1 << 14;
-
-#[derive(Clone, Copy)]
-struct Bin {
-    bounds: Aabb,
-    count: usize,
-}
-
-pub fn build(mut prims: Vec<PrimBox>) -> BinaryTree {
-    let nodes = if prims.is_empty() {
-        Vec::new()
-    } else {
-        // A tree over n primitives has at most 2n − 1 nodes. Parallel
-        // halves write into disjoint parts of this one array sized for
-        // their bound (leaving gaps that nothing points to), so no subtree
-        // is ever copied and the array is the only node memory.
-        let mut nodes = vec![
-            BinaryNode {
-                bounds: Aabb::EMPTY,
-                first_or_second: 0,
-                count: 0,
-            };
-            2 * prims.len() - 1
-        ];
-        let used = build_into(&mut nodes, 0, &mut prims, 0, 0);
-        nodes.truncate(used);
-        nodes
-    };
-    // Reuses the boxes' memory for the ids; then give back the rest.
-    let mut ids: Vec<PrimId> = prims.into_iter().map(|p| p.id).collect();
-    ids.shrink_to_fit();
-    BinaryTree { nodes, prims: ids }
-}
-
-/// Where to split `items` (sorted in place so that the first part comes
-/// first), or `None` to make them a leaf.
-fn choose_split(items: &mut [PrimBox], bounds: &Aabb, depth: usize) -> Option<usize> {
+/// Splits group `g`, whose items are `items`, in two: partitions the items
+/// in place, the first half first, and returns the halves; `None` when the
+/// group should be a leaf.
+pub fn split(items: &mut [PrimBox], g: &Group) -> Option<(Group, Group)> {
     let n = items.len();
-    if n <= 1 || depth >= MAX_DEPTH {
+    debug_assert_eq!(n, g.len);
+    if n <= 1 || g.depth >= MAX_DEPTH {
         return None;
     }
-    let split = match best_split(items, bounds) {
+    let (at, [(lb, lc), (rb, rc)]) = split_binned(items, g)?;
+    let depth = g.depth + 1;
+    Some((
+        Group {
+            start: g.start,
+            len: at,
+            bounds: lb,
+            centroids: lc,
+            depth,
+        },
+        Group {
+            start: g.start + at,
+            len: n - at,
+            bounds: rb,
+            centroids: rc,
+            depth,
+        },
+    ))
+}
+
+/// Where a group splits, and the (box, centroid box) of each half.
+type Halves = (usize, [(Aabb, Aabb); 2]);
+
+/// A group's split, between bins; `None` for a leaf.
+fn split_binned(items: &mut [PrimBox], g: &Group) -> Option<Halves> {
+    let n = items.len();
+    let found = match best_split(items, g) {
         Some((axis, position, cost)) => {
             if cost >= n as f32 * INTERSECTION_COST && n <= MAX_LEAF {
                 return None;
             }
-            partition(items, |i| i.bounds.centroid()[axis] < position)
+            let (at, halves) = partition(items, axis, position);
+            // A binned split can leave one side empty only through
+            // rounding.
+            (at != 0 && at != n).then_some((at, halves))
         }
         // All centroids coincide: no split helps, but leaves stay small.
         None if n <= MAX_LEAF * 2 => return None,
-        None => n / 2,
+        None => None,
     };
-    // A binned split can leave one side empty only through rounding.
-    Some(if split == 0 || split == n {
-        n / 2
-    } else {
-        split
-    })
+    Some(found.unwrap_or_else(|| halves_at(items, n / 2)))
 }
 
-fn bounds_of(items: &[PrimBox]) -> Aabb {
-    items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds))
+/// The split of `items` at `at`, the halves' boxes by a pass over each.
+fn halves_at(items: &[PrimBox], at: usize) -> Halves {
+    let left = Group::of(&items[..at], 0, 0);
+    let right = Group::of(&items[at..], 0, 0);
+    (
+        at,
+        [
+            (left.bounds, left.centroids),
+            (right.bounds, right.centroids),
+        ],
+    )
 }
 
-/// Builds the subtree over `items` (which start at `first` in the final
-/// primitive order) into `out`, its root at `out[0]`, which is node `base`
-/// of the whole array; returns how much of `out` it spans. Large subtrees
-/// build their halves in parallel, each in the room its bound allows;
-/// smaller ones pack depth-first.
-fn build_into(
-    out: &mut [BinaryNode],
-    base: usize,
-    items: &mut [PrimBox],
-    first: usize,
-    depth: usize,
-) -> usize {
-    let n = items.len();
-    let bounds = bounds_of(items);
-    let Some(split) = choose_split(items, &bounds, depth) else {
-        out[0] = BinaryNode {
-            bounds,
-            first_or_second: first as u32,
-            count: n as u32,
-        };
-        return 1;
-    };
-    let (left_items, right_items) = items.split_at_mut(split);
-    let (root, rest) = out.split_at_mut(1);
-    let (second, span) = if n >= PARALLEL_MIN {
-        let room = 2 * split - 1;
-        let (left_out, right_out) = rest.split_at_mut(room);
-        let (_, right_used) = rayon::join(
-            || build_into(left_out, base + 1, left_items, first, depth + 1),
-            || {
-                build_into(
-                    right_out,
-                    base + 1 + room,
-                    right_items,
-                    first + split,
-                    depth + 1,
-                )
-            },
-        );
-        (1 + room, 1 + room + right_used)
-    } else {
-        let left_used = build_into(rest, base + 1, left_items, first, depth + 1);
-        let right_used = build_into(
-            &mut rest[left_used..],
-            base + 1 + left_used,
-            right_items,
-            first + split,
-            depth + 1,
-        );
-        (1 + left_used, 1 + left_used + right_used)
-    };
-    root[0] = BinaryNode {
-        bounds,
-        first_or_second: (base + second) as u32,
+/// One bin of one axis: the box of the boxes whose centroids fall in it,
+/// and how many they are.
+#[derive(Clone, Copy)]
+struct Bin {
+    min: Vec3A,
+    max: Vec3A,
+    count: u32,
+}
+
+impl Bin {
+    const EMPTY: Bin = Bin {
+        min: Vec3A::INFINITY,
+        max: Vec3A::NEG_INFINITY,
         count: 0,
     };
-    span
 }
 
-/// The cheapest binned split of `items`: (axis, centroid position, cost).
-fn best_split(items: &[PrimBox], bounds: &Aabb) -> Option<(usize, f32, f32)> {
-    let centroids = items
-        .iter()
-        .fold(Aabb::EMPTY, |b, i| b.grow_point(i.bounds.centroid()));
-    let extent = centroids.extent();
-    let parent_area = bounds.surface_area().max(f32::MIN_POSITIVE);
-    let mut best: Option<(usize, f32, f32)> = None;
-    let lo = centroids.min;
+type Bins = [[Bin; BINS]; 3];
+
+/// Where each centroid goes: bin `(c − lo) · scale`, per axis.
+#[derive(Clone, Copy)]
+struct Binning {
+    lo: Vec3A,
+    scale: Vec3A,
+}
+
+impl Binning {
+    /// Bins `items` into `bins`. Neighbouring items of a scene often fall
+    /// in the same bins, and each update waits for the previous one's
+    /// store: two sets of bins, for even and odd items, halve that chain.
+    fn fill(&self, items: &[PrimBox], bins: &mut Bins) {
+        if items.len() < 256 {
+            for item in items {
+                self.add(bins, item);
+            }
+            return;
+        }
+        let mut odd = [[Bin::EMPTY; BINS]; 3];
+        let mut pairs = items.chunks_exact(2);
+        for pair in &mut pairs {
+            self.add(bins, &pair[0]);
+            self.add(&mut odd, &pair[1]);
+        }
+        if let [last] = pairs.remainder() {
+            self.add(bins, last);
+        }
+        merge(bins, &odd);
+    }
+
+    #[inline(always)]
+    fn add(&self, bins: &mut Bins, item: &PrimBox) {
+        let min = Vec3A::from(item.bounds.min);
+        let max = Vec3A::from(item.bounds.max);
+        let centroid = (min + max) * 0.5;
+        let bin = ((centroid - self.lo) * self.scale)
+            .as_uvec3()
+            .min(UVec3::splat(BINS as u32 - 1));
+        for (axis, axis_bins) in bins.iter_mut().enumerate() {
+            let b = &mut axis_bins[bin[axis] as usize];
+            b.min = b.min.min(min);
+            b.max = b.max.max(max);
+            b.count += 1;
+        }
+    }
+}
+
+/// Adds the bins `b` to `a`.
+fn merge(a: &mut Bins, b: &Bins) {
+    for (axis_a, axis_b) in a.iter_mut().zip(b) {
+        for (x, y) in axis_a.iter_mut().zip(axis_b) {
+            x.min = x.min.min(y.min);
+            x.max = x.max.max(y.max);
+            x.count += y.count;
+        }
+    }
+}
+
+/// The cheapest binned split of group `g`: (axis, centroid position, cost).
+fn best_split(items: &[PrimBox], g: &Group) -> Option<(usize, f32, f32)> {
+    let extent = g.centroids.extent();
+    let parent_area = g.bounds.surface_area().max(f32::MIN_POSITIVE);
+    let lo = g.centroids.min;
     // Bins per unit of centroid extent, per axis; 0 for a flat axis.
     let scale = Vec3::select(
         extent.cmpgt(Vec3::ZERO),
         Vec3::splat(BINS as f32) / extent,
         Vec3::ZERO,
     );
+    let binning = Binning {
+        lo: lo.into(),
+        scale: scale.into(),
+    };
     // One pass over the items fills the bins of all three axes.
-    let mut bins = [[Bin {
-        bounds: Aabb::EMPTY,
-        count: 0,
-    }; BINS]; 3];
-    for item in items {
-        let bin = ((item.bounds.centroid() - lo) * scale)
-            .as_uvec3()
-            .min(UVec3::splat(BINS as u32 - 1));
-        for (axis, axis_bins) in bins.iter_mut().enumerate() {
-            let b = &mut axis_bins[bin[axis] as usize];
-            b.bounds = b.bounds.union(&item.bounds);
-            b.count += 1;
+    let mut bins = [[Bin::EMPTY; BINS]; 3];
+    if items.len() >= PARALLEL_BINNING {
+        let parts: Vec<Bins> = items
+            .par_chunks(BINNING_CHUNK)
+            .map(|chunk| {
+                let mut bins = [[Bin::EMPTY; BINS]; 3];
+                binning.fill(chunk, &mut bins);
+                bins
+            })
+            .collect();
+        for part in &parts {
+            merge(&mut bins, part);
         }
+    } else {
+        binning.fill(items, &mut bins);
     }
+    cheapest(&bins, lo, scale, parent_area)
+}
+
+/// The cheapest split between the bins: (axis, centroid position, cost).
+fn cheapest(bins: &Bins, lo: Vec3, scale: Vec3, parent_area: f32) -> Option<(usize, f32, f32)> {
+    // Splits are compared by the sum of area × count over both sides,
+    // which orders them as their cost does.
+    let mut best: Option<(usize, f32, f32)> = None;
     for (axis, bins) in bins.iter().enumerate() {
         if scale[axis] == 0.0 {
             continue;
         }
-        let lo = lo[axis];
-        let scale = scale[axis];
         // Sweep from the right to know each suffix, then from the left.
         let mut right_area = [0f32; BINS];
-        let mut right_count = [0usize; BINS];
-        let mut acc = Aabb::EMPTY;
+        let mut right_count = [0u32; BINS];
+        let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
         let mut count = 0;
+        // Small groups leave most bins empty; an empty bin changes
+        // neither side, so the areas are worked out only past full ones.
+        let mut last_area = 0.0;
         for i in (1..BINS).rev() {
-            acc = acc.union(&bins[i].bounds);
-            count += bins[i].count;
-            right_area[i] = acc.surface_area();
+            if bins[i].count > 0 {
+                min = min.min(bins[i].min);
+                max = max.max(bins[i].max);
+                count += bins[i].count;
+                last_area = area(min, max);
+            }
+            right_area[i] = last_area;
             right_count[i] = count;
         }
-        let mut acc = Aabb::EMPTY;
+        let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
         let mut count = 0;
         for i in 0..BINS - 1 {
-            acc = acc.union(&bins[i].bounds);
+            // A split after an empty bin divides as the one before it.
+            if bins[i].count == 0 {
+                continue;
+            }
+            min = min.min(bins[i].min);
+            max = max.max(bins[i].max);
             count += bins[i].count;
             let (nl, nr) = (count, right_count[i + 1]);
             if nl == 0 || nr == 0 {
                 continue;
             }
-            let cost = TRAVERSAL_COST
-                + INTERSECTION_COST
-                    * (acc.surface_area() * nl as f32 + right_area[i + 1] * nr as f32)
-                    / parent_area;
-            if best.is_none_or(|(_, _, c)| cost < c) {
-                best = Some((axis, lo + (i + 1) as f32 / scale, cost));
+            let weight = area(min, max) * nl as f32 + right_area[i + 1] * nr as f32;
+            if best.is_none_or(|(_, _, w)| weight < w) {
+                best = Some((axis, lo[axis] + (i + 1) as f32 / scale[axis], weight));
             }
         }
     }
-    best
+    best.map(|(axis, position, weight)| {
+        (
+            axis,
+            position,
+            TRAVERSAL_COST + INTERSECTION_COST * weight / parent_area,
+        )
+    })
 }
 
-/// Moves the items satisfying `left` to the front; returns how many.
-fn partition(items: &mut [PrimBox], left: impl Fn(&PrimBox) -> bool) -> usize {
+/// The surface area of the box from `min` to `max`, which holds something
+/// (`Aabb::surface_area` without its test for an empty box).
+#[inline(always)]
+fn area(min: Vec3A, max: Vec3A) -> f32 {
+    let e = max - min;
+    2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)
+}
+
+/// Moves the items whose centroid lies below `position` on `axis` to the
+/// front; returns how many, and the (box, centroid box) of each side.
+/// The front keeps its items in the order they came in: neighbours in a
+/// scene's order stay neighbours in the leaves, and where two primitives
+/// are hit at exactly the same distance the hierarchy finds the one the
+/// list of all primitives finds.
+fn partition(items: &mut [PrimBox], axis: usize, position: f32) -> (usize, [(Aabb, Aabb); 2]) {
+    let (mut lb, mut lc) = (Aabb::EMPTY, Aabb::EMPTY);
+    let (mut rb, mut rc) = (Aabb::EMPTY, Aabb::EMPTY);
     let mut i = 0;
     for j in 0..items.len() {
-        if left(&items[j]) {
+        let b = items[j].bounds;
+        let c = b.centroid();
+        if c[axis] < position {
+            lb = lb.union(&b);
+            lc = lc.grow_point(c);
             items.swap(i, j);
             i += 1;
+        } else {
+            rb = rb.union(&b);
+            rc = rc.grow_point(c);
         }
     }
-    i
+    (i, [(lb, lc), (rb, rc)])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::PrimKind;
+    use crate::geometry::{PrimId, PrimKind};
 
     fn boxes(n: u32, f: impl Fn(u32) -> Aabb) -> Vec<PrimBox> {
         (0..n)
@@ -255,31 +350,42 @@ mod tests {
             .collect()
     }
 
+    /// Splits down to leaves, checking each split's halves against their
+    /// items; returns the leaves' groups.
+    fn leaves(items: &mut [PrimBox]) -> Vec<Group> {
+        let mut out = Vec::new();
+        let mut todo = vec![Group::of(items, 0, 0)];
+        while let Some(g) = todo.pop() {
+            let range = g.start..g.start + g.len;
+            match split(&mut items[range], &g) {
+                None => out.push(g),
+                Some((a, b)) => {
+                    for h in [a, b] {
+                        let own = Group::of(&items[h.start..h.start + h.len], h.start, h.depth);
+                        assert_eq!(own, h, "a half's boxes are its items'");
+                        assert_eq!(h.depth, g.depth + 1);
+                        todo.push(h);
+                    }
+                    assert_eq!((a.start + a.len, a.len + b.len), (b.start, g.len));
+                }
+            }
+        }
+        out
+    }
+
     #[test]
     fn every_primitive_is_in_exactly_one_small_leaf() {
-        // 40,000 also takes the parallel path, with its gaps in the array.
-        for n in [3000u32, 40_000] {
-            let tree = build(boxes(n, |i| {
+        // 100,000 also takes the parallel binning.
+        for n in [3000u32, 100_000] {
+            let mut items = boxes(n, |i| {
                 let c = Vec3::new((i % 17) as f32, (i % 31) as f32 * 0.5, (i / 97) as f32);
                 Aabb::new(c, c + Vec3::splat(0.3))
-            }));
-            // Walk from the root: gaps are never reached.
+            });
             let mut seen = vec![0; n as usize];
-            let mut stack = vec![0usize];
-            while let Some(i) = stack.pop() {
-                let node = &tree.nodes[i];
-                if node.count > 0 {
-                    assert!(node.count as usize <= MAX_LEAF * 2);
-                    for id in &tree.prims[node.first_or_second as usize
-                        ..(node.first_or_second + node.count) as usize]
-                    {
-                        seen[id.index()] += 1;
-                    }
-                } else {
-                    for child in [i + 1, node.first_or_second as usize] {
-                        assert_eq!(node.bounds.union(&tree.nodes[child].bounds), node.bounds);
-                        stack.push(child);
-                    }
+            for leaf in leaves(&mut items) {
+                assert!(leaf.len <= MAX_LEAF * 2);
+                for item in &items[leaf.start..leaf.start + leaf.len] {
+                    seen[item.id.index()] += 1;
                 }
             }
             assert!(seen.iter().all(|&s| s == 1), "{n}");
@@ -288,26 +394,42 @@ mod tests {
 
     #[test]
     fn coincident_primitives_still_give_bounded_leaves() {
-        let tree = build(boxes(100, |_| Aabb::new(Vec3::ZERO, Vec3::ONE)));
-        assert!(tree.nodes.iter().all(|n| n.count as usize <= MAX_LEAF * 2));
-        assert_eq!(tree.prims.len(), 100);
+        let mut items = boxes(100, |_| Aabb::new(Vec3::ZERO, Vec3::ONE));
+        let leaves = leaves(&mut items);
+        assert!(leaves.iter().all(|g| g.len <= MAX_LEAF * 2));
+        assert_eq!(leaves.iter().map(|g| g.len).sum::<usize>(), 100);
     }
 
     #[test]
-    fn interior_bounds_hold_their_children() {
-        let tree = build(boxes(500, |i| {
+    fn parallel_binning_splits_as_one_thread_does() {
+        // Items binned in pieces over the cores give the split that one
+        // pass over them gives.
+        let items = boxes(70_000, |i| {
             let c = Vec3::new(
                 (i as f32 * 0.37).sin(),
                 (i as f32 * 0.11).cos(),
-                i as f32 * 0.01,
+                i as f32 * 1e-4,
             ) * 10.0;
-            Aabb::new(c, c + Vec3::ONE)
-        }));
-        for (i, n) in tree.nodes.iter().enumerate().filter(|(_, n)| n.count == 0) {
-            for child in [i + 1, n.first_or_second as usize] {
-                let c = tree.nodes[child].bounds;
-                assert_eq!(n.bounds.union(&c), n.bounds);
-            }
-        }
+            Aabb::new(c, c + Vec3::splat(0.01 + (i % 7) as f32 * 0.05))
+        });
+        assert!(items.len() >= PARALLEL_BINNING);
+        let g = Group::of(&items, 0, 0);
+        let sequential = items.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds));
+        assert_eq!(g.bounds, sequential);
+        let scale = Vec3::splat(BINS as f32) / g.centroids.extent();
+        let binning = Binning {
+            lo: g.centroids.min.into(),
+            scale: scale.into(),
+        };
+        let mut bins = [[Bin::EMPTY; BINS]; 3];
+        binning.fill(&items, &mut bins);
+        let one_pass = cheapest(
+            &bins,
+            g.centroids.min,
+            scale,
+            g.bounds.surface_area(),
+        );
+        assert!(one_pass.is_some());
+        assert_eq!(best_split(&items, &g), one_pass);
     }
 }

@@ -42,16 +42,7 @@ pub fn compile_scene(
     accel: AccelKind,
     accel_options: &AccelOptions,
 ) -> crate::Result<CompiledScene> {
-    let mut c = Compiler {
-        scene,
-        options,
-        accel,
-        accel_options,
-        definitions: vec![Definition::NotYet; scene.objects.len()],
-        slots: 0,
-        objects: 0,
-        files: TextureFiles::default(),
-    };
+    let mut c = Compiler::new(scene, options, accel, accel_options);
     let (root, height) = c.object(&scene.world, 0)?;
     if height > MAX_NESTING {
         return Err(too_deep());
@@ -60,6 +51,33 @@ pub fn compile_scene(
         root: Arc::new(root),
         objects: c.objects,
         slots: c.slots,
+    })
+}
+
+/// As `compile_scene`, releasing the scene's world and definitions once
+/// their shapes are compiled and before the world's structure is built:
+/// the tree of a big scene (about 100 bytes a sphere) is then never held
+/// beside the structure's build.
+pub fn compile_scene_releasing(
+    scene: &mut Scene,
+    options: CompileOptions,
+    accel: AccelKind,
+    accel_options: &AccelOptions,
+) -> crate::Result<CompiledScene> {
+    let (geometry, built, height, objects, slots) = {
+        let mut c = Compiler::new(scene, options, accel, accel_options);
+        let (geometry, built, height) = c.collect(&scene.world, 0)?;
+        (geometry, built, height, c.objects, c.slots)
+    };
+    if height > MAX_NESTING {
+        return Err(too_deep());
+    }
+    scene.world = Vec::new();
+    scene.objects = Vec::new();
+    Ok(CompiledScene {
+        root: Arc::new(finish(accel, accel_options, geometry, built)),
+        objects,
+        slots,
     })
 }
 
@@ -77,10 +95,40 @@ struct Compiler<'a> {
     files: TextureFiles,
 }
 
-impl Compiler<'_> {
+impl<'a> Compiler<'a> {
+    fn new(
+        scene: &'a Scene,
+        options: CompileOptions,
+        accel: AccelKind,
+        accel_options: &'a AccelOptions,
+    ) -> Compiler<'a> {
+        Compiler {
+            scene,
+            options,
+            accel,
+            accel_options,
+            definitions: vec![Definition::NotYet; scene.objects.len()],
+            slots: 0,
+            objects: 0,
+            files: TextureFiles::default(),
+        }
+    }
+
     /// One object from `nodes`, at nesting `depth` below the world, and
     /// its height.
     fn object(&mut self, nodes: &[Node], depth: usize) -> crate::Result<(CompiledObject, usize)> {
+        let (geometry, built, height) = self.collect(nodes, depth)?;
+        Ok((finish(self.accel, self.accel_options, geometry, built), height))
+    }
+
+    /// The compiled shapes of one object from `nodes` (its mailbox slots
+    /// and number counted), the boxes its structure is to be built from,
+    /// and its height.
+    fn collect(
+        &mut self,
+        nodes: &[Node],
+        depth: usize,
+    ) -> crate::Result<(Geometry, Built<'static>, usize)> {
         if depth > MAX_NESTING {
             return Err(too_deep());
         }
@@ -134,7 +182,7 @@ impl Compiler<'_> {
         geometry.slot_base = self.slots;
         self.slots += geometry.len();
         self.objects += 1;
-        Ok((self.finish(geometry, built), height))
+        Ok((geometry, built, height))
     }
 
     /// The compiled object of definition `id`, compiled on first use, and
@@ -175,42 +223,48 @@ impl Compiler<'_> {
             None => k.to_string(),
         }
     }
+}
 
-    fn finish(&self, geometry: Geometry, built: Built) -> CompiledObject {
-        let Built { boxes, extents, .. } = built;
-        let per = self.accel.extent_normals().len();
-        let (mut boxes, mut extents) = (boxes, extents);
-        let mut unbounded = Vec::new();
-        // Rare (Rayshade's planes): split the unbounded out, keeping order.
-        if boxes.iter().any(|b| is_unbounded(&b.bounds)) {
-            let mut kept = Vec::with_capacity(boxes.len());
-            let mut kept_extents = Vec::with_capacity(extents.len());
-            for (i, b) in boxes.into_iter().enumerate() {
-                if is_unbounded(&b.bounds) {
-                    unbounded.push(b.id);
-                } else {
-                    kept.push(b);
-                    if per > 0 {
-                        kept_extents.extend_from_slice(&extents[i * per..(i + 1) * per]);
-                    }
+/// The object of `geometry`, with its structure built from `built`.
+fn finish(
+    accel: AccelKind,
+    accel_options: &AccelOptions,
+    geometry: Geometry,
+    built: Built,
+) -> CompiledObject {
+    let Built { boxes, extents, .. } = built;
+    let per = accel.extent_normals().len();
+    let (mut boxes, mut extents) = (boxes, extents);
+    let mut unbounded = Vec::new();
+    // Rare (Rayshade's planes): split the unbounded out, keeping order.
+    if boxes.iter().any(|b| is_unbounded(&b.bounds)) {
+        let mut kept = Vec::with_capacity(boxes.len());
+        let mut kept_extents = Vec::with_capacity(extents.len());
+        for (i, b) in boxes.into_iter().enumerate() {
+            if is_unbounded(&b.bounds) {
+                unbounded.push(b.id);
+            } else {
+                kept.push(b);
+                if per > 0 {
+                    kept_extents.extend_from_slice(&extents[i * per..(i + 1) * per]);
                 }
             }
-            boxes = kept;
-            extents = kept_extents;
         }
-        let bounds = if unbounded.is_empty() {
-            boxes.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds))
-        } else {
-            crate::shapes::UNBOUNDED
-        };
-        let (bounded, bounded_extents) = (boxes, extents);
-        let accel = Accel::build_with(self.accel, bounded, &bounded_extents, self.accel_options);
-        CompiledObject {
-            geometry,
-            accel,
-            unbounded,
-            bounds,
-        }
+        boxes = kept;
+        extents = kept_extents;
+    }
+    let bounds = if unbounded.is_empty() {
+        boxes.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds))
+    } else {
+        crate::shapes::UNBOUNDED
+    };
+    let (bounded, bounded_extents) = (boxes, extents);
+    let accel = Accel::build_with(accel, bounded, &bounded_extents, accel_options);
+    CompiledObject {
+        geometry,
+        accel,
+        unbounded,
+        bounds,
     }
 }
 

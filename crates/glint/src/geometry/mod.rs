@@ -49,7 +49,7 @@ fn planar_normal([a, b, c]: [Vec3; 3], normal: Vec3) -> Vec3 {
 #[cfg(test)]
 mod tests;
 
-pub use compile::{compile_scene, CompiledScene};
+pub use compile::{compile_scene, compile_scene_releasing, CompiledScene};
 pub use csg::CsgPrim;
 pub use hit::{Hit, HitPath, PathArena, PathRef, PathStep, SceneHit, SurfacePoint, MAX_NESTING};
 pub use instance::InstancePrim;

@@ -1,8 +1,6 @@
-//! Bounding volume hierarchy, 4 wide: a binary SAH tree (`sah.rs`) is
-//! collapsed so that each node holds the boxes of up to four children, and
-//! one SIMD slab test (glam's `Vec4`) meets all four at once. The children
-//! of each binary node are opened greedily, largest surface area first, as
-//! in the usual BVH2 → BVH4 collapse.
+//! Bounding volume hierarchy, 4 wide: each node holds the boxes of up to
+//! four children, built from binary SAH splits (`build.rs`), and one SIMD
+//! slab test (glam's `Vec4`) meets all four at once.
 //!
 //! Nodes store boxes as structure-of-arrays, and the slab test takes the
 //! near and far planes by the sign of the ray direction, so it needs no
@@ -14,10 +12,11 @@
 
 use glam::{BVec4A, Vec4};
 
-use super::sah::{self, BinaryTree};
 use super::{Accelerator, Blocker, Scratch};
 use crate::geometry::{Geometry, Hit, PrimBox, PrimId};
 use crate::math::{Aabb, Ray};
+
+mod build;
 
 const WIDTH: usize = 4;
 
@@ -102,26 +101,8 @@ pub struct Bvh {
 
 impl Bvh {
     pub fn build(prims: Vec<PrimBox>) -> Bvh {
-        let tree = sah::build(prims);
-        let mut nodes = Vec::with_capacity(tree.nodes.len() / 2 + 1);
-        if let Some(root) = tree.nodes.first() {
-            if root.count > 0 {
-                // A single leaf: one node with one slot.
-                let mut n = Node::empty();
-                n.set_box(0, &root.bounds);
-                n.child[0] = root.first_or_second;
-                n.count[0] = root.count as u8;
-                n.slots = 1;
-                nodes.push(n);
-            } else {
-                collapse(&tree, 0, &mut nodes);
-            }
-        }
-        nodes.shrink_to_fit();
-        Bvh {
-            nodes,
-            prims: tree.prims,
-        }
+        let (nodes, prims) = build::build(prims);
+        Bvh { nodes, prims }
     }
 
     pub fn node_count(&self) -> usize {
@@ -137,61 +118,6 @@ impl Bvh {
     fn leaf(&self, first: u32, count: u8) -> &[PrimId] {
         &self.prims[first as usize..first as usize + count as usize]
     }
-}
-
-/// Appends the 4-wide node for interior binary node `index`; returns its
-/// index.
-/// Binary node `k` as one leaf slot, if it is a leaf or a pair of leaves of
-/// one primitive each: a 4-wide node spent on two spheres costs 128 bytes
-/// and saves almost no work, so such pairs share a slot (their primitives
-/// are adjacent in leaf order).
-fn as_leaf(bin: &[sah::BinaryNode], k: usize) -> Option<(u32, u32)> {
-    let n = &bin[k];
-    if n.count > 0 {
-        return Some((n.first_or_second, n.count));
-    }
-    let (a, b) = (&bin[k + 1], &bin[n.first_or_second as usize]);
-    (a.count == 1 && b.count == 1).then_some((a.first_or_second, 2))
-}
-
-fn collapse(tree: &BinaryTree, index: usize, out: &mut Vec<Node>) -> u32 {
-    let bin = &tree.nodes;
-    let mut kids = [0usize; WIDTH];
-    kids[0] = index + 1;
-    kids[1] = bin[index].first_or_second as usize;
-    let mut len = 2;
-    while len < WIDTH {
-        // Open the interior child with the largest surface area.
-        let widest = (0..len)
-            .filter(|&i| as_leaf(bin, kids[i]).is_none())
-            .max_by(|&a, &b| {
-                bin[kids[a]]
-                    .bounds
-                    .surface_area()
-                    .total_cmp(&bin[kids[b]].bounds.surface_area())
-            });
-        let Some(i) = widest else { break };
-        let k = kids[i];
-        kids[i] = k + 1;
-        kids[len] = bin[k].first_or_second as usize;
-        len += 1;
-    }
-    let me = out.len();
-    out.push(Node::empty());
-    let mut node = Node::empty();
-    node.slots = len as u32;
-    for (slot, &k) in kids[..len].iter().enumerate() {
-        node.set_box(slot, &bin[k].bounds);
-        match as_leaf(bin, k) {
-            Some((first, count)) => {
-                node.child[slot] = first;
-                node.count[slot] = count as u8;
-            }
-            None => node.child[slot] = collapse(tree, k, out),
-        }
-    }
-    out[me] = node;
-    me as u32
 }
 
 impl Accelerator for Bvh {
