@@ -64,18 +64,18 @@ pub fn compile_scene_releasing(
     accel: AccelKind,
     accel_options: &AccelOptions,
 ) -> crate::Result<CompiledScene> {
-    let (geometry, built, height, objects, slots) = {
+    let world = std::mem::take(&mut scene.world);
+    let (root, objects, slots) = {
         let mut c = Compiler::new(scene, options, accel, accel_options);
-        let (geometry, built, height) = c.collect(&scene.world, 0)?;
-        (geometry, built, height, c.objects, c.slots)
+        let root = c.collect_owned(world, 0)?;
+        (root, c.objects, c.slots)
     };
-    if height > MAX_NESTING {
+    if root.height > MAX_NESTING {
         return Err(too_deep());
     }
-    scene.world = Vec::new();
     scene.objects = Vec::new();
     Ok(CompiledScene {
-        root: Arc::new(finish(accel, accel_options, geometry, built)),
+        root: Arc::new(finish(accel, accel_options, root.geometry, root.built)),
         objects,
         slots,
     })
@@ -117,33 +117,75 @@ impl<'a> Compiler<'a> {
     /// One object from `nodes`, at nesting `depth` below the world, and
     /// its height.
     fn object(&mut self, nodes: &[Node], depth: usize) -> crate::Result<(CompiledObject, usize)> {
-        let (geometry, built, height) = self.collect(nodes, depth)?;
-        Ok((finish(self.accel, self.accel_options, geometry, built), height))
+        let c = self.collect(nodes, depth)?;
+        Ok((finish(self.accel, self.accel_options, c.geometry, c.built), c.height))
     }
 
     /// The compiled shapes of one object from `nodes` (its mailbox slots
     /// and number counted), the boxes its structure is to be built from,
     /// and its height.
-    fn collect(
-        &mut self,
-        nodes: &[Node],
-        depth: usize,
-    ) -> crate::Result<(Geometry, Built<'static>, usize)> {
+    fn collect(&mut self, nodes: &[Node], depth: usize) -> crate::Result<Collected> {
+        let mut c = self.open(nodes.len(), depth)?;
+        for node in nodes {
+            self.add_tree(&mut c, node, depth)?;
+        }
+        Ok(self.close(c))
+    }
+
+    /// As `collect`, consuming `nodes`: each is freed once compiled, and
+    /// the list gives its memory back as it empties, so that a big flat
+    /// scene's tree and its compiled form are never both held whole.
+    fn collect_owned(&mut self, mut nodes: Vec<Node>, depth: usize) -> crate::Result<Collected> {
+        let mut c = self.open(nodes.len(), depth)?;
+        // Taken from the back, in the original order.
+        nodes.reverse();
+        while let Some(node) = nodes.pop() {
+            self.add_tree(&mut c, &node, depth)?;
+            if nodes.capacity() >= 1 << 16 && nodes.len() < nodes.capacity() / 8 * 7 {
+                nodes.shrink_to_fit();
+            }
+        }
+        Ok(self.close(c))
+    }
+
+    /// An object to be compiled from `count` nodes at `depth`.
+    fn open(&self, count: usize, depth: usize) -> crate::Result<Collected> {
         if depth > MAX_NESTING {
             return Err(too_deep());
         }
-        let mut height = 0;
         let normals = self.accel.extent_normals();
-        let mut geometry = Geometry::new(self.options, 0);
         let mut built = Built::new(normals);
-        built.boxes.reserve(nodes.len());
-        built.extents.reserve(nodes.len() * normals.len());
+        built.boxes.reserve(count);
+        built.extents.reserve(count * normals.len());
+        Ok(Collected {
+            geometry: Geometry::new(self.options, 0),
+            built,
+            height: 0,
+        })
+    }
+
+    /// The object, its mailbox slots numbered after those before it.
+    fn close(&mut self, mut c: Collected) -> Collected {
+        c.geometry.slot_base = self.slots;
+        self.slots += c.geometry.len();
+        self.objects += 1;
+        c
+    }
+
+    /// Compiles `node` and what it holds into `c`, at `depth`.
+    fn add_tree(&mut self, c: &mut Collected, node: &Node, depth: usize) -> crate::Result<()> {
+        let Collected {
+            geometry,
+            built,
+            height,
+        } = c;
+        let built = &mut *built;
         // Explicit stack: aggregates nest to any depth without recursion.
-        let mut stack: Vec<(&Node, u32)> = nodes.iter().rev().map(|n| (n, NO_SURFACE)).collect();
+        let mut stack: Vec<(&Node, u32)> = vec![(node, NO_SURFACE)];
         while let Some((node, inherited)) = stack.pop() {
             match node {
                 Node::Primitive(p) => {
-                    geometry.add_shape(&p.shape, p.surface.unwrap_or(inherited), &mut built)
+                    geometry.add_shape(&p.shape, p.surface.unwrap_or(inherited), built)
                 }
                 Node::Aggregate(a) => {
                     let s = a.surface.unwrap_or(inherited);
@@ -151,7 +193,7 @@ impl<'a> Compiler<'a> {
                 }
                 Node::Instance(i) => {
                     let (object, inner) = self.definition(i.object, depth)?;
-                    height = height.max(inner + 1);
+                    *height = (*height).max(inner + 1);
                     let surface = i.surface.unwrap_or(inherited);
                     let textures =
                         TextureList::prepare(&i.textures, &self.scene.surfaces, &mut self.files)?;
@@ -167,22 +209,19 @@ impl<'a> Compiler<'a> {
                         }
                         _ => InstancePrim::new(object, &i.transform.matrix, surface),
                     };
-                    geometry.add_instance(instance.with_textures(textures), &mut built);
+                    geometry.add_instance(instance.with_textures(textures), built);
                 }
                 Node::Csg(g) => {
                     let (a, ha) = self.object(std::slice::from_ref(&g.operands[0]), depth + 1)?;
                     let (b, hb) = self.object(std::slice::from_ref(&g.operands[1]), depth + 1)?;
-                    height = height.max(ha.max(hb) + 1);
+                    *height = (*height).max(ha.max(hb) + 1);
                     let (a, b) = (Arc::new(a), Arc::new(b));
                     let surface = g.surface.unwrap_or(inherited);
-                    geometry.add_csg(CsgPrim::new(g.op, a, b, surface), &mut built);
+                    geometry.add_csg(CsgPrim::new(g.op, a, b, surface), built);
                 }
             }
         }
-        geometry.slot_base = self.slots;
-        self.slots += geometry.len();
-        self.objects += 1;
-        Ok((geometry, built, height))
+        Ok(())
     }
 
     /// The compiled object of definition `id`, compiled on first use, and
@@ -266,6 +305,15 @@ fn finish(
         unbounded,
         bounds,
     }
+}
+
+/// An object being compiled: its shapes, the boxes its structure is to
+/// be built from, and its height (instances and CSG operations nested in
+/// it).
+struct Collected {
+    geometry: Geometry,
+    built: Built<'static>,
+    height: usize,
 }
 
 #[derive(Clone, Debug)]

@@ -6,29 +6,22 @@
 //! split once, when it is made, so a child that becomes a node of its own
 //! starts from the split already made.
 //!
-//! Big groups build their children on every core, each into a chunk of
-//! nodes of its own; the chunks are copied once, in depth-first order, into
-//! the final array, and each is freed as it is copied. So the build holds,
-//! besides the items, only the nodes themselves.
+//! Big groups build their children on every core. A subtree small enough
+//! to build on one thread is built into a list of its own and then
+//! appended to the shared array of nodes at once (its indices shifted), and
+//! its list freed; a node above those is appended once its children are.
+//! So the build holds, besides the items and the nodes, only the lists of
+//! the subtrees in progress, and no node is copied twice. Which subtree
+//! finishes first decides where it lies in the array, but not the tree.
 
 use super::{Node, WIDTH};
 use crate::accel::sah::{self, Group};
 use crate::geometry::{PrimBox, PrimId};
 use rayon::prelude::*;
+use std::sync::Mutex;
 
 /// Groups of at least this many items build their children in parallel.
 const PARALLEL_MIN: usize = 1 << 14;
-/// In a chunk's node, a child index with this bit refers to the root of
-/// the chunk's sub-chunk of that number instead of to a node of the chunk.
-const IN_SUB_CHUNK: u32 = 1 << 31;
-
-/// The nodes of a subtree, its root first, in depth-first order, and the
-/// subtrees built beside it in parallel.
-#[derive(Default)]
-struct Chunk {
-    nodes: Vec<Node>,
-    subs: Vec<Chunk>,
-}
 
 /// A group and its split, made when the group was (its items are already
 /// partitioned).
@@ -56,10 +49,11 @@ impl Candidate {
     }
 }
 
-/// The nodes and the primitives in leaf order of the hierarchy over
-/// `items`.
-pub(super) fn build(mut items: Vec<PrimBox>) -> (Vec<Node>, Vec<PrimId>) {
+/// The nodes, the root's index and the primitives in leaf order of the
+/// hierarchy over `items`.
+pub(super) fn build(mut items: Vec<PrimBox>) -> (Vec<Node>, u32, Vec<PrimId>) {
     let mut nodes = Vec::new();
+    let mut root_index = 0;
     if !items.is_empty() {
         let root = Group::of(&items, 0, 0);
         let root = Candidate::new(&mut items, 0, root);
@@ -72,32 +66,102 @@ pub(super) fn build(mut items: Vec<PrimBox>) -> (Vec<Node>, Vec<PrimId>) {
             n.slots = 1;
             nodes.push(n);
         } else {
-            let chunk = build_chunk(&mut items, 0, root);
-            nodes.reserve_exact(node_count(&chunk));
-            flatten(chunk, &mut nodes);
+            let shared = Mutex::new(Vec::new());
+            root_index = build_shared(&mut items, 0, root, &shared);
+            nodes = shared.into_inner().unwrap_or_else(|e| e.into_inner());
         }
     }
+    nodes.shrink_to_fit();
     // Reuses the items' memory for the ids; then gives back the rest.
     let mut ids: Vec<PrimId> = items.into_iter().map(|p| p.id).collect();
     ids.shrink_to_fit();
-    (nodes, ids)
+    (nodes, root_index, ids)
 }
 
-/// The chunk of the subtree of `root` (split, not a leaf), whose items
-/// are `items`, starting at `offset` in the build's order.
-fn build_chunk(items: &mut [PrimBox], offset: usize, root: Candidate) -> Chunk {
-    let mut chunk = Chunk::default();
-    build_node(items, offset, root, &mut chunk);
-    chunk
+/// Builds the subtree of `root` (split, not a leaf), whose items are
+/// `items`, starting at `offset` in the build's order, into `shared`;
+/// returns its root's index there.
+fn build_shared(
+    items: &mut [PrimBox],
+    offset: usize,
+    root: Candidate,
+    shared: &Mutex<Vec<Node>>,
+) -> u32 {
+    if root.group.len < PARALLEL_MIN {
+        let mut own = Vec::new();
+        build_node(items, offset, root, &mut own);
+        return append(shared, own);
+    }
+    let (mut node, kids) = node_of(items, offset, root);
+    // The interior children's items are disjoint ranges of `items`: cut
+    // them apart in the order they lie in, and build each on its own.
+    let mut inner: Vec<(usize, Candidate)> = kids
+        .into_iter()
+        .enumerate()
+        .filter(|(_, k)| !k.is_leaf())
+        .collect();
+    inner.sort_by_key(|(_, k)| k.group.start);
+    let mut jobs = Vec::with_capacity(inner.len());
+    let mut rest = items;
+    let mut rest_offset = offset;
+    for (slot, kid) in inner {
+        let (start, len) = (kid.group.start, kid.group.len);
+        let (_, from_kid) = rest.split_at_mut(start - rest_offset);
+        let (kid_items, after) = from_kid.split_at_mut(len);
+        jobs.push((slot, start, kid_items, kid));
+        rest = after;
+        rest_offset = start + len;
+    }
+    let built: Vec<(usize, u32)> = jobs
+        .into_par_iter()
+        .map(|(slot, start, kid_items, kid)| (slot, build_shared(kid_items, start, kid, shared)))
+        .collect();
+    for (slot, index) in built {
+        node.child[slot] = index;
+    }
+    // Its children's indices are already those of the shared list.
+    let mut nodes = shared.lock().unwrap_or_else(|e| e.into_inner());
+    nodes.push(node);
+    nodes.len() as u32 - 1
+}
+
+/// Appends `own`, a subtree whose interior children are indices into
+/// `own` and whose root is its first node, to `shared`; returns the root's
+/// index there.
+fn append(shared: &Mutex<Vec<Node>>, own: Vec<Node>) -> u32 {
+    // A panic elsewhere cannot leave the list half-written: take it as is.
+    let mut nodes = shared.lock().unwrap_or_else(|e| e.into_inner());
+    let base = nodes.len() as u32;
+    nodes.extend(own.into_iter().map(|mut node| {
+        for slot in 0..node.slots as usize {
+            if node.count[slot] == 0 {
+                node.child[slot] += base;
+            }
+        }
+        node
+    }));
+    base
 }
 
 /// Appends the node of `candidate` (split, not a leaf) and its subtree to
-/// `chunk`; returns the node's index there.
-fn build_node(items: &mut [PrimBox], offset: usize, candidate: Candidate, chunk: &mut Chunk) -> u32 {
-    let parallel = candidate.group.len >= PARALLEL_MIN;
+/// `nodes`, on this thread; returns the node's index there.
+fn build_node(items: &mut [PrimBox], offset: usize, candidate: Candidate, nodes: &mut Vec<Node>) -> u32 {
+    let (mut node, kids) = node_of(items, offset, candidate);
+    let me = nodes.len();
+    nodes.push(node);
+    for (slot, kid) in kids.into_iter().enumerate() {
+        if !kid.is_leaf() {
+            node.child[slot] = build_node(items, offset, kid, nodes);
+        }
+    }
+    nodes[me] = node;
+    me as u32
+}
+
+/// The node of `candidate` (split, not a leaf), its boxes and leaves
+/// filled in, and its children (those not leaves still to be built).
+fn node_of(items: &mut [PrimBox], offset: usize, candidate: Candidate) -> (Node, Vec<Candidate>) {
     let kids = children(items, offset, candidate);
-    let me = chunk.nodes.len();
-    chunk.nodes.push(Node::empty());
     let mut node = Node::empty();
     node.slots = kids.len() as u32;
     for (slot, kid) in kids.iter().enumerate() {
@@ -107,43 +171,7 @@ fn build_node(items: &mut [PrimBox], offset: usize, candidate: Candidate, chunk:
             node.count[slot] = kid.group.len as u8;
         }
     }
-    if parallel {
-        // The interior children's items are disjoint ranges of `items`:
-        // cut them apart in the order they lie in, build each on its own.
-        let mut inner: Vec<(usize, Candidate)> = kids
-            .into_iter()
-            .enumerate()
-            .filter(|(_, k)| !k.is_leaf())
-            .collect();
-        inner.sort_by_key(|(_, k)| k.group.start);
-        let mut jobs = Vec::with_capacity(inner.len());
-        let mut rest = items;
-        let mut rest_offset = offset;
-        for (slot, kid) in inner {
-            let (start, len) = (kid.group.start, kid.group.len);
-            let (_, from_kid) = rest.split_at_mut(start - rest_offset);
-            let (kid_items, after) = from_kid.split_at_mut(len);
-            jobs.push((slot, start, kid_items, kid));
-            rest = after;
-            rest_offset = start + len;
-        }
-        let built: Vec<(usize, Chunk)> = jobs
-            .into_par_iter()
-            .map(|(slot, start, kid_items, kid)| (slot, build_chunk(kid_items, start, kid)))
-            .collect();
-        for (slot, sub) in built {
-            node.child[slot] = IN_SUB_CHUNK | chunk.subs.len() as u32;
-            chunk.subs.push(sub);
-        }
-    } else {
-        for (slot, kid) in kids.into_iter().enumerate() {
-            if !kid.is_leaf() {
-                node.child[slot] = build_node(items, offset, kid, chunk);
-            }
-        }
-    }
-    chunk.nodes[me] = node;
-    me as u32
+    (node, kids)
 }
 
 /// The up to four children of `candidate`'s node: its split's halves,
@@ -173,33 +201,4 @@ fn children(items: &mut [PrimBox], offset: usize, candidate: Candidate) -> Vec<C
         kids.push(Candidate::new(items, offset, right));
     }
     kids
-}
-
-fn node_count(chunk: &Chunk) -> usize {
-    chunk.nodes.len() + chunk.subs.iter().map(node_count).sum::<usize>()
-}
-
-/// Appends `chunk`'s nodes and then its sub-chunks' to `out`, each chunk
-/// freed once copied, with child indices made global; returns the index
-/// of the chunk's root.
-fn flatten(chunk: Chunk, out: &mut Vec<Node>) -> u32 {
-    let base = out.len();
-    let Chunk { nodes, subs } = chunk;
-    let len = nodes.len();
-    out.extend_from_slice(&nodes);
-    drop(nodes);
-    let roots: Vec<u32> = subs.into_iter().map(|sub| flatten(sub, out)).collect();
-    for node in &mut out[base..base + len] {
-        for slot in 0..node.slots as usize {
-            if node.count[slot] == 0 {
-                let c = node.child[slot];
-                node.child[slot] = if c & IN_SUB_CHUNK != 0 {
-                    roots[(c & !IN_SUB_CHUNK) as usize]
-                } else {
-                    base as u32 + c
-                };
-            }
-        }
-    }
-    base as u32
 }

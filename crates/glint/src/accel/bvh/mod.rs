@@ -96,13 +96,15 @@ impl SlabRay {
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<Node>,
+    /// The root's index: the build appends each node after its children.
+    root: u32,
     prims: Vec<PrimId>,
 }
 
 impl Bvh {
     pub fn build(prims: Vec<PrimBox>) -> Bvh {
-        let (nodes, prims) = build::build(prims);
-        Bvh { nodes, prims }
+        let (nodes, root, prims) = build::build(prims);
+        Bvh { nodes, root, prims }
     }
 
     pub fn node_count(&self) -> usize {
@@ -130,7 +132,7 @@ impl Accelerator for Bvh {
         let mut stack = s.take_stack();
         // The nearest child met goes straight to `next` instead of through
         // the stack.
-        let mut next = Some((0u32, 0u8, 0f32));
+        let mut next = Some((self.root, 0u8, 0f32));
         while let Some((child, count, t_entry)) = next.take().or_else(|| stack.pop()) {
             if t_entry >= t_max {
                 continue;
@@ -183,7 +185,7 @@ impl Accelerator for Bvh {
         }
         let slab = SlabRay::new(ray);
         let mut stack = s.take_stack();
-        stack.push((0, 0, 0.0));
+        stack.push((self.root, 0, 0.0));
         let mut found = None;
         'walk: while let Some((index, _, _)) = stack.pop() {
             let node = &self.nodes[index as usize];
