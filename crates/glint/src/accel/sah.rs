@@ -326,7 +326,10 @@ fn partition(items: &mut [PrimBox], axis: usize, position: f32) -> (usize, [(Aab
         if c[axis] < position {
             lb = lb.union(&b);
             lc = lc.grow_point(c);
-            items.swap(i, j);
+            // Until the first item of the right side, each is in place.
+            if i != j {
+                items.swap(i, j);
+            }
             i += 1;
         } else {
             rb = rb.union(&b);

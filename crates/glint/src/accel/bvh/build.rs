@@ -35,10 +35,14 @@ impl Candidate {
     /// order, split.
     fn new(items: &mut [PrimBox], offset: usize, g: Group) -> Candidate {
         let start = g.start - offset;
-        Candidate {
-            group: g,
-            split: sah::split(&mut items[start..start + g.len], &g),
-        }
+        // Two primitives share a slot however they would split (see
+        // `is_leaf`): no need to work the split out.
+        let split = if g.len <= 2 {
+            None
+        } else {
+            sah::split(&mut items[start..start + g.len], &g)
+        };
+        Candidate { group: g, split }
     }
 
     /// Whether the group takes a slot as a leaf: unsplit, or two
