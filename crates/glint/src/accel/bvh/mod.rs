@@ -185,9 +185,11 @@ impl Accelerator for Bvh {
         }
         let slab = SlabRay::new(ray);
         let mut stack = s.take_stack();
-        stack.push((self.root, 0, 0.0));
+        // One interior child met goes straight to `next`, the others
+        // through the stack.
+        let mut next = Some(self.root);
         let mut found = None;
-        'walk: while let Some((index, _, _)) = stack.pop() {
+        'walk: while let Some(index) = next.take().or_else(|| stack.pop().map(|(i, _, _)| i)) {
             let node = &self.nodes[index as usize];
             s.counters.bbox_tests += node.slots as u64;
             let (_, met) = slab.test(node, t_max);
@@ -205,6 +207,8 @@ impl Accelerator for Bvh {
                         found = Some(Blocker { prim, cell: None });
                         break 'walk;
                     }
+                } else if next.is_none() {
+                    next = Some(node.child[slot]);
                 } else {
                     stack.push((node.child[slot], 0, 0.0));
                 }
