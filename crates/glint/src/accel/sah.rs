@@ -426,12 +426,7 @@ mod tests {
         };
         let mut bins = [[Bin::EMPTY; BINS]; 3];
         binning.fill(&items, &mut bins);
-        let one_pass = cheapest(
-            &bins,
-            g.centroids.min,
-            scale,
-            g.bounds.surface_area(),
-        );
+        let one_pass = cheapest(&bins, g.centroids.min, scale, g.bounds.surface_area());
         assert!(one_pass.is_some());
         assert_eq!(best_split(&items, &g), one_pass);
     }

@@ -118,7 +118,10 @@ impl<'a> Compiler<'a> {
     /// its height.
     fn object(&mut self, nodes: &[Node], depth: usize) -> crate::Result<(CompiledObject, usize)> {
         let c = self.collect(nodes, depth)?;
-        Ok((finish(self.accel, self.accel_options, c.geometry, c.built), c.height))
+        Ok((
+            finish(self.accel, self.accel_options, c.geometry, c.built),
+            c.height,
+        ))
     }
 
     /// The compiled shapes of one object from `nodes` (its mailbox slots

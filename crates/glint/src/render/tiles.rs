@@ -4,6 +4,7 @@
 //! pixels.
 
 use rayon::prelude::*;
+use std::sync::Mutex;
 
 use super::any_tracer::AnyTracer;
 use super::checkpoint::Checkpoint;
@@ -25,33 +26,44 @@ pub(crate) fn trace_tiles(
     saved: Option<&Checkpoint>,
     pixel: impl Fn(u32, u32, &mut TraceState) -> Color + Sync,
 ) -> (Image, Counters) {
+    // One state per worker thread, made once: a state can hold a mailbox
+    // slot for every primitive, too big to make per piece of work. Tiles
+    // are handed out one at a time, so that a thread left with costly
+    // tiles (glass, say) can give them away to an idle one.
+    let states: Vec<Mutex<TraceState>> = (0..pool.current_num_threads().max(1))
+        .map(|_| Mutex::new(tracer.new_state()))
+        .collect();
     let results: Vec<(Vec<Color>, Counters)> = pool.install(|| {
         tiles
             .par_iter()
+            .with_max_len(1)
             .enumerate()
-            .map_init(
-                || tracer.new_state(),
-                |state, (index, tile)| {
-                    if let Some(colors) = saved.and_then(|s| s.tile(index)) {
-                        progress.tile_done(0);
-                        return (colors.to_vec(), Counters::default());
+            .map(|(index, tile)| {
+                let thread = rayon::current_thread_index().unwrap_or(0) % states.len();
+                // Only this thread takes its state: never contended. A
+                // panic elsewhere cannot leave it half-updated in a way
+                // that matters (caches start over each scanline).
+                let mut state = states[thread].lock().unwrap_or_else(|e| e.into_inner());
+                let state = &mut *state;
+                if let Some(colors) = saved.and_then(|s| s.tile(index)) {
+                    progress.tile_done(0);
+                    return (colors.to_vec(), Counters::default());
+                }
+                let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
+                for y in tile.y0..tile.y1 {
+                    // A tile's row is a piece of a scanline: caches start empty.
+                    state.start_scanline();
+                    for x in tile.x0..tile.x1 {
+                        colors.push(pixel(x, y, state));
                     }
-                    let mut colors = Vec::with_capacity((tile.width() * tile.height()) as usize);
-                    for y in tile.y0..tile.y1 {
-                        // A tile's row is a piece of a scanline: caches start empty.
-                        state.start_scanline();
-                        for x in tile.x0..tile.x1 {
-                            colors.push(pixel(x, y, state));
-                        }
-                    }
-                    if let Some(s) = saved {
-                        s.record(index, tile, &colors);
-                    }
-                    let c = std::mem::take(&mut state.scratch.counters);
-                    progress.tile_done(c.total_rays());
-                    (colors, c)
-                },
-            )
+                }
+                if let Some(s) = saved {
+                    s.record(index, tile, &colors);
+                }
+                let c = std::mem::take(&mut state.scratch.counters);
+                progress.tile_done(c.total_rays());
+                (colors, c)
+            })
             .collect()
     });
     let mut image = Image::new(grid.width(), grid.height());

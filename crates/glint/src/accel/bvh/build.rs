@@ -149,7 +149,12 @@ fn append(shared: &Mutex<Vec<Node>>, own: Vec<Node>) -> u32 {
 
 /// Appends the node of `candidate` (split, not a leaf) and its subtree to
 /// `nodes`, on this thread; returns the node's index there.
-fn build_node(items: &mut [PrimBox], offset: usize, candidate: Candidate, nodes: &mut Vec<Node>) -> u32 {
+fn build_node(
+    items: &mut [PrimBox],
+    offset: usize,
+    candidate: Candidate,
+    nodes: &mut Vec<Node>,
+) -> u32 {
     let (mut node, kids) = node_of(items, offset, candidate);
     let me = nodes.len();
     nodes.push(node);
