@@ -33,12 +33,11 @@ pub struct PreparedScene {
 impl PreparedScene {
     /// Compiles `scene` with the scheme `accel` for every object.
     pub fn new(
-        scene: Scene,
+        mut scene: Scene,
         accel: AccelKind,
         compile: impl Into<CompileOptions>,
         options: &AccelOptions,
     ) -> crate::Result<PreparedScene> {
-        let mut scene = scene;
         let compile = compile.into();
         let counts = scene.tree_counts();
         let start = Instant::now();
