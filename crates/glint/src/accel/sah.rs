@@ -24,7 +24,7 @@ const INTERSECTION_COST: f32 = 1.2;
 const BINS: usize = 16;
 /// Leaves hold at most this many primitives unless they cannot be split.
 pub const MAX_LEAF: usize = 8;
-/// Deeper than this, groups become leaves.
+/// Deeper than this, groups are halved without the SAH.
 pub const MAX_DEPTH: u32 = 60;
 /// Groups of at least this many items are binned over every core.
 const PARALLEL_BINNING: usize = 1 << 16;
@@ -75,10 +75,19 @@ impl Group {
 pub fn split(items: &mut [PrimBox], g: &Group) -> Option<(Group, Group)> {
     let n = items.len();
     debug_assert_eq!(n, g.len);
-    if n <= 1 || g.depth >= MAX_DEPTH {
+    if n <= 1 {
         return None;
     }
-    let (at, [(lb, lc), (rb, rc)]) = split_binned(items, g)?;
+    let (at, [(lb, lc), (rb, rc)]) = if g.depth < MAX_DEPTH {
+        split_binned(items, g)?
+    } else if n <= MAX_LEAF * 2 {
+        return None;
+    } else {
+        // Past the limit (a chain of lopsided splits), halves in the order
+        // the items are in: leaves stay small (a leaf counts its items in
+        // a byte), and the depth grows by at most log2 n more.
+        halves_at(items, n / 2)
+    };
     let depth = g.depth + 1;
     Some((
         Group {
@@ -393,6 +402,28 @@ mod tests {
             }
             assert!(seen.iter().all(|&s| s == 1), "{n}");
         }
+    }
+
+    #[test]
+    fn a_chain_of_splits_past_the_depth_limit_still_gives_small_leaves() {
+        // Centroids spaced ever wider (1.5^i): each binned split peels off
+        // the farthest few, so the depth limit is reached with most of the
+        // items still together. A leaf counts its items in a byte.
+        let mut items = boxes(400, |i| {
+            let c = Vec3::splat(1.5f32.powi(i as i32 - 200));
+            Aabb::new(c, c * 1.01)
+        });
+        let leaves = leaves(&mut items);
+        assert!(
+            leaves.iter().any(|g| g.depth >= MAX_DEPTH),
+            "the limit is reached"
+        );
+        assert!(
+            leaves.iter().all(|g| g.len <= MAX_LEAF * 2),
+            "{:?}",
+            leaves.iter().map(|g| g.len).max()
+        );
+        assert_eq!(leaves.iter().map(|g| g.len).sum::<usize>(), 400);
     }
 
     #[test]

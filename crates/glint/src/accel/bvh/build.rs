@@ -35,8 +35,8 @@ impl Candidate {
     /// order, split.
     fn new(items: &mut [PrimBox], offset: usize, g: Group) -> Candidate {
         let start = g.start - offset;
-        // Two primitives share a slot however they would split (see
-        // `is_leaf`): no need to work the split out.
+        // Two primitives share a slot however they would split: no need
+        // to work the split out.
         let split = if g.len <= 2 {
             None
         } else {
@@ -45,11 +45,11 @@ impl Candidate {
         Candidate { group: g, split }
     }
 
-    /// Whether the group takes a slot as a leaf: unsplit, or two
-    /// primitives (two leaves of one primitive each cost a node of 128
-    /// bytes and save almost no work, so such a pair shares a slot).
+    /// Whether the group takes a slot as a leaf: unsplit (as two
+    /// primitives always are: two leaves of one primitive each would cost
+    /// a node of 128 bytes and save almost no work).
     fn is_leaf(&self) -> bool {
-        self.split.is_none() || self.group.len == 2
+        self.split.is_none()
     }
 }
 
