@@ -38,6 +38,7 @@ PY
   /usr/bin/time -f '%M %e' -o "$DIR/time" "$GLINT" render "$DIR/inst.ray" --samples 1 -q -o "$DIR/inst.png"
   read -r kb secs < "$DIR/time"
   [ -n "$base" ] || base=$kb
-  per=$(( n > 1 ? (kb - base) * 1024 / (n - ${counts[0]}) : 0 ))
+  # Memory per instance beyond the first count's run (none for that run).
+  per=$(( n > counts[0] ? (kb - base) * 1024 / (n - counts[0]) : 0 ))
   printf '| %s | %s | %s | %s | %s |\n' "$n" "$((n * 2000))" "$((kb / 1024))" "$per" "$secs"
 done
