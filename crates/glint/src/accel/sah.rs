@@ -46,19 +46,7 @@ pub struct Group {
 impl Group {
     /// The group of `items`, which start at `start`, at `depth`.
     pub fn of(items: &[PrimBox], start: usize, depth: u32) -> Group {
-        let fold = |(b, c): (Aabb, Aabb), i: &PrimBox| {
-            (b.union(&i.bounds), c.grow_point(i.bounds.centroid()))
-        };
-        let merge = |(b0, c0): (Aabb, Aabb), (b1, c1): (Aabb, Aabb)| (b0.union(&b1), c0.union(&c1));
-        let empty = (Aabb::EMPTY, Aabb::EMPTY);
-        let (bounds, centroids) = if items.len() >= PARALLEL_BINNING {
-            items
-                .par_chunks(BINNING_CHUNK)
-                .map(|chunk| chunk.iter().fold(empty, fold))
-                .reduce(|| empty, merge)
-        } else {
-            items.iter().fold(empty, fold)
-        };
+        let (bounds, centroids) = boxes_of(items);
         Group {
             start,
             len: items.len(),
@@ -66,6 +54,23 @@ impl Group {
             centroids,
             depth,
         }
+    }
+}
+
+/// The box of the items' boxes and the box of their centroids, over every
+/// core for many items.
+fn boxes_of(items: &[PrimBox]) -> (Aabb, Aabb) {
+    let fold =
+        |(b, c): (Aabb, Aabb), i: &PrimBox| (b.union(&i.bounds), c.grow_point(i.bounds.centroid()));
+    let merge = |(b0, c0): (Aabb, Aabb), (b1, c1): (Aabb, Aabb)| (b0.union(&b1), c0.union(&c1));
+    let empty = (Aabb::EMPTY, Aabb::EMPTY);
+    if items.len() >= PARALLEL_BINNING {
+        items
+            .par_chunks(BINNING_CHUNK)
+            .map(|chunk| chunk.iter().fold(empty, fold))
+            .reduce(|| empty, merge)
+    } else {
+        items.iter().fold(empty, fold)
     }
 }
 
@@ -132,15 +137,7 @@ fn split_binned(items: &mut [PrimBox], g: &Group) -> Option<Halves> {
 
 /// The split of `items` at `at`, the halves' boxes by a pass over each.
 fn halves_at(items: &[PrimBox], at: usize) -> Halves {
-    let left = Group::of(&items[..at], 0, 0);
-    let right = Group::of(&items[at..], 0, 0);
-    (
-        at,
-        [
-            (left.bounds, left.centroids),
-            (right.bounds, right.centroids),
-        ],
-    )
+    (at, [boxes_of(&items[..at]), boxes_of(&items[at..])])
 }
 
 /// One bin of one axis: the box of the boxes whose centroids fall in it,
@@ -292,9 +289,10 @@ fn cheapest(bins: &Bins, lo: Vec3, scale: Vec3, parent_area: f32) -> Option<(usi
             min = min.min(bins[i].min);
             max = max.max(bins[i].max);
             count += bins[i].count;
+            // The right side only shrinks as the sweep goes on.
             let (nl, nr) = (count, right_count[i + 1]);
-            if nl == 0 || nr == 0 {
-                continue;
+            if nr == 0 {
+                break;
             }
             let weight = area(min, max) * nl as f32 + right_area[i + 1] * nr as f32;
             if best.is_none_or(|(_, _, w)| weight < w) {

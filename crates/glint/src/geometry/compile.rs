@@ -56,8 +56,8 @@ pub fn compile_scene(
 
 /// As `compile_scene`, releasing the scene's world and definitions once
 /// their shapes are compiled and before the world's structure is built:
-/// the tree of a big scene (about 100 bytes a sphere) is then never held
-/// beside the structure's build.
+/// the tree of a big scene (72 bytes a node) is then never held beside
+/// the structure's build.
 pub fn compile_scene_releasing(
     scene: &mut Scene,
     options: CompileOptions,
