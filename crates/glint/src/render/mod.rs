@@ -410,7 +410,7 @@ pub fn render_resuming(
         None => 0,
     };
     let image = if settings.spd {
-        average_corners(&samples)
+        pool.install(|| average_corners(&samples))
     } else {
         samples
     };
