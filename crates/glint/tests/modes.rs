@@ -329,9 +329,16 @@ fn hidden_line_draws_visible_edges_only() {
     // The back square's right edge: hidden in the middle, visible low down.
     assert!(!line_near(&image, at(2.0, 0.0, 0.0), black));
     assert!(line_near(&image, at(2.0, -1.7, 0.0), black));
-    // The front square's edges, over the back square and over nothing.
+    // The front square's edges, over the back square and over nothing
+    // (its right edge is outside the picture); its top and bottom are
+    // found from the neighbours above and below, the back square's sides
+    // from those left and right.
     assert!(line_near(&image, at(-1.0, 0.0, 1.0), black));
     assert!(line_near(&image, at(2.2, 1.0, 1.0), black));
+    assert!(line_near(&image, at(0.0, 1.0, 1.0), black));
+    assert!(line_near(&image, at(0.0, -1.0, 1.0), black));
+    assert!(line_near(&image, at(2.2, -1.0, 1.0), black));
+    assert!(line_near(&image, at(-2.0, 0.0, 0.0), black));
     // Not the diagonal the triangulation put across each square.
     assert!(!line_near(&image, at(1.0, 0.0, 1.0), black));
     assert!(!line_near(&image, at(-1.5, 1.5, 0.0), black));

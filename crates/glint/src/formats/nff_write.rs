@@ -490,4 +490,39 @@ mod tests {
         let again = read(&to_string(&scene));
         assert_eq!(again.materials, [Material::default()]);
     }
+
+    #[test]
+    fn what_nff_cannot_express_is_named() {
+        use crate::scene::{Csg, CsgOp, Instance, ObjectId};
+        use crate::shapes::Torus;
+        let ball = || Node::primitive(Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)), 0);
+        let csg = Node::Csg(Box::new(Csg {
+            op: CsgOp::Union,
+            operands: [ball(), ball()],
+            surface: None,
+        }));
+        let instance = Node::Instance(Box::new(Instance {
+            object: ObjectId(0),
+            transform: Default::default(),
+            surface: None,
+            textures: Vec::new(),
+        }));
+        let torus = Node::primitive(
+            Shape::Torus(Box::new(Torus::new(Vec3::ZERO, Vec3::Z, 2.0, 0.5).unwrap())),
+            0,
+        );
+        for (node, what) in [
+            (csg, "a CSG operation"),
+            (instance, "an instance"),
+            (torus, "torus"),
+        ] {
+            let scene = Scene {
+                world: vec![ball(), node],
+                ..Scene::default()
+            };
+            let err = write(&scene, &mut Vec::new()).unwrap_err();
+            assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
+            assert_eq!(err.to_string(), format!("NFF cannot express {what}"));
+        }
+    }
 }

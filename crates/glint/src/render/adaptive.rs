@@ -110,6 +110,19 @@ mod tests {
     }
 
     #[test]
+    fn the_contrast_test_reads_the_pixel_and_its_four_neighbours_only() {
+        let c = Color::new(0.2, 0.15, 0.3);
+        for (dx, dy) in [(0, 0), (-1, 0), (1, 0), (0, -1), (0, 1)] {
+            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)));
+            assert!(f.contrast_exceeds(4, 4, c), "spot at {dx}, {dy}");
+        }
+        for (dx, dy) in [(-1, -1), (1, 1), (2, 0), (0, -2)] {
+            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)));
+            assert!(!f.contrast_exceeds(4, 4, c), "spot at {dx}, {dy}");
+        }
+    }
+
+    #[test]
     fn the_ring_is_two_pixels_inside_the_image() {
         let w = Window {
             x0: 1,

@@ -159,3 +159,59 @@ fn drawn(here: Option<Seen>, there: Option<Seen>, first: bool, cos_crease: f32) 
         || b.normal.dot(a.point - b.point).abs() > DEPTH_STEP * b.t;
     differ && (a.t < b.t || (a.t == b.t && first))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn seen(identity: u64, t: f32, point: Vec3, normal: Vec3) -> Option<Seen> {
+        Some(Seen {
+            identity,
+            t,
+            point,
+            normal: normal.normalize(),
+        })
+    }
+
+    #[test]
+    fn the_nearer_of_two_differing_pixels_is_drawn() {
+        let cos = CREASE_DEGREES.to_radians().cos();
+        let n = -Vec3::Z;
+        let a = seen(1, 10.0, Vec3::new(0.0, 0.0, 10.0), n);
+        let b = seen(2, 12.0, Vec3::new(0.1, 0.0, 12.0), n);
+        assert!(drawn(a, b, false, cos) && !drawn(b, a, true, cos));
+        // The same surface, no crease, no step: no line.
+        let a2 = seen(1, 10.0, Vec3::new(0.1, 0.0, 10.0), n);
+        assert!(!drawn(a, a2, true, cos) && !drawn(a2, a, true, cos));
+        // A tie goes to the pair's first.
+        let b2 = seen(2, 10.0, Vec3::new(0.1, 0.0, 10.0), n);
+        assert!(drawn(a, b2, true, cos) && !drawn(a, b2, false, cos));
+        // Background is never drawn; an object beside it is.
+        assert!(drawn(a, None, false, cos) && !drawn(None, a, true, cos));
+    }
+
+    #[test]
+    fn creases_and_depth_steps_on_one_surface_are_drawn() {
+        let cos = CREASE_DEGREES.to_radians().cos();
+        let here = Vec3::new(0.0, 0.0, 10.0);
+        let a = seen(7, 10.0, here, -Vec3::Z);
+        // Normals 40 degrees apart: a crease; 20 degrees: none.
+        let turned = |deg: f32| {
+            let r = deg.to_radians();
+            Vec3::new(r.sin(), 0.0, -r.cos())
+        };
+        let there = Vec3::new(0.0, 0.01, 10.0);
+        assert!(drawn(a, seen(7, 10.5, there, turned(40.0)), false, cos));
+        assert!(!drawn(a, seen(7, 10.5, there, turned(20.0)), false, cos));
+        // A step seen from this pixel's plane: the neighbour 0.5 behind it.
+        let behind = Vec3::new(0.1, 0.0, 10.5);
+        assert!(drawn(a, seen(7, 10.5, behind, -Vec3::Z), false, cos));
+        // A step seen only from the neighbour's plane: its point lies in
+        // this pixel's tangent plane, but this pixel's point is 0.17 off
+        // the neighbour's (tilted 10 degrees, within the crease angle).
+        let beside = Vec3::new(1.0, 0.0, 10.0);
+        let b = seen(7, 10.5, beside, turned(10.0));
+        assert_eq!(a.unwrap().normal.dot(beside - here), 0.0);
+        assert!(drawn(a, b, false, cos));
+    }
+}
