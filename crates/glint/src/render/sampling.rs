@@ -108,6 +108,11 @@ mod tests {
         assert_ne!(random_draw(1, 2, 3, 4, 0), random_pair(1, 2, 3, 4));
         assert_ne!(random_draw(1, 2, 3, 4, 0), random_draw(1, 2, 3, 4, 1));
         assert_eq!(random_draw(1, 2, 3, 4, 5), random_draw(1, 2, 3, 4, 5));
+        // Every seed has a stream of its own: no two of these agree.
+        let seeds: Vec<(f32, f32)> = (0..16).map(|seed| random_draw(seed, 2, 3, 4, 0)).collect();
+        for (i, a) in seeds.iter().enumerate() {
+            assert!(seeds[i + 1..].iter().all(|b| b != a), "seed {i}");
+        }
         let mean: f32 = (0..10_000)
             .map(|d| random_draw(9, 1, 1, 0, d).1)
             .sum::<f32>()

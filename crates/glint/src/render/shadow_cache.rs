@@ -311,6 +311,26 @@ mod tests {
     use crate::scene::{Material, Node};
     use crate::shapes::{Shape, Sphere};
 
+    #[test]
+    fn each_light_and_ray_tree_node_has_a_slot_of_its_own() {
+        // Depth 2: the eye ray and its reflection and refraction, per light.
+        let cache = ShadowCache::new(ShadowCacheMode::Object, 2, 2);
+        let eye = RayTreeNode::EYE;
+        let nodes = [eye, eye.reflected(), eye.refracted()];
+        let mut slots: Vec<usize> = (0..2)
+            .flat_map(|light| nodes.map(|n| cache.slot(light, n).unwrap()))
+            .collect();
+        slots.sort_unstable();
+        assert_eq!(slots, [0, 1, 2, 3, 4, 5]);
+        // One level deeper goes uncached, for every light: it must not
+        // take the next light's eye-ray slot.
+        for light in 0..2 {
+            assert_eq!(cache.slot(light, eye.reflected().reflected()), None);
+            assert_eq!(cache.slot(light, eye.refracted().refracted()), None);
+        }
+        assert_eq!(cache.slot(2, eye), None);
+    }
+
     /// Spheres at the given centres (radius 0.4), the listed ones glass.
     fn scene(centres: &[Vec3], glass: &[usize]) -> Scene {
         Scene {

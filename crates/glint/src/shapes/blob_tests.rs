@@ -362,3 +362,44 @@ fn odd_rays_miss_without_panicking() {
         .intersect(&Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::X), f32::INFINITY)
         .is_none());
 }
+
+#[test]
+fn at_a_point_of_no_slope_the_normal_faces_the_ray() {
+    // Midway between two equal balls their slopes cancel exactly.
+    let b = Blob::new(
+        0.2,
+        vec![
+            ball(1.0, 1.5, Vec3::new(-1.0, 0.0, 0.0)),
+            ball(1.0, 1.5, Vec3::new(1.0, 0.0, 0.0)),
+        ],
+    )
+    .unwrap();
+    let r = Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
+    let s = b.surface(&r, &PrimHit::at(5.0));
+    assert_eq!(s.point, Vec3::ZERO);
+    assert_eq!(s.geometric_normal, -Vec3::Z);
+}
+
+#[test]
+fn grazing_rays_find_the_surface_to_f32_precision() {
+    // Rays that barely touch one ball: the interval's quartic has a near
+    // double root there, the worst case for its digits.
+    let b = Blob::new(0.5, vec![ball(1.0, 1.0, Vec3::ZERO)]).unwrap();
+    // The surface is the sphere of radius sqrt(1 - sqrt(0.5)).
+    let radius = (1.0 - 0.5f64.sqrt()).sqrt();
+    for k in 1..8 {
+        let y = radius * (1.0 - 10f64.powi(-k));
+        let r = Ray::new(Vec3::new(-3.0, y as f32, 0.0), Vec3::X);
+        let Some(h) = b.intersect(&r, f32::INFINITY) else {
+            continue;
+        };
+        let y = r.origin.y as f64;
+        let want = 3.0 - (radius * radius - y * y).sqrt();
+        let err = (h.t as f64 - want).abs();
+        assert!(
+            err < 4e-7 * want,
+            "offset 1e-{k}: {} vs {want} ({err:e})",
+            h.t
+        );
+    }
+}

@@ -172,6 +172,24 @@ mod tests {
     }
 
     #[test]
+    fn a_ray_parallel_to_a_line_of_the_surface_meets_it_once() {
+        // Radius 1 at z = 0 to a point at z = 1: the lines of the surface
+        // slope at 45 degrees. Parallel to the one through (1, 0, 0), the
+        // ray meets only the far side, at z = 0.75 (radius 0.25).
+        let c = Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 0.0, false);
+        let r = Ray::new(Vec3::new(1.5, 0.0, -1.0), Vec3::new(-1.0, 0.0, 1.0));
+        let t = c.intersect(&r, f32::INFINITY).unwrap();
+        assert!(
+            (r.at(t) - Vec3::new(-0.25, 0.0, 0.75)).length() < 1e-5,
+            "{:?}",
+            r.at(t)
+        );
+        // There is no second crossing: from just past the hit it misses.
+        let past = Ray::new(r.at(t + 0.1), r.dir);
+        assert_eq!(c.intersect(&past, f32::INFINITY), None);
+    }
+
+    #[test]
     fn open_ends_let_axial_rays_through() {
         let c = cylinder();
         let r = Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z);

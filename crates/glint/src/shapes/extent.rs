@@ -108,6 +108,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn an_extent_with_a_nan_end_is_empty() {
+        assert!(Extent {
+            min: f32::NAN,
+            max: 1.0
+        }
+        .is_empty());
+        assert!(Extent {
+            min: 0.0,
+            max: f32::NAN
+        }
+        .is_empty());
+        assert!(Extent { min: 2.0, max: 1.0 }.is_empty());
+        assert!(!Extent { min: 0.0, max: 1.0 }.is_empty());
+        assert!(!Extent { min: 1.0, max: 1.0 }.is_empty());
+    }
+
+    #[test]
     fn outward_rounding_holds_the_exact_interval() {
         let third = 1.0f64 / 3.0;
         let e = Extent::outward(third, 2.0 * third);

@@ -330,7 +330,11 @@ fn a_big_field_is_walked_not_searched() {
         .collect();
     let f = Heightfield::new(HeightSamples { size: n, heights }).unwrap();
     let per_sample = f.heap_bytes() as f64 / (n as f64 * n as f64);
-    assert!(per_sample < 4.2, "{per_sample} bytes a sample");
+    // The heights alone are 4 bytes a sample; the pyramid adds a little.
+    assert!(
+        per_sample > 4.0 && per_sample < 4.2,
+        "{per_sample} bytes a sample"
+    );
     // The height under (x, y), straight from the samples: the check of
     // each hit, O(1) a ray.
     let surface_at = |x: f32, y: f32| -> f64 {
