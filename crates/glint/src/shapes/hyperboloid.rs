@@ -307,6 +307,69 @@ mod tests {
         }
     }
 
+    /// The first crossing of the piece's surface along `r` in (0, 40),
+    /// found by stepping and bisecting the radius law (the vase's axis is
+    /// +z from the origin): a reference independent of the quadratic.
+    fn crossing(h: &Hyperboloid, r: &Ray) -> Option<f64> {
+        let (o, d) = (r.origin.as_dvec3(), r.dir.as_dvec3());
+        let outside = |t: f64| {
+            let p = o + d * t;
+            p.x * p.x + p.y * p.y > h.radius_at(p.z).powi(2)
+        };
+        let on_piece = |t: f64| (0.0..=4.0).contains(&(o.z + d.z * t));
+        let step = 1e-3;
+        let mut t = 0.0;
+        while t < 40.0 {
+            let next = t + step;
+            if outside(t) != outside(next) {
+                let (mut lo, mut hi) = (t, next);
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if outside(mid) == outside(lo) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                if on_piece(lo) {
+                    return Some(lo);
+                }
+            }
+            t = next;
+        }
+        None
+    }
+
+    #[test]
+    fn slanting_rays_meet_the_piece_where_its_surface_is() {
+        // Rays from all around at random points near the piece, many
+        // crossing the infinite surface beyond an end first: the hit is
+        // the first crossing that lies on the piece, or none.
+        let h = vase();
+        let mut state = 99u32;
+        let mut next = || {
+            state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+            (state >> 8) as f32 / (1 << 24) as f32
+        };
+        let (mut hits, mut misses) = (0, 0);
+        for i in 0..300 {
+            let a = next() * std::f32::consts::TAU;
+            let origin = Vec3::new(8.0 * a.cos(), 8.0 * a.sin(), 12.0 * next() - 4.0);
+            let target = Vec3::new(4.0 * next() - 2.0, 4.0 * next() - 2.0, 8.0 * next() - 2.0);
+            let r = Ray::new(origin, target - origin);
+            let got = h.intersect(&r, f32::INFINITY).map(|hit| hit.t as f64);
+            match (got, crossing(&h, &r)) {
+                (Some(g), Some(w)) => {
+                    assert!((g - w).abs() < 1e-4, "ray {i}: {g} vs {w}");
+                    hits += 1;
+                }
+                (None, None) => misses += 1,
+                (g, w) => panic!("ray {i}: {g:?} vs {w:?}"),
+            }
+        }
+        assert!(hits > 50 && misses > 50, "{hits} hits, {misses} misses");
+    }
+
     #[test]
     fn equal_radii_make_a_cylinder() {
         let h = Hyperboloid::new(1.0, Vec3::ZERO, 1.0, Vec3::new(0.0, 0.0, 2.0), 1.0).unwrap();
