@@ -26,6 +26,15 @@ pub enum Made {
 }
 
 impl Made {
+    /// Whether what was made bounds a solid: a closed shape, or an open
+    /// one with its caps.
+    pub fn is_closed(&self) -> bool {
+        match self {
+            Made::One(shape) => shape.is_closed(),
+            Made::Capped(_) => true,
+        }
+    }
+
     /// The node for the scene tree: the shape, or a list holding the
     /// surface and its caps with the surface on the list.
     pub fn into_node(self, surface: Option<SurfaceId>) -> Node {

@@ -112,6 +112,17 @@ macro_rules! shape_enum {
                 }
             }
 
+            /// Whether the shape bounds a solid: a CSG operand that needs
+            /// no advisory (Rayshade 11.4). Cones and cylinders are open
+            /// tubes, polygons and triangles single faces.
+            pub fn is_closed(&self) -> bool {
+                match self {
+                    Shape::Sphere(_) | Shape::Polyhedron(_) => true,
+                    Shape::Polygon(_) | Shape::Patch(_) | Shape::Cone(_) => false,
+                    $(Shape::$variant(p) => Primitive::is_closed(p),)*
+                }
+            }
+
             /// The NFF keyword of this kind of shape; `None` for kinds NFF
             /// cannot express.
             pub fn keyword(&self) -> Option<&'static str> {

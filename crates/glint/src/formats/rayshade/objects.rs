@@ -186,7 +186,7 @@ impl Parser<'_> {
             ));
         };
         if a.open || b.open {
-            self.advise_once("csg-open", at, format!("{} with an open primitive as an operand (plane, disc, cylinder, cone, triangle, polygon or heightfield): the result may be wrong", k.name()));
+            self.advise_once("csg-open", at, format!("{} with an open primitive as an operand (plane, disc, cylinder, cone, triangle, polygon, heightfield or hyperboloid): the result may be wrong", k.name()));
         }
         let depth = 1 + a.depth.max(b.depth);
         let node = Node::Csg(Box::new(Csg {

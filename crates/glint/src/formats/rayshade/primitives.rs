@@ -102,7 +102,6 @@ impl Parser<'_> {
             Some(Kw::Blob) => self.blob()?,
             Some(_) => return Err(self.unexpected("an object")),
         };
-        let open = !matches!(k, Some(Kw::Sphere | Kw::Box | Kw::Torus | Kw::Blob));
         match made {
             Err(Degenerate { why, advisory }) => {
                 let message = format!("degenerate {name} dropped: {why}");
@@ -115,10 +114,11 @@ impl Parser<'_> {
             }
             Ok(made) => {
                 let capped = matches!(made, Made::Capped(_));
+                let open = !made.is_closed();
                 Ok(Some(Item {
                     node: made.into_node(surface),
                     depth: if capped { 2 } else { 1 },
-                    open: open && !capped,
+                    open,
                 }))
             }
         }

@@ -181,6 +181,22 @@ fn csg_needs_exactly_two_objects() {
         w[0]
     );
     assert!(warnings("report quiet union plane 0 0 0 0 0 1 sphere 1 0 0 0 end").is_empty());
+    // Which operands are open: each kind alone beside a sphere.
+    for (operand, open) in [
+        ("sphere 1 3 0 0", false),
+        ("box 0 0 0 1 1 1", false),
+        ("torus 1 0.2 0 0 0 0 0 1", false),
+        ("blob 0.5 1 1 0 0 0", false),
+        ("cylinder 1 0 0 0 0 0 1", true),
+        ("cone 1 0 0 0 0.5 0 0 1", true),
+        ("disc 1 0 0 0 0 0 1", true),
+        ("triangle 0 0 0 1 0 0 0 1 0", true),
+        ("polygon 0 0 0 1 0 0 1 1 0 0 1 0", true),
+        ("hyperboloid 2 0 0 0 3 0 0 4 1", true),
+    ] {
+        let w = warnings(&format!("intersect sphere 1 0 0 0 {operand} end"));
+        assert_eq!(w.len(), open as usize, "{operand}: {w:?}");
+    }
 }
 
 #[test]
