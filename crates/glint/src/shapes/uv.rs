@@ -241,9 +241,13 @@ mod tests {
             assert!(dpdu.length() > 0.0 && dpdv.length() > 0.0);
             assert_eq!((dpdu.z, dpdv.z), (0.0, 0.0));
         }
-        // The bottom pole's v grows along +x (the u = 0 meridian).
+        // The bottom pole's v grows along +x (the u = 0 meridian), at the
+        // length it has on the equator; the centre is taken as that pole.
         let (_, _, dpdv) = sphere_uv(c, r, c - Vec3::Z * r);
         assert!(dpdv.normalize().abs_diff_eq(Vec3::X, 1e-6));
+        let (_, _, equator) = sphere_uv(c, r, c + Vec3::X * r);
+        assert!((dpdv.length() - equator.length()).abs() < 1e-5 * equator.length());
+        assert_eq!(sphere_uv(c, r, c), sphere_uv(c, r, c - Vec3::Z * r));
     }
 
     #[test]
