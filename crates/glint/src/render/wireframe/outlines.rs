@@ -289,6 +289,40 @@ mod tests {
     }
 
     #[test]
+    fn a_cones_outline_grazes_it_along_two_lines_of_sight() {
+        // Off the origin, narrowing, seen from the side and above.
+        let cone = Cone::new(
+            Vec3::new(2.0, -1.0, 3.0),
+            1.5,
+            Vec3::new(2.5, 0.0, 6.0),
+            0.5,
+            false,
+        );
+        let eye = DVec3::new(12.0, 4.0, 8.0);
+        let (base, apex) = (f64s(cone.base), f64s(cone.apex));
+        let length = (apex - base).length();
+        let w = (apex - base) / length;
+        // The side's lines run from the base circle to the top one; the
+        // circles' pieces stay at one height.
+        let sides: Vec<(DVec3, DVec3)> = collect(&Shape::Cone(cone), eye)
+            .into_iter()
+            .filter(|(a, b)| ((b - a).dot(w) - length).abs() < 1e-6)
+            .collect();
+        assert_eq!(sides.len(), 2, "{sides:?}");
+        for (a, b) in sides {
+            // On the surface, where the line of sight meets it at a
+            // right angle to its normal.
+            for (p, radius) in [(a, 1.5), (b, 0.5)] {
+                let q = p - base;
+                assert!(((q - w * q.dot(w)).length() - radius).abs() < 1e-5, "{p}");
+            }
+            let mid = (a + b) * 0.5;
+            let n = f64s(cone.normal(mid.as_vec3()));
+            assert!(n.dot((mid - eye).normalize()).abs() < 1e-5, "{a} {b}");
+        }
+    }
+
+    #[test]
     fn a_cube_of_planes_has_the_twelve_edges_of_a_box() {
         let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
         let edges = collect(&Shape::Polyhedron(cube), DVec3::splat(9.0));
