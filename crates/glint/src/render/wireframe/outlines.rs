@@ -337,6 +337,28 @@ mod tests {
     }
 
     #[test]
+    fn an_edge_cut_away_by_a_parallel_face_is_not_drawn() {
+        // A cube with the edge at x = y = 1 bevelled off by x + y <= 1.5,
+        // a face parallel to it: 15 edges, none where the old edge was.
+        let mut planes: Vec<Plane> = [Vec3::X, Vec3::Y, Vec3::Z]
+            .into_iter()
+            .flat_map(|n| [Plane::new(n, 1.0), Plane::new(-n, 1.0)])
+            .collect();
+        planes.push(Plane::new(
+            Vec3::new(1.0, 1.0, 0.0).normalize(),
+            1.5 / 2f32.sqrt(),
+        ));
+        let bevelled = Polyhedron::new(&planes).unwrap();
+        let edges = collect(&Shape::Polyhedron(bevelled), DVec3::splat(9.0));
+        assert_eq!(edges.len(), 15, "{edges:?}");
+        for (a, b) in edges {
+            for p in [a, b] {
+                assert!(p.x + p.y <= 1.5 + 1e-6, "{a} {b}");
+            }
+        }
+    }
+
+    #[test]
     fn where_four_faces_meet_no_edge_of_zero_length_is_drawn() {
         // A square pyramid: its apex is on four planes, and the two pairs
         // of opposite sides meet only there.
