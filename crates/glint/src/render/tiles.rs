@@ -77,8 +77,9 @@ pub(crate) fn trace_tiles(
 /// A worker's trace state on cache lines of its own: the states sit side
 /// by side in one list, and each is written on every ray (its counters,
 /// its caches), so two sharing a line would make the cores trade it back
-/// and forth (spd:tree's trace on two threads against one: 1.78× with
-/// the states packed, 1.91× padded, medians of 15 alternated runs).
+/// and forth. (Measured on spd:tree, two threads against one: a gain of
+/// 0.1× in two runs, none in a third, within that machine's noise;
+/// docs/performance.md.)
 #[repr(align(128))]
 struct Padded<T>(T);
 
