@@ -108,9 +108,10 @@ fn text(c: &Comparison) -> String {
     };
     outln!(
         out,
-        "PSNR {} dB{after}; largest channel difference {} of 255",
+        "PSNR {} dB{after}; largest channel difference {} of 255; {:.2} % of pixels alike",
         psnr_text(c.psnr_db),
-        c.max_difference
+        c.max_difference,
+        c.alike
     );
     if let (Some(mask), Some((a, b))) = (c.mask_agreement, c.background_share) {
         outln!(
@@ -134,6 +135,7 @@ fn json_line(args: &CompareArgs, c: &Comparison) -> String {
         "mse": c.mse,
         "psnr_db": finite(c.psnr_db),
         "max_difference": c.max_difference,
+        "alike_percent": c.alike,
         "background": args.background.map(|b| b.to_array()),
         "mask_agreement_percent": c.mask_agreement,
         "background_percent": c.background_share.map(|(a, b)| [a, b]),

@@ -47,7 +47,7 @@ fn identical_images_are_inf() {
         .arg(&copy)
         .assert()
         .success()
-        .stdout("PSNR inf dB; largest channel difference 0 of 255\n");
+        .stdout("PSNR inf dB; largest channel difference 0 of 255; 100.00 % of pixels alike\n");
     // JSON has no infinity: null.
     glint()
         .arg("compare")
@@ -72,7 +72,7 @@ fn one_changed_pixel_gives_the_psnr_worked_out_by_hand() {
         .arg(&b)
         .assert()
         .success()
-        .stdout("PSNR 46.2 dB; largest channel difference 10 of 255\n");
+        .stdout("PSNR 46.2 dB; largest channel difference 10 of 255; 98.44 % of pixels alike\n");
     // 4×4 blocks: the one block holding it is 10/16 = 0.625 off in each of
     // 3 channels, among 2·2·3 = 12 values: MSE = 3 · 0.390625 / 12 =
     // 0.09765625, PSNR = 10·log10(665856) = 58.23 dB.
@@ -83,7 +83,10 @@ fn one_changed_pixel_gives_the_psnr_worked_out_by_hand() {
         .args(["--downsample", "4"])
         .assert()
         .success()
-        .stdout("PSNR 58.2 dB after a 4×4 box downsample; largest channel difference 10 of 255\n");
+        .stdout(
+            "PSNR 58.2 dB after a 4×4 box downsample; largest channel difference 10 of 255; \
+             98.44 % of pixels alike\n",
+        );
     let out = glint()
         .arg("compare")
         .arg(&a)
@@ -97,6 +100,8 @@ fn one_changed_pixel_gives_the_psnr_worked_out_by_hand() {
     assert_eq!(v["mse"], 1.5625);
     assert!((v["psnr_db"].as_f64().unwrap() - 10.0 * 41616f64.log10()).abs() < 1e-9);
     assert_eq!(v["max_difference"], 10);
+    // 63 of the 64 pixels are alike (the changed one is 10 levels off).
+    assert_eq!(v["alike_percent"], 100.0 * 63.0 / 64.0);
     assert_eq!(
         (v["width"].clone(), v["height"].clone()),
         (8.into(), 8.into())

@@ -1,6 +1,7 @@
 //! How close two pictures of one scene are: the peak signal-to-noise ratio
 //! after an optional N×N box downsample, the largest channel difference,
-//! and how often the two agree on which pixels show the background. One
+//! the share of pixels alike (every channel within one level), and how
+//! often the two agree on which pixels show the background. One
 //! implementation for `glint compare` and for the test that holds glint's
 //! renders of Rayshade's examples against Rayshade's own pictures
 //! (tests/rayshade_references.rs), so that the figures docs/rayshade.md
@@ -18,9 +19,9 @@
 //! two runs of Rayshade itself with different seeds; averaging N×N blocks
 //! keeps shapes and shading and drops most of that noise.
 //!
-//! Why the background test allows one level: Rayshade writes floor(255·v)
-//! (spec 10.5) where glint rounds, so the same background colour comes out
-//! one level apart in the two files.
+//! Why the background test and "alike" allow one level: Rayshade writes
+//! floor(255·v) (spec 10.5) where glint rounds, so the same colour comes
+//! out one level apart in the two files.
 
 use crate::math::Color;
 use crate::render::Image;
@@ -58,6 +59,9 @@ pub struct Comparison {
     /// The largest difference of one channel of one pixel, in 8-bit
     /// levels, at full resolution.
     pub max_difference: u8,
+    /// Percentage of pixels alike at full resolution: every channel within
+    /// one level.
+    pub alike: f64,
     /// Percentage of pixels that both images call background, or both
     /// not, when a background was given.
     pub mask_agreement: Option<f64>,
@@ -104,6 +108,12 @@ pub fn compare(a: &Image, b: &Image, options: &CompareOptions) -> Result<Compari
         (mask(&la, levels), mask(&lb, levels))
     });
     let percent = |count: usize| 100.0 * count as f64 / a.pixels.len() as f64;
+    let alike = percent(
+        la.chunks_exact(3)
+            .zip(lb.chunks_exact(3))
+            .filter(|(p, q)| p.iter().zip(*q).all(|(x, y)| x.abs_diff(*y) <= 1))
+            .count(),
+    );
     let mask_agreement = masks
         .as_ref()
         .map(|(ma, mb)| percent(ma.iter().zip(mb).filter(|(p, q)| p == q).count()));
@@ -118,6 +128,7 @@ pub fn compare(a: &Image, b: &Image, options: &CompareOptions) -> Result<Compari
         mse,
         psnr_db: psnr(mse),
         max_difference,
+        alike,
         mask_agreement,
         background_share,
     })
@@ -207,6 +218,13 @@ mod tests {
         b.pixels[5].x = 110.0 / 255.0;
         let c = compare(&a, &b, &CompareOptions::default()).unwrap();
         assert_eq!(c.max_difference, 10);
+        // 15 of the 16 pixels are alike; one level off still is.
+        assert_eq!(c.alike, 100.0 * 15.0 / 16.0);
+        b.pixels[6].y = 101.0 / 255.0;
+        let c = compare(&a, &b, &CompareOptions::default()).unwrap();
+        assert_eq!(c.alike, 100.0 * 15.0 / 16.0);
+        b.pixels[6].y = 100.0 / 255.0;
+        let c = compare(&a, &b, &CompareOptions::default()).unwrap();
         assert!((c.mse - 100.0 / 48.0).abs() < 1e-12);
         let expected = 10.0 * (65025.0f64 * 48.0 / 100.0).log10();
         assert!((c.psnr_db - expected).abs() < 1e-9, "{}", c.psnr_db);
