@@ -11,7 +11,11 @@
 # picture (tests/data/rayshade/reference), by `glint compare`: the share of
 # pixels whose background/not-background classification agrees (at full
 # resolution; the background is the file's own `background`, black if none)
-# and the PSNR after a 4×4 box downsample. docs/rayshade.md holds the table.
+# and the PSNR after a 4×4 box downsample, and the share of pixels alike
+# (every channel within one level). The last two columns render once more
+# with Rayshade's own sampler and random numbers (`--rayshade-sampling`,
+# not timed): the share alike and the PSNR after a 4×4 downsample.
+# docs/rayshade.md holds the table.
 #
 # Rayshade is $RAYSHADE if set. Otherwise it is built as
 # ../shared/rayshade/peer/README.md says, into a temporary folder, from the
@@ -99,8 +103,8 @@ background() { awk '$1 == "background" { bg = $2 "," $3 "," $4 } END { print (bg
 # One field of `glint compare --json`: a number, or inf for PSNR's null.
 field() { python3 -c "import json, sys; v = json.loads(sys.argv[1])[sys.argv[2]]; print('inf' if v is None else v)" "$1" "$2"; }
 
-echo "| example | glint (s) | Rayshade (s) | Rayshade / glint | mask agreement (%) | PSNR (dB) |"
-echo "| --- | ---: | ---: | ---: | ---: | ---: |"
+echo "| example | glint (s) | Rayshade (s) | Rayshade / glint | mask agreement (%) | PSNR (dB) | alike (%) | Rayshade's sampler: alike (%) | its PSNR (dB) |"
+echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
 cd "$scenes"
 for e in "${examples[@]}"; do
     glint_times=()
@@ -116,12 +120,20 @@ for e in "${examples[@]}"; do
     [ "$(field "$same" max_difference)" = 0 ] \
         || echo "warning: this Rayshade's $e differs from the reference (PSNR $(field "$same" psnr_db) dB)" >&2
     c=$("$glint" compare "$out/$e-glint.png" "$reference" --downsample 4 --background "$(background "$e.ray")" --json)
+    # glint with Rayshade's own sampler and random numbers (not timed).
+    "$glint" render "$e.ray" -D IMAGEFILE=stand-in.ppm --rayshade-sampling --quiet -o "$out/$e-rs.png"
+    a=$("$glint" compare "$out/$e-glint.png" "$reference" --json)
+    rs=$("$glint" compare "$out/$e-rs.png" "$reference" --downsample 4 --json)
+    rs_alike=$("$glint" compare "$out/$e-rs.png" "$reference" --json)
     g=$(printf '%s\n' "${glint_times[@]}" | median)
     r=$(printf '%s\n' "${rayshade_times[@]}" | median)
     psnr=$(field "$c" psnr_db)
     [ "$psnr" = inf ] || psnr=$(printf '%.1f' "$psnr")
-    printf '| %s | %.2f | %.2f | %.2f | %.2f | %s |\n' "$e" "$g" "$r" \
-        "$(awk -v a="$r" -v b="$g" 'BEGIN { print a / b }')" "$(field "$c" mask_agreement_percent)" "$psnr"
+    rs_psnr=$(field "$rs" psnr_db)
+    [ "$rs_psnr" = inf ] || rs_psnr=$(printf '%.1f' "$rs_psnr")
+    printf '| %s | %.2f | %.2f | %.2f | %.2f | %s | %.2f | %.2f | %s |\n' "$e" "$g" "$r" \
+        "$(awk -v a="$r" -v b="$g" 'BEGIN { print a / b }')" "$(field "$c" mask_agreement_percent)" "$psnr" \
+        "$(field "$a" alike_percent)" "$(field "$rs_alike" alike_percent)" "$rs_psnr"
     if [ -n "$pictures" ]; then
         cp -f "$out/$e-glint.png" "$pictures/$e-glint.png"
         cp -f "$reference" "$pictures/$e-rayshade.png"

@@ -46,6 +46,9 @@ pub struct TraceOptions {
     /// Seed of the sample jitter
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Sample as Rayshade does, with its random numbers in its order (scanlines bottom to top, one thread): jittered pictures can then match Rayshade's own; needs n x n samples, n from 1 to 8
+    #[arg(long)]
+    pub rayshade_sampling: bool,
     /// Make opaque surfaces two-sided (the SPD teapot needs it)
     #[arg(long)]
     pub two_sided: bool,
@@ -376,6 +379,7 @@ impl TraceOptions {
                 two_sided: self.two_sided,
                 threads: self.threads,
                 shadow_cache: scheme.shadow_cache,
+                rayshade_sampling: self.rayshade_sampling,
                 // `render` sets its --mode on the settings (mode_args.rs).
                 ..SettingsOverrides::default()
             },

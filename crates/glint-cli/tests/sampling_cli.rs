@@ -1,6 +1,7 @@
-//! `glint render --contrast`, `--filter`, `--no-jitter`, `--aperture` and
-//! `--focal-distance` as a user meets them: what each changes (counted in
-//! the statistics, or seen in the picture) and the values refused.
+//! `glint render --contrast`, `--filter`, `--no-jitter`, `--aperture`,
+//! `--focal-distance` and `--rayshade-sampling` as a user meets them: what
+//! each changes (counted in the statistics, or seen in the picture) and the
+//! values refused.
 
 use assert_cmd::Command;
 use predicates::prelude::*;
@@ -101,5 +102,55 @@ fn bad_sampling_values_are_refused_by_name() {
             .code(2)
             .stderr(predicate::str::contains(message));
         assert!(!Path::new("never.png").exists());
+    }
+}
+
+#[test]
+fn rayshade_sampling_is_one_thread_and_its_own_picture() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.ray"), SCENE).unwrap();
+    let own = {
+        eye_rays(dir.path(), &[]);
+        pixels(dir.path())
+    };
+    let one = eye_rays(dir.path(), &["--rayshade-sampling", "--threads", "1"]);
+    let rayshade = pixels(dir.path());
+    assert_ne!(own, rayshade);
+    // One stream of random numbers in one order: the thread count does
+    // not matter.
+    assert_eq!(
+        one,
+        eye_rays(dir.path(), &["--rayshade-sampling", "--threads", "2"])
+    );
+    assert_eq!(rayshade, pixels(dir.path()));
+}
+
+#[test]
+fn rayshade_sampling_refuses_what_it_cannot_follow() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.ray"), SCENE).unwrap();
+    let out = dir.path().join("never.png");
+    for (args, message) in [
+        (
+            &["--samples", "8"][..],
+            "n x n a pixel, n from 1 to 8 (1, 4, 9, ... 64 samples), not 8",
+        ),
+        (&["--samples", "81"], "not 81"),
+        (&["--seed", "3"], "--seed does not apply"),
+        (&["--spd"], "the SPD procedure shoots its own rays"),
+        (&["--checkpoint", "c.ckpt"], "it cannot be checkpointed"),
+    ] {
+        glint()
+            .arg("render")
+            .arg(dir.path().join("s.ray"))
+            .arg("-o")
+            .arg(&out)
+            .arg("--rayshade-sampling")
+            .args(args)
+            .current_dir(dir.path())
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(message));
+        assert!(!out.exists(), "{args:?}");
     }
 }

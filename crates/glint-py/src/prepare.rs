@@ -292,7 +292,7 @@ impl PyPrepared {
     triangle_test = "badouel", mode = "full", window = None, progress = None, stats = false,
     defines = None, include = None, strict = false, lenient = false, frame = None,
     camera = None, eye = None, eye_separation = None, contrast = None, filter = None,
-    jitter = None, aperture = None, focal_distance = None
+    jitter = None, aperture = None, focal_distance = None, rayshade_sampling = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -329,6 +329,7 @@ pub fn render<'py>(
     jitter: Option<bool>,
     aperture: Option<f32>,
     focal_distance: Option<f32>,
+    rayshade_sampling: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_progress(py, &progress)?;
     // One way in: render is prepare, then one trace.
@@ -363,6 +364,7 @@ pub fn render<'py>(
         jitter,
         aperture,
         focal_distance,
+        rayshade_sampling,
     )?;
     prepared.trace(py, window_of(window), progress, stats)
 }
@@ -376,7 +378,8 @@ pub fn render<'py>(
     grid_res = None, grid_density = None, two_sided = false, polygons = "triangulate",
     triangle_test = "badouel", mode = "full", defines = None, include = None, strict = false, lenient = false,
     frame = None, camera = None, eye = None, eye_separation = None, contrast = None,
-    filter = None, jitter = None, aperture = None, focal_distance = None
+    filter = None, jitter = None, aperture = None, focal_distance = None,
+    rayshade_sampling = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn prepare(
@@ -410,6 +413,7 @@ pub fn prepare(
     jitter: Option<bool>,
     aperture: Option<f32>,
     focal_distance: Option<f32>,
+    rayshade_sampling: bool,
 ) -> PyResult<PyPrepared> {
     let mut trace = trace_options(
         spd,
@@ -431,6 +435,7 @@ pub fn prepare(
     trace.overrides.contrast = contrast.map(contrast_of).transpose()?;
     trace.overrides.filter = filter.map(filter_of).transpose()?;
     trace.overrides.jitter = jitter;
+    trace.overrides.rayshade_sampling = rayshade_sampling;
     let reading = load_options(defines, include, strict, lenient)?;
     let view = View {
         frame,

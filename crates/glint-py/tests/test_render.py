@@ -22,6 +22,7 @@ from conftest import read_ppm
         ("spd:teapot", ["--two-sided", "--samples", "4", "--seed", "3"]),
         ("glint:showcase", ["--contrast", "0.1,0.1,0.1", "--filter", "gauss:1.5"]),
         ("glint:showcase", ["--contrast", "off", "--samples", "4", "--no-jitter"]),
+        ("glint:showcase", ["--rayshade-sampling", "--samples", "4"]),
         ("glint:showcase", ["--aperture", "0.2", "--focal-distance", "9"]),
     ],
 )
@@ -36,7 +37,8 @@ def test_images_are_the_command_lines(cli, tmp_path, scene, options):
         if name == "no_jitter":
             kwargs["jitter"] = False
             continue
-        kwargs[name] = True if name in ("spd", "two_sided") else next(args)
+        flags = ("spd", "two_sided", "rayshade_sampling")
+        kwargs[name] = True if name in flags else next(args)
     for key in ("samples", "seed"):
         if key in kwargs:
             kwargs[key] = int(kwargs[key])

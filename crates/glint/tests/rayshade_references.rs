@@ -24,6 +24,7 @@ use common::small_scenes::run;
 use glint::accel::AccelKind;
 use glint::compare::{compare, CompareOptions, Comparison};
 use glint::formats::image::read_image;
+use glint::formats::load::{load, LoadOptions};
 use glint::RenderSettings;
 
 const MIN_MASK_PERCENT: f64 = 98.0;
@@ -98,6 +99,107 @@ fn mtv() {
 #[test]
 fn planet() {
     check("planet");
+}
+
+/// Rayshade's own sampler (`RenderSettings::rayshade_sampling`: spec 6.1's
+/// reference algorithm, its drand48 numbers in its order) on the examples
+/// where glint's shading agrees with Rayshade's closely enough that no
+/// adaptive decision comes out otherwise: the eye rays are exactly as many
+/// as Rayshade reported making the reference (`Eye rays` in its report),
+/// and the pictures alike (every channel within one level, Rayshade
+/// flooring where glint rounds) on nearly every pixel, where glint's own
+/// sampler leaves most edge pixels different. What still differs are
+/// single rays that f32 geometry decides otherwise than Rayshade's f64.
+/// (ashtray, csg and glass: one decision differs somewhere, and from there
+/// on the random numbers fall elsewhere; docs/rayshade.md.)
+fn check_rayshade_sampling(name: &str, rayshade_eye_rays: u64, min_alike: f64) {
+    let scene = example(name);
+    let settings = RenderSettings {
+        rayshade_sampling: true,
+        ..RenderSettings::for_scene(&scene)
+    };
+    let (image, counters) = run(&scene, &settings, AccelKind::Bvh);
+    let reference = read_image(&data().join(format!("reference/{name}.png"))).unwrap();
+    let c = compare(&image, &reference, &CompareOptions::default()).unwrap();
+    assert_eq!(counters.eye, rayshade_eye_rays, "{name}: eye rays");
+    assert!(
+        c.alike >= min_alike,
+        "{name}: {:.2} % of pixels alike (at least {min_alike})",
+        c.alike
+    );
+}
+
+#[test]
+fn balls_sampled_as_rayshade_does() {
+    check_rayshade_sampling("balls", 159_032, 99.9);
+}
+
+#[test]
+fn blob_sampled_as_rayshade_does() {
+    check_rayshade_sampling("blob", 154_872, 99.5);
+}
+
+#[test]
+fn boxball_sampled_as_rayshade_does() {
+    check_rayshade_sampling("boxball", 82_240, 99.9);
+}
+
+#[test]
+fn mtv_sampled_as_rayshade_does() {
+    check_rayshade_sampling("mtv", 82_196, 98.5);
+}
+
+#[test]
+fn planet_sampled_as_rayshade_does() {
+    check_rayshade_sampling("planet", 166_352, 99.99);
+}
+
+/// Scenes of our own that use every random choice Rayshade makes (lens,
+/// shutter, extended and area lights, gloss; 6 × 6 samples; a Gaussian
+/// filter without jitter; a window and crop), with Rayshade's pictures of
+/// them (tests/data/rayshade/sampling/README.md): under Rayshade's own
+/// sampler glint makes Rayshade's picture, every pixel alike, from as many
+/// eye rays.
+fn check_identical_to_rayshade(name: &str, rayshade_eye_rays: u64) {
+    let path = data().join(format!("sampling/{name}.ray"));
+    let scene = load(path.to_str().unwrap(), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
+        .scene;
+    let settings = RenderSettings {
+        rayshade_sampling: true,
+        ..RenderSettings::for_scene(&scene)
+    };
+    let (image, counters) = run(&scene, &settings, AccelKind::Bvh);
+    let reference = read_image(&data().join(format!("sampling/{name}.png"))).unwrap();
+    let c = compare(&image, &reference, &CompareOptions::default())
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert_eq!(counters.eye, rayshade_eye_rays, "{name}: eye rays");
+    assert!(
+        c.alike == 100.0 && c.max_difference <= 1,
+        "{name}: {:.2} % of pixels alike, a channel {} levels off",
+        c.alike,
+        c.max_difference
+    );
+}
+
+#[test]
+fn every_random_choice_as_rayshade_makes_it() {
+    check_identical_to_rayshade("stochastic", 14_496);
+}
+
+#[test]
+fn six_by_six_samples_with_their_quirky_numbers() {
+    check_identical_to_rayshade("six", 51_366);
+}
+
+#[test]
+fn unjittered_samples_through_a_gaussian() {
+    check_identical_to_rayshade("gauss", 25_096);
+}
+
+#[test]
+fn a_window_and_crop_of_the_screen() {
+    check_identical_to_rayshade("window", 5_450);
 }
 
 /// Every complete example has a test above and a reference picture.

@@ -12,7 +12,8 @@ keyword argument (``spd``, ``threads``, ``width``, ``height``, ``samples``,
 ``grid_density``, ``two_sided``, ``polygons``, ``triangle_test``, ``mode``, ``frame``,
 ``camera`` (``"EYE:LOOK[:UP[:FOV]]"``), ``eye``, ``eye_separation``, ``contrast``
 (``"off"``, a number or ``(r, g, b)``), ``filter`` (``"box"``, ``"gauss"``,
-``("gauss", 2.0)``), ``jitter``, ``aperture`` and ``focal_distance``, and for
+``("gauss", 2.0)``), ``jitter``, ``aperture``, ``focal_distance`` and
+``rayshade_sampling``, and for
 reading ``defines``, ``include``, ``strict``, ``lenient``), plus
 ``window=(x0, y0, x1, y1)`` for a rectangle of the image, ``progress``, a
 callable given ``(tiles_done, tiles_total)`` from the render's threads, and

@@ -125,13 +125,15 @@ impl Geometry {
     /// shading normal, from the primitive outwards, each with the point in
     /// its holder's space. The flag says whether the primitive's own
     /// shading normal differs from its geometric one (before textures).
+    /// `gloss` gives a gloss texture its point, asked once per gloss
+    /// texture applied (it may draw random numbers).
     pub fn textured_surface(
         &self,
         hit: &SceneHit,
         ray: &Ray,
         surfaces: &[Surface],
         default: &Surface,
-        gloss: (f32, f32),
+        gloss: &mut dyn FnMut() -> (f32, f32),
     ) -> (SurfacePoint, Surface, bool) {
         let leaf = self.descend(&hit.hit, hit.path.outer_to_inner(), ray, hit.time);
         // Most hits of a textured scene have no texture on their path (the
@@ -180,7 +182,6 @@ impl Geometry {
             ray_origin: wide(leaf.ray.origin),
             ray_dir: wide(leaf.ray.dir),
             prim_to_model: DAffine3::IDENTITY,
-            gloss: DVec2::new(gloss.0 as f64, gloss.1 as f64),
         };
         for instance in leaf.frames.inner_to_outer() {
             s = instance.surface_to_outer(&s, hit.time);
@@ -190,7 +191,11 @@ impl Geometry {
                 th.normal = wide(s.shading_normal);
                 th.dpdu = wide(s.dpdu);
                 th.dpdv = wide(s.dpdv);
-                list.apply(&mut th, &mut surf);
+                let mut gloss_point = || {
+                    let (x, y) = gloss();
+                    DVec2::new(x as f64, y as f64)
+                };
+                list.apply(&mut th, &mut surf, &mut gloss_point);
                 s.shading_normal = th.normal.as_vec3();
             }
         }

@@ -21,6 +21,7 @@ mod mode;
 mod pixel_sampler;
 mod pixels;
 mod rayshade_lights;
+mod rayshade_sampling;
 mod rayshade_tracer;
 mod sample_stream;
 mod sampling;
@@ -29,6 +30,7 @@ pub mod stereo;
 mod tiles;
 mod trace_state;
 mod tracer;
+mod window;
 pub mod wireframe;
 
 pub use camera::EyeRays;
@@ -43,6 +45,7 @@ pub use sampling::{random_pair, strata};
 pub use shadow_cache::ShadowCacheMode;
 pub use trace_state::TraceState;
 pub use tracer::Tracer;
+pub use window::Window;
 
 use adaptive::FirstSamples;
 use any_tracer::AnyTracer;
@@ -88,6 +91,9 @@ pub struct RenderSettings {
     pub transparent_shadows: bool,
     /// Which of the five techniques renders (`mode.rs`).
     pub mode: RenderMode,
+    /// Rayshade's own sampler and random numbers, on one thread, for
+    /// comparisons with Rayshade (`rayshade_sampling.rs`).
+    pub rayshade_sampling: bool,
 }
 
 impl RenderSettings {
@@ -125,6 +131,7 @@ impl RenderSettings {
             cutoff: o.cutoff.unwrap_or(Color::splat(0.002)),
             transparent_shadows: o.transparent_shadows(),
             mode: RenderMode::Full,
+            rayshade_sampling: false,
         }
     }
 
@@ -150,6 +157,7 @@ impl RenderSettings {
         s.threads = o.threads.unwrap_or(0) as usize;
         s.shadow_cache = o.shadow_cache;
         s.mode = o.mode;
+        s.rayshade_sampling = o.rayshade_sampling;
         s
     }
 
@@ -180,50 +188,11 @@ pub struct SettingsOverrides {
     pub threads: Option<u32>,
     pub shadow_cache: ShadowCacheMode,
     pub mode: RenderMode,
+    pub rayshade_sampling: bool,
 }
 
 /// The largest image rendered in one piece (12 bytes a pixel in memory).
 pub const MAX_PIXELS: u64 = 1 << 28;
-
-/// A rectangle of pixels `[x0, x1) × [y0, y1)`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Window {
-    pub x0: u32,
-    pub y0: u32,
-    pub x1: u32,
-    pub y1: u32,
-}
-
-impl Window {
-    pub fn full(width: u32, height: u32) -> Window {
-        Window {
-            x0: 0,
-            y0: 0,
-            x1: width,
-            y1: height,
-        }
-    }
-
-    pub fn width(&self) -> u32 {
-        self.x1 - self.x0
-    }
-
-    pub fn height(&self) -> u32 {
-        self.y1 - self.y0
-    }
-
-    /// An error unless the window is a non-empty part of a `width` ×
-    /// `height` image.
-    pub fn check_inside(&self, width: u32, height: u32) -> crate::Result<()> {
-        if self.x1 > width || self.y1 > height || self.x0 >= self.x1 || self.y0 >= self.y1 {
-            return Err(crate::Error::Invalid(format!(
-                "window {}..{} x {}..{} is not inside the {width} x {height} image",
-                self.x0, self.x1, self.y0, self.y1
-            )));
-        }
-        Ok(())
-    }
-}
 
 /// Told about each finished tile (from worker threads).
 pub trait Progress: Sync {
@@ -246,7 +215,8 @@ pub struct RenderOutput {
     pub tiles_resumed: usize,
 }
 
-/// Renders `window` (default: the whole image) of the scene. The
+/// Renders `window` of the scene (default: the region its file asks for,
+/// Rayshade's `window` and `crop`, else the whole image). The
 /// wireframe mode draws `scene`'s tree, which a `PreparedScene` keeps only
 /// when asked to (`PreparedScene::new_keeping_tree`).
 pub fn render(
@@ -269,7 +239,11 @@ pub fn render_resuming(
     progress: &dyn Progress,
     checkpoint: Option<&CheckpointSpec>,
 ) -> crate::Result<RenderOutput> {
-    let window = window.unwrap_or(Window::full(settings.width, settings.height));
+    let window = match window {
+        Some(w) => w,
+        None => Window::of_scene(&scene.options, settings.width, settings.height)?
+            .unwrap_or(Window::full(settings.width, settings.height)),
+    };
     window.check_inside(settings.width, settings.height)?;
     let pixels = settings.width as u64 * settings.height as u64;
     if pixels > MAX_PIXELS {
@@ -331,6 +305,27 @@ pub fn render_resuming(
         .shutter
         .map(|open| (scene.frame_time(0), open));
     let sampler = PixelSampler::new(settings, rayshade, shutter);
+    if settings.rayshade_sampling {
+        let side = rayshade_sampling::check(settings, checkpoint.is_some())?;
+        let reference = rayshade_sampling::RayshadeSampling {
+            tracer: &tracer,
+            eye: &eye,
+            sampler: &sampler,
+            n: side,
+            jitter: settings.jitter,
+            filter_width: settings.filter.width as f64,
+            contrast: settings.contrast,
+            shutter: shutter.filter(|s| s.1 > 0.0),
+            height: settings.height,
+        };
+        let (image, counters) = reference.render(window, progress);
+        return Ok(RenderOutput {
+            image,
+            counters,
+            tiles: window.height() as usize,
+            tiles_resumed: 0,
+        });
+    }
     // In SPD mode the samples are the corners of the window's pixels.
     let grid = if settings.spd {
         Window {

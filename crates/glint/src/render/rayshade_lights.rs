@@ -2,7 +2,8 @@
 //! seen from a point, with what colour (spotlights' cone, 7.5), and where
 //! an extended light's shadow ray goes (7.6). An area light's cell is seen
 //! from a fresh random point of it each time (7.7), drawn from the stream
-//! of the sample being traced.
+//! of the sample being traced (under Rayshade's own sampler, drawn as
+//! Rayshade draws it, which is not quite uniform over a slanting cell).
 
 use super::rayshade_tracer::FAR;
 use super::trace_state::TraceState;
@@ -48,8 +49,22 @@ pub(super) fn incidence(
             Some((l, d, light.color))
         }
         LightKind::AreaCell { corner, u, v } => {
-            let (r1, r2) = state.sample.uniform();
-            let (l, d) = towards(corner + u * r1 + v * r2)?;
+            let point = match state.sample.sequence_draws::<6>() {
+                // Under Rayshade's own sampler, its own point: its
+                // `VecAddScaled(pos, nrand(), e1, …)` is a macro that
+                // evaluates `nrand()` once per component, so each of x, y,
+                // z along each edge takes a number of its own, six in all.
+                Some(r) => {
+                    corner
+                        + Vec3::new(r[0] * u.x, r[1] * u.y, r[2] * u.z)
+                        + Vec3::new(r[3] * v.x, r[4] * v.y, r[5] * v.z)
+                }
+                None => {
+                    let (r1, r2) = state.sample.uniform();
+                    corner + u * r1 + v * r2
+                }
+            };
+            let (l, d) = towards(point)?;
             Some((l, d, light.color))
         }
         LightKind::Spot {

@@ -161,13 +161,12 @@ impl<'a> RayshadeTracer<'a> {
         // any texture bumps the normal.
         let (s, textured, smooth);
         let surf = if self.root.geometry.is_textured() {
-            let gloss = state.sample.in_stratum_signed();
             (s, textured, smooth) = self.root.geometry.textured_surface(
                 &hit,
                 ray,
                 &self.scene.surfaces,
                 &self.default_surface,
-                gloss,
+                &mut || state.sample.in_stratum_signed(),
             );
             &textured
         } else {
@@ -313,15 +312,20 @@ impl<'a> RayshadeTracer<'a> {
         intensity: Color,
         state: &mut TraceState,
     ) -> Color {
-        if !self.shadows || !light.casts_shadows || surf.noshadow {
+        if !light.casts_shadows || surf.noshadow {
             return intensity;
         }
+        // Drawn before the test for shadows switched off, as Rayshade does
+        // (its random numbers stay in order in every mode).
         let (to_light, distance) = match light.kind {
             LightKind::Extended { position, radius } => {
                 extended_shadow_ray(position - p, radius, state.sample.in_stratum_signed())
             }
             _ => (to_light, distance),
         };
+        if !self.shadows {
+            return intensity;
+        }
         let c = &mut state.scratch.counters;
         c.shadow += 1;
         let origin = leave(p, ng, to_light);
@@ -357,13 +361,15 @@ impl<'a> RayshadeTracer<'a> {
             }
             let textured;
             if self.root.geometry.is_textured() {
-                // Shadow rays have no use for a glossy normal.
+                // Shadow rays have no use for a glossy normal, but Rayshade
+                // applies a gloss texture here too and draws its point:
+                // drawn here as well, the draws stay in Rayshade's order.
                 (_, textured, _) = self.root.geometry.textured_surface(
                     &hit,
                     &ray,
                     &self.scene.surfaces,
                     &self.default_surface,
-                    (0.0, 0.0),
+                    &mut || state.sample.in_stratum_signed(),
                 );
                 blocker = &textured;
             }

@@ -8,9 +8,12 @@
 //! it, as in Rayshade.
 //!
 //! Every number is a hash of (seed, pixel, sample, draw), so a pixel comes
-//! out the same whatever thread or tile traces it.
+//! out the same whatever thread or tile traces it; except under Rayshade's
+//! own sampler (`rayshade_sampling.rs`), where the stream is a stretch of
+//! the one `drand48` sequence the whole render draws from, in order.
 
 use super::sampling::random_draw;
+use crate::texture::noise::Drand48;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampleStream {
@@ -24,6 +27,9 @@ pub struct SampleStream {
     cols: u32,
     rows: u32,
     draws: u32,
+    /// Under Rayshade's sampler: the render's one generator, lent to this
+    /// sample while it is traced, drawn from in the order shading asks.
+    sequence: Option<Drand48>,
     /// The time of the sample's rays (16).
     pub time: f64,
 }
@@ -47,8 +53,24 @@ impl SampleStream {
             cols: cols.max(1),
             rows: rows.max(1),
             draws: 0,
+            sequence: None,
             time: 0.0,
         }
+    }
+
+    /// A sample of Rayshade's sampler: `stratum` is its sample number (6.1)
+    /// in an `n × n` division, and every number comes from `generator`
+    /// (given back by `into_sequence`).
+    pub fn drawing_from(generator: Drand48, stratum: u32, n: u32) -> Self {
+        SampleStream {
+            sequence: Some(generator),
+            ..SampleStream::new(0, (0, 0), 0, stratum, (n, n))
+        }
+    }
+
+    /// The generator lent by `drawing_from`, advanced by what was drawn.
+    pub fn into_sequence(self) -> Option<Drand48> {
+        self.sequence
     }
 
     /// A lone sample: the whole square is its stratum.
@@ -59,9 +81,25 @@ impl SampleStream {
     /// The next pair of uniform numbers in `[0, 1)`.
     #[inline]
     pub fn uniform(&mut self) -> (f32, f32) {
+        if let Some(g) = &mut self.sequence {
+            // Two draws, the first first: Rayshade's order in every use.
+            // (A draw within 2⁻²⁵ of 1 would round up to 1 in f32.)
+            let mut next = || (g.next_f64() as f32).min(1.0 - f32::EPSILON / 2.0);
+            let a = next();
+            return (a, next());
+        }
         let r = random_draw(self.seed, self.x, self.y, self.cell, self.draws);
         self.draws = self.draws.wrapping_add(1);
         r
+    }
+
+    /// Under Rayshade's sampler, the next `N` numbers of its sequence one by
+    /// one, for a use that draws them so (`None` otherwise).
+    pub fn sequence_draws<const N: usize>(&mut self) -> Option<[f32; N]> {
+        let g = self.sequence.as_mut()?;
+        Some(std::array::from_fn(|_| {
+            (g.next_f64() as f32).min(1.0 - f32::EPSILON / 2.0)
+        }))
     }
 
     /// A point of `[0, 1)²` inside this sample's stratum, jittered.

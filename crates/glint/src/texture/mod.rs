@@ -54,10 +54,12 @@ pub struct TextureHit {
     pub ray_origin: DVec3,
     pub ray_dir: DVec3,
     pub prim_to_model: DAffine3,
-    /// A point of [−1, 1]² for `gloss`: the stratified, jittered point of
-    /// the sample being traced (13.5, 6.1).
-    pub gloss: DVec2,
 }
+
+/// Where `gloss` takes its point of [−1, 1]² from: the stratified,
+/// jittered point of the sample being traced (13.5, 6.1), drawn only when
+/// a gloss texture is applied, as Rayshade draws it.
+pub type GlossPoint<'a> = &'a mut dyn FnMut() -> DVec2;
 
 /// The textures of one node, ready to evaluate.
 #[derive(Clone, Debug)]
@@ -324,9 +326,9 @@ impl TextureList {
     }
 
     /// Applies every texture in order to `surf` and `hit.normal`.
-    pub fn apply(&self, hit: &mut TextureHit, surf: &mut Surface) {
+    pub fn apply(&self, hit: &mut TextureHit, surf: &mut Surface, gloss: GlossPoint) {
         for t in &self.textures {
-            t.apply(hit, surf);
+            t.apply(hit, surf, gloss);
         }
     }
 }
@@ -382,7 +384,7 @@ impl PreparedTexture {
         m
     }
 
-    fn apply(&self, hit: &mut TextureHit, surf: &mut Surface) {
+    fn apply(&self, hit: &mut TextureHit, surf: &mut Surface, gloss: GlossPoint) {
         let p = self.to_texture.transform_point3(hit.point);
         match &self.kind {
             Kind::Checker(s) => {
@@ -432,7 +434,8 @@ impl PreparedTexture {
                 surf.diffuse *= w;
             }
             Kind::Gloss { glossiness } => {
-                hit.normal = bumps::gloss(hit.normal, *glossiness, hit.gloss.x, hit.gloss.y);
+                let g = gloss();
+                hit.normal = bumps::gloss(hit.normal, *glossiness, g.x, g.y);
             }
             Kind::Cloud(c) => {
                 // Rayshade's ray "in primitive space": the model-space ray

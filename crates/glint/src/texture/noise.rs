@@ -27,7 +27,7 @@ fn tables() -> &'static Tables {
 }
 
 /// `drand48` (§2): a 48-bit linear congruential generator.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drand48 {
     state: u64,
 }
