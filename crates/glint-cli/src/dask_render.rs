@@ -148,6 +148,8 @@ fn refuse_what_tiles_cannot_do(args: &RenderArgs) -> Result<(), Failure> {
             "--stats and --stats-json",
         ),
         (args.modes.crop.is_some(), "--crop"),
+        // One stream of random numbers over the whole picture, in order.
+        (args.trace.rayshade_sampling, "--rayshade-sampling"),
         (args.modes.checkpoint.is_some(), "--checkpoint"),
         (args.camera.is_some(), "--camera"),
         (args.eye.is_some(), "--eye"),

@@ -176,6 +176,24 @@ impl PyScene {
         (self.base.camera.width, self.base.camera.height)
     }
 
+    /// The rectangle ``(x0, y0, x1, y1)`` of a ``width × height`` image
+    /// (default: the scene's own size) that a render of the scene gives:
+    /// the part its file's ``window`` and ``crop`` select, else all of it.
+    #[pyo3(signature = (width = None, height = None))]
+    fn region(
+        &self,
+        py: Python<'_>,
+        width: Option<u32>,
+        height: Option<u32>,
+    ) -> PyResult<(u32, u32, u32, u32)> {
+        let width = width.unwrap_or(self.base.camera.width);
+        let height = height.unwrap_or(self.base.camera.height);
+        let w = glint::Window::of_scene(&self.base.options, width, height)
+            .map_err(|e| crate::errors::to_py(py, e))?
+            .unwrap_or(glint::Window::full(width, height));
+        Ok((w.x0, w.y0, w.x1, w.y1))
+    }
+
     /// How many frames the scene asks for (Rayshade's `frames`, 1 for a
     /// still scene); `glint.render(scene, frame=N)` renders frame N.
     #[getter]

@@ -48,6 +48,29 @@ def test_tiles_on_two_workers_make_the_local_image(client):
     assert np.array_equal(small, glint.render("spd:tetra"))
 
 
+def test_a_files_window_and_crop_render_that_part_on_the_workers(client, tmp_path):
+    scene = tmp_path / "cropped.ray"
+    scene.write_text(
+        "screen 40 30 eyep 0 -6 2 lookp 0 0 0 up 0 0 1 fov 40 sample 2\n"
+        "light 1 point 3 -4 5\nplane 0 0 -1 0 0 1\nsphere 1 0 0 0\n"
+        "window 4 35 2 27\ncrop 0.1 0.9 0.2 1\n"
+    )
+    # x from 4 + ⌊0.1·31⌋ = 7 to 4 + ⌊0.9·31⌋ = 31; rows from the bottom
+    # 2 + ⌊0.2·25⌋ = 7 to 27, which are rows 2 to 22 from the top.
+    assert glint.load(str(scene)).region() == (7, 2, 32, 23)
+    local = glint.render(str(scene))
+    assert local.shape == (21, 25, 3)
+    remote = glint.dask.render(str(scene), client, tiles=6)
+    assert np.array_equal(local, remote)
+    # The part is of the same picture: the whole one holds it.
+    whole = glint.render(str(scene), contrast="off")
+    part = glint.render(str(scene), contrast="off", window=(0, 0, 40, 30))
+    assert part.shape == (30, 40, 3)
+    assert np.array_equal(whole, part[2:23, 7:32])
+    with pytest.raises(ValueError, match="cannot be cut into tiles"):
+        glint.dask.render(str(scene), client, rayshade_sampling=True)
+
+
 def test_a_worker_killed_while_it_renders_costs_only_its_tiles(client):
     options = dict(width=192, height=192, samples=4)
     local = glint.render("spd:balls", **options)
@@ -132,6 +155,10 @@ def test_the_command_line_names_what_goes_wrong_on_the_cluster(client, dask_cli,
     run = dask_cli("render", "spd:tetra", "--dask", "tcp://127.0.0.1:9", "--stereo", "-o", out,
                    check=False)
     assert run.returncode == 2 and "--stereo cannot be combined with --dask" in run.stderr
+    run = dask_cli("render", "spd:tetra", "--dask", "tcp://127.0.0.1:9", "--rayshade-sampling",
+                   "-o", out, check=False)
+    assert run.returncode == 2
+    assert "--rayshade-sampling cannot be combined with --dask" in run.stderr
     assert not out.exists()
 
 

@@ -46,18 +46,14 @@ def tile_windows(width, height, tiles):
     ]
 
 
-def _resolution(scene, options):
-    """The image size a render of ``scene`` with ``options`` has."""
-    width, height = options.get("width"), options.get("height")
-    if width is None or height is None:
-        if isinstance(scene, glint.Scene):
-            own = scene.resolution
-        else:
-            reading = {k: options[k] for k in ("defines", "include", "strict", "lenient") if k in options}
-            own = glint.load(scene, **reading).resolution
-        width = own[0] if width is None else width
-        height = own[1] if height is None else height
-    return width, height
+def _region(scene, options):
+    """The rectangle ``(x0, y0, x1, y1)`` of the image that a render of
+    ``scene`` with ``options`` gives: all of it, or the part its file's
+    ``window`` and ``crop`` select."""
+    if not isinstance(scene, glint.Scene):
+        reading = {k: options[k] for k in ("defines", "include", "strict", "lenient") if k in options}
+        scene = glint.load(scene, **reading)
+    return scene.region(options.get("width"), options.get("height"))
 
 
 # Each worker keeps the scene it prepared (read, compiled, the accelerator
@@ -109,28 +105,38 @@ def submit(scene, client, tiles=16, **options):
         raise TypeError("scene: expected a path, 'spd:NAME[:SIZE]' or a glint.Scene")
     if "window" in options or "progress" in options or "stats" in options:
         raise TypeError("window, progress and stats are not options of glint.dask.render")
+    if options.get("rayshade_sampling"):
+        raise ValueError(
+            "rayshade_sampling draws one stream of random numbers over the whole picture "
+            "on one thread: it cannot be cut into tiles"
+        )
     client = _connect(client)
     job = uuid.uuid4().hex
     held = _send(client, scene)
     if isinstance(scene, glint.Scene):
-        width, height = _resolution(scene, options)
+        x0, y0, x1, y1 = _region(scene, options)
     else:
-        width, height = client.submit(_resolution, held, options, pure=False).result()
+        x0, y0, x1, y1 = client.submit(_region, held, options, pure=False).result()
     parts = []
-    for window in tile_windows(width, height, tiles):
+    for wx0, wy0, wx1, wy1 in tile_windows(x1 - x0, y1 - y0, tiles):
+        window = (x0 + wx0, y0 + wy0, x0 + wx1, y0 + wy1)
         future = client.submit(
             _render_tile, job, held, window, options, key=f"glint-tile-{job}-{window}"
         )
         parts.append((window, future))
-    return (height, width), parts
+    return (y1 - y0, x1 - x0), parts
 
 
 def assemble(shape, parts):
-    """Waits for every tile and puts the image together."""
+    """Waits for every tile and puts the image together (the tiles cover
+    it once; their windows are of the whole image, the part rendered
+    starting where the first tile does)."""
     height, width = shape
     image = np.empty((height, width, 3), dtype=np.float32)
+    ox = min(window[0] for window, _ in parts)
+    oy = min(window[1] for window, _ in parts)
     for (x0, y0, x1, y1), future in parts:
-        image[y0:y1, x0:x1] = future.result()
+        image[y0 - oy : y1 - oy, x0 - ox : x1 - ox] = future.result()
     return image
 
 
