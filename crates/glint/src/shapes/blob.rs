@@ -16,7 +16,7 @@
 //! error behind for its neighbours. The accepted root is polished against the density
 //! summed ball by ball.
 
-use super::polynomial::quartic_roots;
+use super::polynomial::quartic_roots_within;
 use super::primitive::{InsideTest, PrimHit, Primitive, SurfaceInteraction};
 use crate::math::{Aabb, Ray, Vec3};
 use glam::DVec3;
@@ -27,6 +27,10 @@ const MIN_PARAMETER: f32 = 1e-5;
 /// Blobs with at most this many balls sort their crossings in a stack
 /// buffer; larger ones (rare) allocate.
 const INLINE_BALLS: usize = 32;
+
+/// Most blobs have a handful of balls: scratch for these many is a quarter
+/// of the largest inline scratch to clear.
+const SMALL_BALLS: usize = 8;
 
 /// Roots this close outside an interval (in units of the blob's size) still
 /// belong to it: the density and its slope are continuous across interval
@@ -185,6 +189,26 @@ impl Blob {
         Some((met, mid - half, mid + half))
     }
 
+    /// `first_root` with scratch for up to `N` balls (and `C = 2N`
+    /// crossings) on the stack.
+    fn first_root_inline<const N: usize, const C: usize>(
+        &self,
+        base: DVec3,
+        dir: DVec3,
+        lo: f64,
+        hi: f64,
+    ) -> Option<f64> {
+        let mut met = [Met::default(); N];
+        let mut crossings = [Crossing::default(); C];
+        let mut inside = [0u32; N];
+        let scratch = Scratch {
+            met: &mut met,
+            crossings: &mut crossings,
+            inside: &mut inside,
+        };
+        self.first_root(scratch, base, dir, lo, hi)
+    }
+
     /// The first `τ` in `(lo, hi)` where the density along
     /// `base + τ·size·dir` crosses the threshold.
     fn first_root(
@@ -271,8 +295,16 @@ impl Blob {
                 continue;
             }
             let [c0, c1, c2, c3, c4] = density;
-            let roots = quartic_roots(c4, c3, c2, c1, c0 - threshold);
             let width = end - start;
+            let roots = quartic_roots_within(
+                c4,
+                c3,
+                c2,
+                c1,
+                c0 - threshold,
+                -END_SLACK,
+                width + END_SLACK,
+            );
             let found = roots
                 .iter()
                 .filter(|&u| u >= -END_SLACK && u <= width + END_SLACK)
@@ -336,16 +368,12 @@ impl Primitive for Blob {
         let lo = -shift / self.size;
         let hi = (t_max as f64 - shift) / self.size;
         let n = self.balls.len();
-        let tau = if n <= INLINE_BALLS {
-            let mut met = [Met::default(); INLINE_BALLS];
-            let mut crossings = [Crossing::default(); 2 * INLINE_BALLS];
-            let mut inside = [0u32; INLINE_BALLS];
-            let scratch = Scratch {
-                met: &mut met,
-                crossings: &mut crossings,
-                inside: &mut inside,
-            };
-            self.first_root(scratch, base, dir, lo, hi)
+        // Scratch on the stack, no larger than the blob needs: it is
+        // zeroed on every call.
+        let tau = if n <= SMALL_BALLS {
+            self.first_root_inline::<SMALL_BALLS, { 2 * SMALL_BALLS }>(base, dir, lo, hi)
+        } else if n <= INLINE_BALLS {
+            self.first_root_inline::<INLINE_BALLS, { 2 * INLINE_BALLS }>(base, dir, lo, hi)
         } else {
             let mut met = vec![Met::default(); n];
             let mut crossings = vec![Crossing::default(); 2 * n];

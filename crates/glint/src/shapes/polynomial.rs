@@ -119,6 +119,32 @@ pub fn quartic_roots(a: f64, b: f64, c: f64, d: f64, e: f64) -> Roots {
     }
 }
 
+/// The real roots of `a·x⁴ + b·x³ + c·x² + d·x + e` that lie in `[lo, hi]`,
+/// and perhaps some just outside it: only the closed form's estimates
+/// within a thousandth of the range's width of it (more than any
+/// estimate is off, but near a root of multiplicity four) are polished,
+/// which is most of the cost when a caller wants one short range.
+pub fn quartic_roots_within(a: f64, b: f64, c: f64, d: f64, e: f64, lo: f64, hi: f64) -> Roots {
+    let coeffs = [a, b, c, d, e];
+    if !all_finite(&coeffs) || !(lo <= hi) {
+        return Roots::default();
+    }
+    if negligible_lead(a, &[b, c, d, e]) {
+        return cubic_roots(b, c, d, e);
+    }
+    let Some([b, c, d, e]) = monic(a, &[b, c, d, e]) else {
+        return cubic_roots(b, c, d, e);
+    };
+    let margin = 1e-3 * (hi - lo) + 1e-12 * lo.abs().max(hi.abs());
+    let mut near = Roots::default();
+    for x in raw_quartic(b, c, d, e).iter() {
+        if x >= lo - margin && x <= hi + margin {
+            near.push(x);
+        }
+    }
+    finish(&coeffs, near)
+}
+
 fn all_finite(coeffs: &[f64]) -> bool {
     coeffs.iter().all(|c| c.is_finite())
 }
@@ -237,8 +263,15 @@ fn raw_quartic(b: f64, c: f64, d: f64, e: f64) -> Roots {
     // largest root is ≥ 0; the largest also splits the quartic the most
     // evenly.
     let (r1, r0) = (0.25 * p * p - r, -0.125 * q * q);
-    let resolvent = finish(&[1.0, p, r1, r0], raw_cubic(p, r1, r0));
-    let m = resolvent.iter().fold(0.0f64, f64::max);
+    // Only the largest root is wanted: only it is polished.
+    let largest = raw_cubic(p, r1, r0)
+        .iter()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let m = if largest.is_finite() {
+        polish(&[1.0, p, r1, r0], largest).max(0.0)
+    } else {
+        0.0
+    };
     let h = 0.5 * p + m;
     let root2m = (2.0 * m).sqrt();
     // g = q / (2·sqrt(2m)); g² = h² − r (with the sign of q) stands in
@@ -368,6 +401,34 @@ mod tests {
                 (g - w).abs() <= tol * w.abs().max(1.0),
                 "got {got:?}, want {want:?}"
             );
+        }
+    }
+
+    #[test]
+    fn quartic_roots_within_a_range_are_the_ones_of_the_whole() {
+        // Roots spread out and clustered; ranges around each, and between.
+        for roots in [
+            [-3.0, -1.0, 0.5, 2.0],
+            [0.1, 0.1000001, 5.0, 7.0],
+            [-1e3, 1e-3, 2e-3, 40.0],
+        ] {
+            let c = from_roots(1.5, &roots);
+            let all = quartic_roots(c[0], c[1], c[2], c[3], c[4]);
+            for (lo, hi) in [
+                (-10.0, 10.0),
+                (0.0, 1.0),
+                (1.9, 2.1),
+                (0.05, 0.2),
+                (8.0, 9.0),
+            ] {
+                let some = quartic_roots_within(c[0], c[1], c[2], c[3], c[4], lo, hi);
+                let inside =
+                    |r: &Roots| r.iter().filter(|&x| x >= lo && x <= hi).collect::<Vec<_>>();
+                assert_eq!(inside(&some), inside(&all), "{roots:?} in {lo}..{hi}");
+            }
+            // Estimates far outside the range are left out.
+            let none = quartic_roots_within(c[0], c[1], c[2], c[3], c[4], 100.0, 101.0);
+            assert!(none.is_empty(), "{roots:?}: {none:?}");
         }
     }
 
