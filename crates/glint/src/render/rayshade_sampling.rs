@@ -23,7 +23,9 @@
 //!
 //! Not modelled: the numbers Rayshade draws while bounding animated
 //! objects at set-up, so a scene with animated transforms starts from
-//! another point of the sequence.
+//! another point of the sequence; and the frames of an animation, which
+//! Rayshade renders from one sequence in turn, where every render here
+//! starts it afresh.
 
 use super::any_tracer::AnyTracer;
 use super::camera::EyeRays;
