@@ -204,14 +204,14 @@ impl RayshadeSampling<'_> {
         let mut scan2 = Scanline::new(w);
         run.fully_sample_scanline(0, &mut scan0);
         run.single_sample_scanline(1, &mut scan1);
-        run.fully_sample_pixel(0, 1, &mut scan1, 0);
-        run.fully_sample_pixel(w - 1, 1, &mut scan1, w - 1);
+        run.fully_sample_pixel(0, 1, &mut scan1);
+        run.fully_sample_pixel(w - 1, 1, &mut scan1);
         for y in 1..h {
             // The row above, whose values the contrast test of row y reads;
             // for the last row it lies above the window and is dropped.
             run.single_sample_scanline(y + 1, &mut scan2);
-            run.fully_sample_pixel(0, y + 1, &mut scan2, 0);
-            run.fully_sample_pixel(w - 1, y + 1, &mut scan2, w - 1);
+            run.fully_sample_pixel(0, y + 1, &mut scan2);
+            run.fully_sample_pixel(w - 1, y + 1, &mut scan2);
             if self.n > 1 {
                 run.refine_scanline(y, &mut scan0, &mut scan1, &mut scan2);
             }
@@ -223,7 +223,7 @@ impl RayshadeSampling<'_> {
         }
         for x in 1..w.saturating_sub(1) {
             if scan0.samp[x] != Sampled::Fully {
-                run.fully_sample_pixel(x, h - 1, &mut scan0, x);
+                run.fully_sample_pixel(x, h - 1, &mut scan0);
             }
         }
         take(&mut run);
@@ -309,31 +309,31 @@ impl Run<'_> {
     fn fully_sample_scanline(&mut self, y: usize, line: &mut Scanline) {
         for x in 0..line.pix.len() {
             line.samp[x] = Sampled::Not;
-            self.fully_sample_pixel(x, y, line, x);
+            self.fully_sample_pixel(x, y, line);
         }
     }
 
     /// Rayshade's `FullySamplePixel` of pixel `x` of `line` (row `y`):
     /// every sub-cell in index order, keeping the one already sampled.
-    fn fully_sample_pixel(&mut self, x: usize, y: usize, line: &mut Scanline, at: usize) {
+    fn fully_sample_pixel(&mut self, x: usize, y: usize, line: &mut Scanline) {
         let (n, delta) = (self.s.n, self.delta());
-        let prev = match line.samp[at] {
+        let prev = match line.samp[x] {
             Sampled::Fully => return,
             Sampled::Once(_) if n == 1 => {
-                line.samp[at] = Sampled::Fully;
+                line.samp[x] = Sampled::Fully;
                 return;
             }
             Sampled::Once(c) => {
-                line.pix[at] *= self.weight(c % n, c / n);
+                line.pix[x] *= self.weight(c % n, c / n);
                 Some(c)
             }
             Sampled::Not => {
-                line.pix[at] = Color::ZERO;
+                line.pix[x] = Color::ZERO;
                 None
             }
         };
         let half = 0.5 * self.s.filter_width;
-        let mut sum = line.pix[at];
+        let mut sum = line.pix[x];
         for v in 0..n {
             let vpos = self.min_y + y as f64 - half + v as f64 * delta;
             for u in 0..n {
@@ -352,8 +352,8 @@ impl Run<'_> {
                 sum += c * self.weight(u, v);
             }
         }
-        line.pix[at] = sum;
-        line.samp[at] = Sampled::Fully;
+        line.pix[x] = sum;
+        line.samp[x] = Sampled::Fully;
     }
 
     /// Rayshade's `AdaptiveRefineScanline` of row `y` (`scan1`), between
@@ -377,23 +377,23 @@ impl Run<'_> {
                 // Left, below, right, above, then the pixel itself.
                 if scan1.samp[x - 1] != Sampled::Fully {
                     done = false;
-                    self.fully_sample_pixel(x - 1, y, scan1, x - 1);
+                    self.fully_sample_pixel(x - 1, y, scan1);
                 }
                 if scan0.samp[x] != Sampled::Fully {
                     done = false;
-                    self.fully_sample_pixel(x, y - 1, scan0, x);
+                    self.fully_sample_pixel(x, y - 1, scan0);
                 }
                 if scan1.samp[x + 1] != Sampled::Fully {
                     done = false;
-                    self.fully_sample_pixel(x + 1, y, scan1, x + 1);
+                    self.fully_sample_pixel(x + 1, y, scan1);
                 }
                 if scan2.samp[x] != Sampled::Fully {
                     done = false;
-                    self.fully_sample_pixel(x, y + 1, scan2, x);
+                    self.fully_sample_pixel(x, y + 1, scan2);
                 }
                 if scan1.samp[x] != Sampled::Fully {
                     done = false;
-                    self.fully_sample_pixel(x, y, scan1, x);
+                    self.fully_sample_pixel(x, y, scan1);
                 }
             }
             if done {

@@ -126,7 +126,7 @@ pub fn quartic_roots(a: f64, b: f64, c: f64, d: f64, e: f64) -> Roots {
 /// which is most of the cost when a caller wants one short range.
 pub fn quartic_roots_within(a: f64, b: f64, c: f64, d: f64, e: f64, lo: f64, hi: f64) -> Roots {
     let coeffs = [a, b, c, d, e];
-    if !all_finite(&coeffs) || !(lo <= hi) {
+    if !all_finite(&coeffs) || lo.is_nan() || hi.is_nan() || lo > hi {
         return Roots::default();
     }
     if negligible_lead(a, &[b, c, d, e]) {
