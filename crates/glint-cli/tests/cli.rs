@@ -248,6 +248,29 @@ fn info_describes_the_scene() {
             .and(predicate::str::contains("1 patches"))
             .and(predicate::str::contains("lights      3")),
     );
+    // A Rayshade file's window and crop: the part of the picture rendered
+    // (x ⌊0.25·63⌋ = 15 to ⌊0.75·63⌋ = 47, rows from the bottom ⌊0.2·47⌋ = 9
+    // to ⌊0.8·47⌋ = 37, so 10..39 from the top), and the image has its size.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write(
+        dir.path(),
+        "cropped.ray",
+        "screen 64 48 sample 1 sphere 1 0 0 0 crop 0.25 0.75 0.2 0.8\n",
+    );
+    glint()
+        .args(["info", &scene])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "renders 33 x 29 pixels of it: x 15..48, y 10..39 (window and crop)",
+        ));
+    let out = dir.path().join("cropped.ppm");
+    glint()
+        .args(["render", &scene, "-q", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    assert!(std::fs::read(&out).unwrap().starts_with(b"P6\n33 29\n"));
 }
 
 #[test]

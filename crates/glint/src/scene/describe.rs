@@ -54,6 +54,25 @@ pub fn describe(s: &Scene) -> String {
         "            angle {}°  hither {}  resolution {} x {}",
         c.angle, c.hither, c.width, c.height
     );
+    // The part of the picture a file's `window` and `crop` select.
+    match crate::render::Window::of_scene(&s.options, c.width, c.height) {
+        Ok(Some(w)) => {
+            let _ = writeln!(
+                text,
+                "            renders {} x {} pixels of it: x {}..{}, y {}..{} (window and crop)",
+                w.width(),
+                w.height(),
+                w.x0,
+                w.x1,
+                w.y0,
+                w.y1
+            );
+        }
+        Ok(None) => {}
+        Err(e) => {
+            let _ = writeln!(text, "            {e}");
+        }
+    }
     let _ = writeln!(text, "background  {}", v3(s.background));
     if s.rules == ShadingRules::Rayshade {
         let _ = writeln!(
