@@ -154,6 +154,28 @@ mod tests {
     }
 
     #[test]
+    fn fog_deck_turbulence_thickens_the_fog_by_its_chaoscale() {
+        // The crossing at (0.37, 0.61, 0): thinness τ / (offset + chaoscale·T)
+        // with T the turbulence there, so beyond it, one unit down,
+        // att = ½^((1 + 2T)/1).
+        let deck = [AtmosphereEffect::FogDeck {
+            altitude: 0.0,
+            offset: 1.0,
+            scale: [1.0, 1.0, 1.0],
+            chaoscale: 2.0,
+            octaves: 2,
+            color: Color::ONE,
+            thinness: Color::splat(1.0),
+        }];
+        let t = turbulence(DVec3::new(0.37f32 as f64, 0.61f32 as f64, 0.0), 2);
+        assert!(t > 0.01, "a point where the turbulence is not zero: {t}");
+        let from = Ray::new(Vec3::new(0.37, 0.61, 1.0), -Vec3::Z);
+        let c = apply(&deck, Color::ZERO, &from, 2.0);
+        let expected = 1.0 - 0.5f64.powf(1.0 + 2.0 * t);
+        assert!((c.x as f64 - expected).abs() < 1e-6, "{c} {expected}");
+    }
+
+    #[test]
     fn effects_apply_last_written_first() {
         let fog = |c: f32| AtmosphereEffect::Fog {
             color: Color::splat(c),
