@@ -226,6 +226,10 @@ pub struct SurfacePoint {
     pub object_point: Vec3,
     /// From CSG, when it decided whether the ray enters.
     pub csg_entering: Option<bool>,
+    /// Whether the primitive's own shading normal differs from its
+    /// geometric one (Phong triangles), decided in the primitive's space
+    /// before any transform or texture, as Rayshade decides it.
+    pub smooth: bool,
 }
 
 #[cfg(test)]

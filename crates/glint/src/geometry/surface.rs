@@ -32,7 +32,13 @@ impl Geometry {
     #[inline(always)]
     fn flat_surface(&self, hit: &Hit, ray: &Ray) -> SurfacePoint {
         match self.classic_surface(hit, ray.at(hit.t)) {
-            Some((s, surface)) => point_of(s, s.point, bound_surface(surface), hit.csg_entering),
+            Some((s, surface)) => point_of(
+                s,
+                s.point,
+                bound_surface(surface),
+                hit.csg_entering,
+                s.is_smooth(),
+            ),
             None => self.surface_at(hit, std::iter::empty(), ray, false, 0.0),
         }
     }
@@ -119,6 +125,33 @@ impl Geometry {
         self.surface_at(&hit.hit, hit.path.outer_to_inner(), ray, true, hit.time)
     }
 
+    /// Whether some texture applies to a hit: an instance on its path
+    /// carries one. Cheap (no ray is moved), so that `textured_surface`,
+    /// which copies the surface, is called only for hits it changes.
+    pub fn textures_on_path(&self, hit: &SceneHit) -> bool {
+        let mut geometry = self;
+        for step in hit.path.outer_to_inner() {
+            match step.csg_operand() {
+                None => {
+                    let Some(instance) = geometry.instances.get(step.index()) else {
+                        return false;
+                    };
+                    if instance.textures().is_some() {
+                        return true;
+                    }
+                    geometry = &instance.object().geometry;
+                }
+                Some(b) => {
+                    let Some(csg) = geometry.csgs.get(step.index()) else {
+                        return false;
+                    };
+                    geometry = &csg.operand(b).geometry;
+                }
+            }
+        }
+        false
+    }
+
     /// As `surface_with_uv`, with the textures on the hit's path applied
     /// (13.2): the surface bound to the hit (from `surfaces`, else
     /// `default`) is copied and each instance's textures change it and the
@@ -145,7 +178,7 @@ impl Geometry {
         let (mut s, surface) = leaf
             .geometry
             .leaf_surface(&hit.hit, &leaf.ray, leaf.t, want_uv);
-        let smooth = s.shading_normal != s.geometric_normal;
+        let smooth = s.is_smooth();
         // Textures see the normal already turned to face the ray, as in
         // Rayshade (its sign is the same in every space); it is turned
         // back to the outward side for the caller.
@@ -167,7 +200,7 @@ impl Geometry {
             }
             s.shading_normal *= side;
             return (
-                point_of(s, object_point, bound, hit.hit.csg_entering),
+                point_of(s, object_point, bound, hit.hit.csg_entering, smooth),
                 surf,
                 smooth,
             );
@@ -201,7 +234,7 @@ impl Geometry {
         }
         s.shading_normal *= side;
         (
-            point_of(s, object_point, bound, hit.hit.csg_entering),
+            point_of(s, object_point, bound, hit.hit.csg_entering, smooth),
             surf,
             smooth,
         )
@@ -219,13 +252,19 @@ impl Geometry {
     ) -> SurfacePoint {
         let Some(outermost) = path.next() else {
             let (s, surface) = self.leaf_surface(hit, ray, hit.t, want_uv);
-            return point_of(s, s.point, bound_surface(surface), hit.csg_entering);
+            return point_of(
+                s,
+                s.point,
+                bound_surface(surface),
+                hit.csg_entering,
+                s.is_smooth(),
+            );
         };
         let leaf = self.descend(hit, std::iter::once(outermost).chain(path), ray, time);
         let (geometry, ray, t, bound, frames) =
             (leaf.geometry, leaf.ray, leaf.t, leaf.bound, leaf.frames);
         let (s, surface) = geometry.leaf_surface(hit, &ray, t, want_uv);
-        let object_point = s.point;
+        let (object_point, smooth) = (s.point, s.is_smooth());
         let mut s = s;
         // Back out, innermost first.
         for instance in frames.inner_to_outer() {
@@ -236,6 +275,7 @@ impl Geometry {
             object_point,
             bound_surface(surface).or(bound),
             hit.csg_entering,
+            smooth,
         )
     }
 
@@ -370,8 +410,10 @@ fn point_of(
     object_point: Vec3,
     surface: Option<u32>,
     csg_entering: Option<bool>,
+    smooth: bool,
 ) -> SurfacePoint {
     SurfacePoint {
+        smooth,
         point: s.point,
         geometric_normal: s.geometric_normal,
         shading_normal: s.shading_normal,

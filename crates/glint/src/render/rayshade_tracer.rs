@@ -160,7 +160,9 @@ impl<'a> RayshadeTracer<'a> {
         // geometric one (Phong triangles), as Rayshade decides it before
         // any texture bumps the normal.
         let (s, textured, smooth);
-        let surf = if self.root.geometry.is_textured() {
+        let textures =
+            self.root.geometry.is_textured() && self.root.geometry.textures_on_path(&hit);
+        let surf = if textures {
             (s, textured, smooth) = self.root.geometry.textured_surface(
                 &hit,
                 ray,
@@ -171,7 +173,7 @@ impl<'a> RayshadeTracer<'a> {
             &textured
         } else {
             s = self.root.geometry.surface(&hit, ray);
-            smooth = s.shading_normal != s.geometric_normal;
+            smooth = s.smooth;
             self.surface_of(&s)
         };
         // 10.2: leaving when the ray and the outward normal agree, unless
@@ -360,7 +362,7 @@ impl<'a> RayshadeTracer<'a> {
                 return Color::ZERO;
             }
             let textured;
-            if self.root.geometry.is_textured() {
+            if self.root.geometry.is_textured() && self.root.geometry.textures_on_path(&hit) {
                 // Shadow rays have no use for a glossy normal, but Rayshade
                 // applies a gloss texture here too and draws its point:
                 // drawn here as well, the draws stay in Rayshade's order.

@@ -51,6 +51,13 @@ pub struct SurfaceInteraction {
 }
 
 impl SurfaceInteraction {
+    /// Whether its shading normal differs from its geometric one (a Phong
+    /// triangle's interpolated normal).
+    #[inline]
+    pub fn is_smooth(&self) -> bool {
+        self.shading_normal != self.geometric_normal
+    }
+
     /// A surface with one normal and no uv.
     pub fn flat(point: Vec3, normal: Vec3) -> SurfaceInteraction {
         SurfaceInteraction {
