@@ -362,6 +362,45 @@ fn hidden_line_finds_the_creases_of_a_cube() {
     assert!(!line_near(&image, at(1.0, 0.0, 0.0), black));
 }
 
+/// A hidden-line pixel depends on its four neighbours: a strip one pixel
+/// wide, at every column and every row, is exactly that strip of the whole
+/// picture (its neighbours outside the strip traced too).
+#[test]
+fn hidden_line_strips_one_pixel_wide_match_the_whole_picture() {
+    let scene = gears();
+    let s = settings(&scene, RenderMode::HiddenLine);
+    let (full, _) = render(&scene, &s, None);
+    let lines = |image: &Image| image.pixels.iter().filter(|c| c.x > 0.5).count();
+    assert!(lines(&full) > 100, "the gears have edges to draw");
+    for k in 0..48 {
+        for window in [
+            Window {
+                x0: k,
+                y0: 0,
+                x1: k + 1,
+                y1: 48,
+            },
+            Window {
+                x0: 0,
+                y0: k,
+                x1: 48,
+                y1: k + 1,
+            },
+        ] {
+            let (strip, _) = render(&scene, &s, Some(window));
+            for y in window.y0..window.y1 {
+                for x in window.x0..window.x1 {
+                    assert_eq!(
+                        strip.get(x - window.x0, y - window.y0),
+                        full.get(x, y),
+                        "{window:?} at {x},{y}"
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn every_mode_crops_to_exactly_the_full_images_pixels() {
     let scene = gears();
