@@ -414,6 +414,10 @@ fn exceeds(c: Color, limit: Color) -> bool {
 }
 
 #[cfg(test)]
+#[path = "rayshade_tracer_tests.rs"]
+mod scene_tests;
+
+#[cfg(test)]
 mod tests {
     use super::*;
 

@@ -157,6 +157,27 @@ mod tests {
     }
 
     #[test]
+    fn rayshade_draws_stay_below_one_in_single_precision() {
+        // The state before X = 2⁴⁸ − 1, whose draw (1 − 2⁻⁴⁸) rounds to 1
+        // in f32: X₀ = a⁻¹·(X − c) mod 2⁴⁸, a⁻¹ by Newton's iteration.
+        let a: u64 = 0x5DEE_CE66D;
+        let mut inv: u64 = a;
+        for _ in 0..6 {
+            inv = inv.wrapping_mul(2u64.wrapping_sub(a.wrapping_mul(inv)));
+        }
+        let last = (1u64 << 48) - 1;
+        let before = inv.wrapping_mul(last - 0xB) & last;
+        let mut probe = Drand48::with_state(before);
+        assert_eq!(probe.next_state(), last);
+        let mut s = SampleStream::drawing_from(Drand48::with_state(before), 0, 1);
+        let (u, _) = s.uniform();
+        assert!(u < 1.0, "{u}");
+        let mut s = SampleStream::drawing_from(Drand48::with_state(before), 0, 1);
+        let [r, ..] = s.sequence_draws::<2>().unwrap();
+        assert!(r < 1.0, "{r}");
+    }
+
+    #[test]
     fn shutter_slots_cover_the_interval_once() {
         let mut starts: Vec<f64> = (0..4)
             .map(|k| SampleStream::new(0, (0, 0), 0, k, (2, 2)).shutter_fraction(false))

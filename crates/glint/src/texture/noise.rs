@@ -42,6 +42,15 @@ impl Drand48 {
         }
     }
 
+    /// A generator in state `state` (mod 2⁴⁸), for tests that need a
+    /// particular next number.
+    #[cfg(test)]
+    pub(crate) fn with_state(state: u64) -> Drand48 {
+        Drand48 {
+            state: state & Self::MASK,
+        }
+    }
+
     /// Advances, then returns the new state as X·2⁻⁴⁸.
     pub fn next_state(&mut self) -> u64 {
         self.state = (self.state.wrapping_mul(0x5DEE_CE66D).wrapping_add(0xB)) & Self::MASK;

@@ -1,0 +1,64 @@
+//! Tests of `rayshade_tracer.rs` on small scenes in the Rayshade language:
+//! a floor lit straight from above by a directional light of intensity 1,
+//! seen from the side under a slab that lies across the light's way, so
+//! that every pixel shows the floor at N·L = 1 and its value is exactly
+//! the light that reaches it through the slab.
+
+use std::path::Path;
+
+use crate::accel::{AccelKind, AccelOptions};
+use crate::formats::load::LoadOptions;
+use crate::formats::rayshade::read_text;
+use crate::geometry::PolygonMode;
+use crate::prepared::PreparedScene;
+use crate::render::{NoProgress, RenderSettings};
+
+/// The floor's value under a slab 1 thick of surface `slab` (its own
+/// attributes), the light and the floor taking `light` and `floor`
+/// after their definitions (`noshadow`, or nothing).
+fn floor_under(slab: &str, light: &str, floor: &str) -> f32 {
+    let text = format!(
+        "screen 4 4 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 10 sample 1 nojitter\n\
+         light 1 directional 0 0 1 {light}\n\
+         surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 {floor}\n\
+         surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0 {slab}\n\
+         plane floor 0 0 0 0 0 1\n\
+         box slab -100 -100 1 100 100 2\n"
+    );
+    let scene = read_text(&text, "t.ray", Path::new("."), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}\n{text}"))
+        .scene;
+    let prepared = PreparedScene::from_scene(
+        &scene,
+        AccelKind::Bvh,
+        PolygonMode::Triangulate,
+        &AccelOptions::default(),
+    )
+    .unwrap();
+    let settings = RenderSettings::for_scene(&scene);
+    let image = prepared.render(&settings, None, &NoProgress).unwrap().image;
+    let first = image.pixels[0];
+    // Every pixel sees the floor lit alike.
+    for p in &image.pixels {
+        assert!((*p - first).abs().max_element() < 1e-6, "{p} {first}");
+    }
+    first.x
+}
+
+#[test]
+fn an_opaque_slab_shadows_the_floor_unless_light_or_floor_says_noshadow() {
+    assert_eq!(floor_under("", "", ""), 0.0);
+    assert!((floor_under("", "noshadow", "") - 1.0).abs() < 1e-6);
+    assert!((floor_under("", "", "noshadow") - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn light_through_a_transparent_slab_fades_by_its_extinction_over_its_thickness() {
+    // Body and transparency 1: each crossing passes everything; inside,
+    // extinct^distance = 0.5^1.
+    let through = floor_under("transp 1 body 1 1 1 extinct 0.5", "", "");
+    assert!((through - 0.5).abs() < 1e-5, "{through}");
+    // Transparency 0.8 at both crossings, no extinction: 0.8².
+    let through = floor_under("transp 0.8 body 1 1 1", "", "");
+    assert!((through - 0.64).abs() < 1e-5, "{through}");
+}
