@@ -103,6 +103,21 @@ fn flat_field_from_above_at_the_exact_distance() {
     assert!(f.intersect(&r, 1.500_1).is_some());
     let up = Ray::new(Vec3::new(0.3, 0.6, 2.0), Vec3::Z);
     assert!(f.intersect(&up, f32::INFINITY).is_none());
+    // A flat field at height 0 has a box of no thickness at all: still met,
+    // straight down and slanting.
+    let ground = field(9, |_, _| 0.0);
+    for (origin, dir) in [
+        (Vec3::new(0.3, 0.6, 2.0), -Vec3::Z),
+        (Vec3::new(0.1, 0.2, 1.5), Vec3::new(0.3, 0.4, -1.0)),
+    ] {
+        let r = Ray::new(origin, dir);
+        let hit = ground.intersect(&r, f32::INFINITY);
+        let expected = origin.z / -r.dir.z;
+        assert!(
+            hit.is_some_and(|h| (h.t - expected).abs() < 1e-6),
+            "{origin:?}: {hit:?}"
+        );
+    }
 }
 
 #[test]
