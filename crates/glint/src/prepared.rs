@@ -175,6 +175,7 @@ impl PreparedScene {
                     "instance_hits": counters.instance_hits,
                     "csg_tests": counters.csg_tests,
                     "csg_hits": counters.csg_hits,
+                    "csg_crossings": counters.csg_crossings,
                 }),
             );
         }

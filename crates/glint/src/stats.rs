@@ -56,6 +56,9 @@ pub struct Counters {
     /// CSG operations tested, and those that reported a surface.
     pub csg_tests: u64,
     pub csg_hits: u64,
+    /// Operand crossings the CSG walks asked for (one nearest-hit query
+    /// of an operand each): what a CSG test costs.
+    pub csg_crossings: u64,
     /// Tests and hits of the primitives of `simple_primitives!`, by
     /// `SimpleKind`.
     pub simple_tests: [u64; 16],
@@ -97,6 +100,7 @@ impl AddAssign for Counters {
         self.instance_hits += o.instance_hits;
         self.csg_tests += o.csg_tests;
         self.csg_hits += o.csg_hits;
+        self.csg_crossings += o.csg_crossings;
         self.segments += o.segments;
         self.line_pixels += o.line_pixels;
         for k in 0..16 {

@@ -326,6 +326,54 @@ fn union_hides_inner_surfaces_and_intersection_keeps_the_lens() {
     assert!(hit_along(&lens, Vec3::new(0.0, 0.9, -5.0), Vec3::Z).is_none());
 }
 
+/// Nine small balls along the x axis, at x = −1.6, −1.2, …, 1.6.
+fn beads() -> Node {
+    Node::list(
+        (0..9)
+            .map(|i| {
+                let x = -1.6 + 0.4 * i as f32;
+                Node::primitive(sphere(Vec3::new(x, 0.0, 0.0), 0.1), None)
+            })
+            .collect(),
+    )
+}
+
+/// The crossings a CSG walk asks its operands for, and the hit it finds,
+/// for a ray from x = −5 along +x.
+fn crossings_along_x(p: &PreparedScene) -> (u64, f32) {
+    let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::X);
+    let mut s = Scratch::new();
+    let h = p.root().nearest(&ray, f32::INFINITY, &mut s).unwrap();
+    (s.counters.csg_crossings, h.hit.t)
+}
+
+#[test]
+fn csg_walks_skip_crossings_that_cannot_be_surfaces() {
+    // Beads ∩ a ball around the last bead: outside the ball, no bead's
+    // crossing can be a surface, so the beads are asked again from where
+    // the ray enters the ball (x = 1.35), not bead by bead. Four queries,
+    // as in Rayshade: the beads (x = −1.7), the ball (1.35), the beads past
+    // it (1.5, entering the last bead), the ball past that (leaving, 1.85).
+    let ball = Node::primitive(sphere(Vec3::new(1.6, 0.0, 0.0), 0.25), None);
+    let (n, t) = crossings_along_x(&csg(CsgOp::Intersection, beads(), ball));
+    assert!(close(t, 6.5), "{t}");
+    assert_eq!(n, 4, "stepping bead by bead would ask 19 times");
+    // Beads − a box over all but the last: inside the box no bead's
+    // crossing is a surface, so the beads are asked again from where the
+    // ray leaves it (x = 1.4). Five queries: the beads (−1.7), the box
+    // (entering at −3), the box past the first bead (leaving at 1.4), the
+    // beads past that (1.5), the box past that (none).
+    let cover = Node::primitive(
+        Shape::AxisBox(
+            AxisBox::new(Vec3::new(-3.0, -1.0, -1.0), Vec3::new(1.4, 1.0, 1.0)).unwrap(),
+        ),
+        None,
+    );
+    let (n, t) = crossings_along_x(&csg(CsgOp::Difference, beads(), cover));
+    assert!(close(t, 6.5), "{t}");
+    assert_eq!(n, 5, "stepping bead by bead would ask 20 times");
+}
+
 #[test]
 fn csg_operands_may_be_instances_and_other_csg_operations() {
     let mut t = TreeBuilder::new("nested csg");

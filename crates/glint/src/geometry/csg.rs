@@ -4,7 +4,8 @@
 //! surface of the result exactly when the set operation changes there,
 //! given whether the ray is inside the other operand (which its own next
 //! crossing tells: leaving means inside). Otherwise that operand is asked
-//! again from just past its crossing. Operands may be anything: a
+//! again from just past the other's crossing, the first place where the
+//! operation could change (Rayshade's skip-ahead). Operands may be anything: a
 //! primitive, an aggregate, an instance, another CSG operation, each with
 //! its own acceleration structure; only nearest-hit queries are needed.
 //!
@@ -130,7 +131,15 @@ impl CsgPrim {
                 s.counters.csg_hits += 1;
                 return Some(hit);
             }
-            next[pick] = self.crossing(pick, ray, here.hit.t, s);
+            // Not a boundary: the set operation cannot change until the
+            // other operand's next crossing (for a union, the ray is inside
+            // the other operand until it leaves; for an intersection,
+            // outside it until it enters; for a difference, likewise for B
+            // and A), so this operand's crossings before that one are
+            // skipped, as Rayshade skips them. Where there is no other
+            // crossing, `here` was a boundary or the walk has ended above.
+            let resume = next[1 - pick].map_or(here.hit.t, |o| o.hit.t);
+            next[pick] = self.crossing(pick, ray, resume, s);
         }
         None
     }
@@ -138,6 +147,7 @@ impl CsgPrim {
     /// Operand `k`'s first crossing beyond distance `after` along `ray`
     /// (from the ray's origin when `after` is 0).
     fn crossing(&self, k: usize, ray: &Ray, after: f32, s: &mut Scratch) -> Option<Crossing> {
+        s.counters.csg_crossings += 1;
         let object = &self.operands[k];
         let start = if after > 0.0 {
             // Just past the previous crossing, by a margin relative to the
