@@ -122,11 +122,38 @@ impl Bvh {
     }
 }
 
-impl Accelerator for Bvh {
-    fn nearest(&self, geom: &Geometry, ray: &Ray, mut t_max: f32, s: &mut Scratch) -> Option<Hit> {
-        if self.nodes.is_empty() {
-            return None;
+/// The children a node's slab test met, with their entry distances, put
+/// in `order` farthest first (at most four: an insertion sort, which keeps
+/// slots of equal entry in slot order); returns how many.
+#[inline(always)]
+fn farthest_first(near: Vec4, met: BVec4A, order: &mut [(f32, usize); WIDTH]) -> usize {
+    let mut mask = met.bitmask();
+    let mut n = 0;
+    while mask != 0 {
+        let slot = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let t = near[slot];
+        let mut j = n;
+        while j > 0 && order[j - 1].0 < t {
+            order[j] = order[j - 1];
+            j -= 1;
         }
+        order[j] = (t, slot);
+        n += 1;
+    }
+    n
+}
+
+impl Bvh {
+    /// The nearest hit by the general walk, for any number of nodes.
+    #[inline(always)]
+    fn nearest_walk(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        mut t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Hit> {
         let slab = SlabRay::new(ray);
         let mut best = None;
         let mut stack = s.take_stack();
@@ -149,26 +176,12 @@ impl Accelerator for Bvh {
             let node = &self.nodes[child as usize];
             s.counters.bbox_tests += node.slots as u64;
             let (near, met) = slab.test(node, t_max);
-            let mut mask = met.bitmask();
-            if mask == 0 {
+            if !met.any() {
                 continue;
             }
-            // Order the met children by entry distance, farthest pushed
-            // first (at most four: insertion sort).
+            // The farthest pushed first, the nearest visited next.
             let mut order = [(0f32, 0usize); WIDTH];
-            let mut n = 0;
-            while mask != 0 {
-                let slot = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let t = near[slot];
-                let mut j = n;
-                while j > 0 && order[j - 1].0 < t {
-                    order[j] = order[j - 1];
-                    j -= 1;
-                }
-                order[j] = (t, slot);
-                n += 1;
-            }
+            let n = farthest_first(near, met, &mut order);
             for &(t, slot) in &order[..n - 1] {
                 stack.push((node.child[slot], node.count[slot], t));
             }
@@ -177,6 +190,51 @@ impl Accelerator for Bvh {
         }
         s.give_stack(stack);
         best
+    }
+
+    /// `nearest` for a hierarchy of one node, whose children are all
+    /// leaves: a CSG operand or an instanced object of a few primitives,
+    /// asked again at every crossing. No stack: the met leaves are visited
+    /// in the order the general walk visits them (nearest entry first, of
+    /// equal entries the later slot first), so ties resolve alike.
+    #[inline(never)]
+    fn nearest_in_one_node(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        mut t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Hit> {
+        let node = &self.nodes[0];
+        s.counters.bbox_tests += node.slots as u64;
+        let (near, met) = SlabRay::new(ray).test(node, t_max);
+        let mut order = [(0f32, 0usize); WIDTH];
+        let n = farthest_first(near, met, &mut order);
+        let mut best = None;
+        for &(t_entry, slot) in order[..n].iter().rev() {
+            if t_entry >= t_max {
+                continue;
+            }
+            for &id in self.leaf(node.child[slot], node.count[slot]) {
+                if let Some(h) = geom.intersect(id, ray, t_max, s) {
+                    t_max = h.t;
+                    best = Some(h);
+                }
+            }
+        }
+        best
+    }
+}
+
+impl Accelerator for Bvh {
+    fn nearest(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {
+        if self.nodes.is_empty() {
+            return None;
+        }
+        if self.nodes.len() == 1 {
+            return self.nearest_in_one_node(geom, ray, t_max, s);
+        }
+        self.nearest_walk(geom, ray, t_max, s)
     }
 
     fn blocker(&self, geom: &Geometry, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Blocker> {
@@ -250,6 +308,47 @@ mod tests {
         Scene {
             world: objects,
             ..Scene::default()
+        }
+    }
+
+    #[test]
+    fn a_single_node_is_walked_as_the_general_walk_walks_it() {
+        // Clouds small enough for one node, with each sphere given twice
+        // (coincident surfaces: ties the order of visits decides), against
+        // the general walk on the same hierarchy: the same hit, and the
+        // same tests counted (the same leaves visited in the same order).
+        for n in 1..=4 {
+            let mut scene = cloud(n);
+            let twice = scene.world.clone();
+            scene.world.extend(twice);
+            let (geom, boxes) = Geometry::compile(&scene, PolygonMode::Triangulate);
+            let centres: Vec<Vec3> = boxes.iter().map(|b| b.bounds.centroid()).collect();
+            let bvh = Bvh::build(boxes);
+            assert_eq!(bvh.nodes.len(), 1, "{n} spheres twice");
+            let (mut fast, mut walk) = (Scratch::new(), Scratch::new());
+            let mut hits = 0;
+            for i in 0..3000 {
+                let a = i as f32 * 0.618;
+                let origin = Vec3::new(5.0, 5.0, 5.0)
+                    + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 9.0;
+                // Near a sphere's centre, mostly within its radius.
+                let target = centres[i % centres.len()]
+                    + Vec3::new((a * 1.7).sin(), (a * 0.9).cos(), (a * 2.3).cos()) * 0.2;
+                let ray = Ray::new(origin, target - origin);
+                for t_max in [f32::INFINITY, 9.0] {
+                    let want = bvh.nearest_walk(&geom, &ray, t_max, &mut walk);
+                    let got = bvh.nearest(&geom, &ray, t_max, &mut fast);
+                    assert_eq!(
+                        want.map(|h| (h.prim, h.t)),
+                        got.map(|h| (h.prim, h.t)),
+                        "{n} spheres twice, ray {i}"
+                    );
+                    hits += want.is_some() as usize;
+                }
+            }
+            assert!(hits > 2000, "the rays should hit: {hits}");
+            assert_eq!(fast.counters.sphere_tests, walk.counters.sphere_tests);
+            assert_eq!(fast.counters.bbox_tests, walk.counters.bbox_tests);
         }
     }
 
