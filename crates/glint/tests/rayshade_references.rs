@@ -141,12 +141,15 @@ fn blob_sampled_as_rayshade_does() {
 
 #[test]
 fn boxball_sampled_as_rayshade_does() {
-    check_rayshade_sampling("boxball", 82_240, 99.9);
+    // 99.995 % measured (99.993 % before the CSG skip-ahead).
+    check_rayshade_sampling("boxball", 82_240, 99.99);
 }
 
 #[test]
 fn mtv_sampled_as_rayshade_does() {
-    check_rayshade_sampling("mtv", 82_196, 98.5);
+    // 99.61 % measured; 98.64 % before the CSG walk skipped ahead as
+    // Rayshade's does (coincident faces of its CSG resolved otherwise).
+    check_rayshade_sampling("mtv", 82_196, 99.5);
 }
 
 #[test]

@@ -17,10 +17,17 @@ use super::Window;
 use crate::math::Color;
 use crate::scene::EPS;
 
-/// The first sample of every pixel of `window`.
+/// The first sample of every pixel of `window`, and where the contrast
+/// test fires, worked out once per pixel (each pixel's decision reads the
+/// tests of five pixels).
 pub struct FirstSamples {
-    pub window: Window,
-    pub colors: Vec<Color>,
+    window: Window,
+    colors: Vec<Color>,
+    /// Per pixel of `window`: an interior pixel of the image whose test
+    /// fires. False at the window's own edge, whose neighbours it does not
+    /// hold (a render reads the tests of its window and one pixel around,
+    /// inside the ring).
+    fires: Vec<bool>,
 }
 
 /// The pixels whose first samples a render of `window` reads: the window
@@ -35,19 +42,51 @@ pub fn ring(window: Window, width: u32, height: u32) -> Window {
 }
 
 impl FirstSamples {
-    pub fn get(&self, x: u32, y: u32) -> Color {
-        let w = &self.window;
-        self.colors[((y - w.y0) * w.width() + (x - w.x0)) as usize]
+    /// The first samples `colors` of `window` (row by row) of a
+    /// `width × height` image, tested against `contrast`.
+    pub fn new(
+        window: Window,
+        colors: Vec<Color>,
+        contrast: Color,
+        width: u32,
+        height: u32,
+    ) -> FirstSamples {
+        let mut first = FirstSamples {
+            window,
+            colors,
+            fires: Vec::new(),
+        };
+        let w = window;
+        let holds_neighbours =
+            |x: u32, y: u32| x > w.x0 && y > w.y0 && x + 1 < w.x1 && y + 1 < w.y1;
+        let fires = (w.y0..w.y1)
+            .flat_map(|y| (w.x0..w.x1).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                interior(x, y, width, height)
+                    && holds_neighbours(x, y)
+                    && first.contrast_exceeds(x, y, contrast)
+            })
+            .collect();
+        first.fires = fires;
+        first
     }
 
-    /// Whether pixel `(x, y)` of the `width × height` image gets all its
-    /// samples.
-    pub fn needs_all(&self, x: u32, y: u32, contrast: Color, width: u32, height: u32) -> bool {
-        let interior = |x: u32, y: u32| x > 0 && y > 0 && x + 1 < width && y + 1 < height;
-        if !interior(x, y) {
+    fn index(&self, x: u32, y: u32) -> usize {
+        let w = &self.window;
+        ((y - w.y0) * w.width() + (x - w.x0)) as usize
+    }
+
+    pub fn get(&self, x: u32, y: u32) -> Color {
+        self.colors[self.index(x, y)]
+    }
+
+    /// Whether pixel `(x, y)` of the image gets all its samples; it and
+    /// its four neighbours must lie in the window.
+    pub fn needs_all(&self, x: u32, y: u32, width: u32, height: u32) -> bool {
+        if !interior(x, y, width, height) {
             return true;
         }
-        let fires = |x: u32, y: u32| interior(x, y) && self.contrast_exceeds(x, y, contrast);
+        let fires = |x: u32, y: u32| self.fires[self.index(x, y)];
         fires(x, y) || fires(x - 1, y) || fires(x + 1, y) || fires(x, y - 1) || fires(x, y + 1)
     }
 
@@ -68,56 +107,60 @@ impl FirstSamples {
     }
 }
 
+/// Not on the edge of the `width × height` image.
+fn interior(x: u32, y: u32, width: u32, height: u32) -> bool {
+    x > 0 && y > 0 && x + 1 < width && y + 1 < height
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn flat_with(spot: Option<(u32, u32, f32)>) -> FirstSamples {
+    fn flat_with(spot: Option<(u32, u32, f32)>, contrast: Color) -> FirstSamples {
         let window = Window::full(8, 8);
         let mut colors = vec![Color::splat(0.5); 64];
         if let Some((x, y, v)) = spot {
             colors[(y * 8 + x) as usize] = Color::splat(v);
         }
-        FirstSamples { window, colors }
+        FirstSamples::new(window, colors, contrast, 8, 8)
     }
 
     #[test]
     fn edges_always_and_flat_interiors_never_get_all_samples() {
-        let f = flat_with(None);
         let c = Color::new(0.2, 0.15, 0.3);
-        assert!(
-            f.needs_all(0, 4, c, 8, 8) && f.needs_all(7, 7, c, 8, 8) && f.needs_all(3, 0, c, 8, 8)
-        );
-        assert!(!f.needs_all(3, 3, c, 8, 8));
+        let f = flat_with(None, c);
+        assert!(f.needs_all(0, 4, 8, 8) && f.needs_all(7, 7, 8, 8) && f.needs_all(3, 0, 8, 8));
+        assert!(!f.needs_all(3, 3, 8, 8));
     }
 
     #[test]
     fn a_contrasting_pixel_refines_itself_and_its_neighbours_only() {
         // 0.5 against 0.7: (0.7 − 0.5)/1.2 = 0.167, above green's 0.15 only.
-        let f = flat_with(Some((4, 4, 0.7)));
         let c = Color::new(0.2, 0.15, 0.3);
+        let f = flat_with(Some((4, 4, 0.7)), c);
         for (x, y) in [(4, 4), (3, 4), (5, 4), (4, 3), (4, 5)] {
-            assert!(f.needs_all(x, y, c, 8, 8), "{x} {y}");
+            assert!(f.needs_all(x, y, 8, 8), "{x} {y}");
         }
         // Diagonal and two away: their own tests and their neighbours'
         // tests do not involve the spot... except through a neighbour:
         // (3, 3)'s neighbour (4, 3) has the spot as its neighbour.
-        assert!(f.needs_all(3, 3, c, 8, 8));
-        assert!(!f.needs_all(2, 2, c, 8, 8));
-        assert!(!f.needs_all(6, 6, c, 8, 8));
+        assert!(f.needs_all(3, 3, 8, 8));
+        assert!(!f.needs_all(2, 2, 8, 8));
+        assert!(!f.needs_all(6, 6, 8, 8));
         // Above every threshold: nothing refines.
-        assert!(!f.needs_all(4, 4, Color::splat(0.2), 8, 8));
+        let f = flat_with(Some((4, 4, 0.7)), Color::splat(0.2));
+        assert!(!f.needs_all(4, 4, 8, 8));
     }
 
     #[test]
     fn the_contrast_test_reads_the_pixel_and_its_four_neighbours_only() {
         let c = Color::new(0.2, 0.15, 0.3);
         for (dx, dy) in [(0, 0), (-1, 0), (1, 0), (0, -1), (0, 1)] {
-            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)));
+            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)), c);
             assert!(f.contrast_exceeds(4, 4, c), "spot at {dx}, {dy}");
         }
         for (dx, dy) in [(-1, -1), (1, 1), (2, 0), (0, -2)] {
-            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)));
+            let f = flat_with(Some(((4 + dx) as u32, (4 + dy) as u32, 0.7)), c);
             assert!(!f.contrast_exceeds(4, 4, c), "spot at {dx}, {dy}");
         }
     }

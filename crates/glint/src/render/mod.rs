@@ -366,7 +366,7 @@ pub fn render_resuming(
         adaptive: None,
     };
     let mut counters = Counters::default();
-    let first = contrast.map(|_| {
+    let first = contrast.map(|contrast| {
         let (image, c) = trace_tiles(
             &pool,
             &tracer,
@@ -377,12 +377,15 @@ pub fn render_resuming(
             |x, y, state| job.first_sample(x, y, state),
         );
         counters += c;
-        FirstSamples {
-            window: ring,
-            colors: image.pixels,
-        }
+        FirstSamples::new(
+            ring,
+            image.pixels,
+            contrast,
+            settings.width,
+            settings.height,
+        )
     });
-    job.adaptive = first.as_ref().zip(contrast);
+    job.adaptive = first.as_ref();
     let (samples, c) = trace_tiles(
         &pool,
         &tracer,

@@ -19,7 +19,7 @@ pub(crate) struct PixelJob<'a> {
     pub width: u32,
     pub height: u32,
     /// With adaptive sampling: the first samples and the contrast.
-    pub adaptive: Option<(&'a FirstSamples, Color)>,
+    pub adaptive: Option<&'a FirstSamples>,
 }
 
 impl PixelJob<'_> {
@@ -44,11 +44,11 @@ impl PixelJob<'_> {
 
     /// The colour of pixel `(x, y)`.
     pub fn pixel(&self, x: u32, y: u32, state: &mut TraceState) -> Color {
-        let Some((first, contrast)) = self.adaptive else {
+        let Some(first) = self.adaptive else {
             return self.all_samples(x, y, None, state);
         };
         let one = first.get(x, y);
-        if first.needs_all(x, y, contrast, self.width, self.height) {
+        if first.needs_all(x, y, self.width, self.height) {
             self.all_samples(x, y, Some((self.sampler.first_cell(x, y), one)), state)
         } else {
             one

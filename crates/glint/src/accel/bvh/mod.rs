@@ -329,8 +329,8 @@ mod tests {
             let mut hits = 0;
             for i in 0..3000 {
                 let a = i as f32 * 0.618;
-                let origin = Vec3::new(5.0, 5.0, 5.0)
-                    + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 9.0;
+                let origin =
+                    Vec3::new(5.0, 5.0, 5.0) + Vec3::new(a.cos(), a.sin(), (a * 0.3).cos()) * 9.0;
                 // Near a sphere's centre, mostly within its radius.
                 let target = centres[i % centres.len()]
                     + Vec3::new((a * 1.7).sin(), (a * 0.9).cos(), (a * 2.3).cos()) * 0.2;
