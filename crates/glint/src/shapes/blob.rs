@@ -37,6 +37,11 @@ const SMALL_BALLS: usize = 8;
 /// ends, so rounding can put a root at an end on either side.
 const END_SLACK: f64 = 1e-9;
 
+/// How far below the threshold (relative) an interval's bound on the
+/// density must lie for the interval to be passed over unsolved: far more
+/// than the rounding of the bound and of the quartic's coefficients.
+const PEAK_MARGIN: f64 = 1e-6;
+
 /// One ball of a blob: density `strength·(1 − R²/radius²)²` at distance
 /// R ≤ radius from `centre`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +94,16 @@ impl Met {
 }
 
 /// Where the ray enters or leaves ball `met` (an index into the met balls).
+impl Met {
+    /// The ball's density at its largest over `[from, to]`: where the
+    /// ray comes nearest its centre there.
+    fn density_at_most_within(&self, from: f64, to: f64) -> f64 {
+        let e = self.mid.clamp(from, to) - self.mid;
+        let g = self.a - self.w * e * e;
+        self.strength * g * g
+    }
+}
+
 #[derive(Clone, Copy, Debug, Default)]
 struct Crossing {
     tau: f64,
@@ -292,6 +307,22 @@ impl Blob {
             }
             // Each ball gives at most its strength.
             if reach < threshold {
+                continue;
+            }
+            // Nor can the density pass the threshold where each ball's
+            // share, at its largest over the interval (nearest the ball's
+            // centre), sums to less: then there is no root, and no quartic
+            // to solve (most rays that miss the surface pass such
+            // intervals only). The margin keeps every interval whose
+            // quartic could, by rounding, report a root.
+            let (from, to) = (start - END_SLACK, end + END_SLACK);
+            let peak: f64 = inside
+                .iter()
+                .take(n_inside)
+                .filter_map(|&i| met.get(i as usize))
+                .map(|m| m.density_at_most_within(from, to))
+                .sum();
+            if peak < threshold * (1.0 - PEAK_MARGIN) {
                 continue;
             }
             let [c0, c1, c2, c3, c4] = density;

@@ -403,3 +403,47 @@ fn grazing_rays_find_the_surface_to_f32_precision() {
         );
     }
 }
+
+#[test]
+fn a_balls_largest_density_over_an_interval_bounds_it_everywhere_there() {
+    // The bound that lets an interval go unsolved: never below the ball's
+    // density anywhere in the interval, and reached where the ray comes
+    // nearest the centre within it (at the centre's foot, or an end).
+    let blob = pair();
+    let ball = blob.balls()[1];
+    let mut reached = [0; 3];
+    for i in 0..200 {
+        let a = i as f64 * 0.37;
+        let base = DVec3::new(-3.0, a.sin() * 0.8, a.cos() * 0.5);
+        let dir = (DVec3::new(1.0, (a * 1.3).cos() * 0.3, 0.1)).normalize();
+        let Some((m, enter, leave)) = blob.meet(&ball, base, dir) else {
+            continue;
+        };
+        // A piece of the ball's span: before the foot, around it, after.
+        let span = leave - enter;
+        let (from, to) = match i % 3 {
+            0 => (enter, enter + span * 0.3),
+            1 => (enter + span * 0.2, leave - span * 0.2),
+            _ => (leave - span * 0.3, leave),
+        };
+        let most = m.density_at_most_within(from, to);
+        let mut highest = 0.0f64;
+        for k in 0..=100 {
+            let tau = from + (to - from) * k as f64 / 100.0;
+            let here = m.density_from(tau)[0];
+            assert!(
+                here <= most * (1.0 + 1e-12) + 1e-15,
+                "{i}: {here} above {most}"
+            );
+            highest = highest.max(here);
+        }
+        let foot = m.mid.clamp(from, to);
+        assert!((m.density_from(foot)[0] - most).abs() < 1e-12, "{i}");
+        assert!(
+            most - highest < 0.05 * most + 1e-12,
+            "{i}: {most} far above {highest}"
+        );
+        reached[i % 3] += 1;
+    }
+    assert!(reached.iter().all(|&n| n > 20), "{reached:?}");
+}
