@@ -17,15 +17,25 @@ use crate::render::{NoProgress, RenderSettings};
 /// attributes), the light and the floor taking `light` and `floor`
 /// after their definitions (`noshadow`, or nothing).
 fn floor_under(slab: &str, light: &str, floor: &str) -> f32 {
-    let text = format!(
+    let pixels = render(&format!(
         "screen 4 4 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 10 sample 1 nojitter\n\
          light 1 directional 0 0 1 {light}\n\
          surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 {floor}\n\
          surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0 {slab}\n\
          plane floor 0 0 0 0 0 1\n\
          box slab -100 -100 1 100 100 2\n"
-    );
-    let scene = read_text(&text, "t.ray", Path::new("."), &LoadOptions::default())
+    ));
+    let first = pixels[0];
+    // Every pixel sees the floor lit alike.
+    for p in &pixels {
+        assert!((*p - first).abs().max_element() < 1e-6, "{p} {first}");
+    }
+    first.x
+}
+
+/// The pixels of the scene `text`, rendered at its own settings.
+fn render(text: &str) -> Vec<crate::math::Color> {
+    let scene = read_text(text, "t.ray", Path::new("."), &LoadOptions::default())
         .unwrap_or_else(|e| panic!("{e}\n{text}"))
         .scene;
     let prepared = PreparedScene::from_scene(
@@ -36,13 +46,33 @@ fn floor_under(slab: &str, light: &str, floor: &str) -> f32 {
     )
     .unwrap();
     let settings = RenderSettings::for_scene(&scene);
-    let image = prepared.render(&settings, None, &NoProgress).unwrap().image;
-    let first = image.pixels[0];
-    // Every pixel sees the floor lit alike.
-    for p in &image.pixels {
-        assert!((*p - first).abs().max_element() < 1e-6, "{p} {first}");
-    }
-    first.x
+    prepared
+        .render(&settings, None, &NoProgress)
+        .unwrap()
+        .image
+        .pixels
+}
+
+#[test]
+fn a_point_light_is_shadowed_only_by_what_lies_between_it_and_the_point() {
+    // One pixel of the floor under a point light at height 3: a slab
+    // above the light casts no shadow (the floor as lit as with no slab at
+    // all); the same slab between light and floor does.
+    let floor_with = |slab: &str| {
+        render(&format!(
+            "screen 1 1 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 1 sample 1 nojitter\n\
+             light 1 point 0 0 3\n\
+             surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
+             surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0\n\
+             plane floor 0 0 0 0 0 1\n\
+             {slab}\n"
+        ))[0]
+            .x
+    };
+    let open = floor_with("");
+    assert!(open > 0.5, "{open}");
+    assert_eq!(floor_with("box slab -100 -100 4 100 100 5"), open);
+    assert_eq!(floor_with("box slab -100 -100 1.5 100 100 2.5"), 0.0);
 }
 
 #[test]
