@@ -288,6 +288,11 @@ mod tests {
         let (t, s) = hit(&b, &r, f32::INFINITY).unwrap();
         assert!((t - 2f32.sqrt()).abs() < 1e-6);
         assert_eq!(s.geometric_normal, -Vec3::X);
+        // Leaving through an edge, from inside: the x face too.
+        let out = Ray::new(Vec3::new(0.5, 0.5, 0.5), Vec3::new(1.0, 1.0, 0.0));
+        let (t, s) = hit(&b, &out, f32::INFINITY).unwrap();
+        assert!((t - 0.5 * 2f32.sqrt()).abs() < 1e-6, "{t}");
+        assert_eq!(s.geometric_normal, Vec3::X);
     }
 
     #[test]

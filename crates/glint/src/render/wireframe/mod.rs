@@ -144,6 +144,30 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_segment_with_an_end_not_finite_is_not_drawn() {
+        // Points at infinity (an unbounded shape's outline, a degenerate
+        // transform) would project to NaN: such a segment is dropped
+        // whole, whichever end it is.
+        let camera = crate::scene::Camera {
+            from: Vec3::new(0.0, 0.0, 10.0),
+            at: Vec3::ZERO,
+            up: Vec3::Y,
+            angle: 45.0,
+            ..crate::scene::Camera::default()
+        };
+        let eye = EyeRays::new(&camera, 10, 10);
+        let (a, far) = (Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0));
+        assert!(clip_near(&eye, a, far).is_some());
+        for bad in [
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+            Vec3::new(0.0, f32::NAN, 0.0),
+        ] {
+            assert!(clip_near(&eye, a, bad).is_none(), "{bad}");
+            assert!(clip_near(&eye, bad, a).is_none(), "{bad}");
+        }
+    }
+
+    #[test]
     fn image_clipping_keeps_the_inside_part() {
         let image = (10.0, 10.0);
         let (p, q) = clip_to_image((-5.0, 5.0), (15.0, 5.0), image).unwrap();
