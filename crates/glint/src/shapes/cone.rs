@@ -300,16 +300,25 @@ mod tests {
 
     #[test]
     fn bounds_of_tilted_cylinder_hold_its_rims() {
-        let c = Cone::new(Vec3::ZERO, 0.5, Vec3::new(1.0, 1.0, 0.0), 0.25, false);
-        let b = c.bounds();
-        for i in 0..64 {
-            let a = i as f32 * std::f32::consts::TAU / 64.0;
-            let u = Vec3::new(1.0, -1.0, 0.0).normalize();
-            let v = Vec3::Z;
-            for (centre, r) in [(c.base, 0.5), (c.apex, 0.25)] {
-                let p = centre + (u * a.cos() + v * a.sin()) * r;
-                assert!(p.cmpge(b.min - 1e-6).all() && p.cmple(b.max + 1e-6).all());
+        // Held, and tight: every side of the box is touched by a rim (the
+        // cone lies in the hull of its two end discs). Both ends are tried
+        // as the wider one.
+        for (r_base, r_apex) in [(0.5, 0.25), (0.25, 0.5)] {
+            let c = Cone::new(Vec3::ZERO, r_base, Vec3::new(1.0, 1.0, 0.0), r_apex, false);
+            let b = c.bounds();
+            let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+            for i in 0..1024 {
+                let a = i as f32 * std::f32::consts::TAU / 1024.0;
+                let u = Vec3::new(1.0, -1.0, 0.0).normalize();
+                let v = Vec3::Z;
+                for (centre, r) in [(c.base, r_base), (c.apex, r_apex)] {
+                    let p = centre + (u * a.cos() + v * a.sin()) * r;
+                    assert!(p.cmpge(b.min - 1e-6).all() && p.cmple(b.max + 1e-6).all());
+                    (lo, hi) = (lo.min(p), hi.max(p));
+                }
             }
+            assert!((b.min - lo).abs().max_element() < 1e-4, "{b:?} {lo}");
+            assert!((b.max - hi).abs().max_element() < 1e-4, "{b:?} {hi}");
         }
     }
 
