@@ -453,3 +453,23 @@ fn odd_input_never_panics() {
         let _ = parse_heightfield(&bytes, "noise.hf");
     }
 }
+
+#[test]
+fn a_hit_on_a_hole_cell_is_shaded_flat_not_with_a_slope_of_holes() {
+    // surface() is only given hits the walk found, never on a hole; if it
+    // were (rounding at a hole's edge, a hit from elsewhere), the cell's
+    // missing corners must not make the normal NaN: flat, facing up.
+    let f = field(4, |x, y| if x < 0.4 && y < 0.4 { -2000.0 } else { 0.25 });
+    let ray = Ray::new(Vec3::new(0.1, 0.1, 2.0), -Vec3::Z);
+    let hit = PrimHit {
+        t: 2.0,
+        u: 0.3,
+        v: 0.3,
+        face: 0,
+    };
+    let s = f.surface(&ray, &hit);
+    assert_eq!(s.geometric_normal, Vec3::Z);
+    assert!(s.point.is_finite());
+    // The walk itself does not stop there.
+    assert!(f.intersect(&ray, f32::INFINITY).is_none());
+}
