@@ -458,8 +458,15 @@ fn odd_input_never_panics() {
 fn a_hit_on_a_hole_cell_is_shaded_flat_not_with_a_slope_of_holes() {
     // surface() is only given hits the walk found, never on a hole; if it
     // were (rounding at a hole's edge, a hit from elsewhere), the cell's
-    // missing corners must not make the normal NaN: flat, facing up.
-    let f = field(4, |x, y| if x < 0.4 && y < 0.4 { -2000.0 } else { 0.25 });
+    // missing corners must not tilt the normal: flat, facing up.
+    // Hole heights that differ, so that a plane through them would slope.
+    let f = field(4, |x, y| {
+        if x < 0.4 && y < 0.4 {
+            -2000.0 - 900.0 * x - 300.0 * y
+        } else {
+            0.25
+        }
+    });
     let ray = Ray::new(Vec3::new(0.1, 0.1, 2.0), -Vec3::Z);
     let hit = PrimHit {
         t: 2.0,
