@@ -229,6 +229,11 @@ mod tests {
         let tris = Polygon::triangulate(&v);
         assert_eq!(tris.len(), 4);
         assert!((area(&v, &tris) - 3.0).abs() < 1e-6);
+        // And always these four: after an ear the search goes on from the
+        // next corner, not from the first. Patches interpolate their
+        // normals triangle by triangle, so the triangles show in the
+        // shading, and a picture must not change from build to build.
+        assert_eq!(tris, [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5]]);
         // Every piece keeps the polygon's winding (front = +z).
         for t in &tris {
             let [a, b, c] = t.map(|i| v[i as usize]);

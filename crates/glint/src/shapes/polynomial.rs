@@ -437,6 +437,11 @@ mod tests {
         assert_roots(&quadratic_roots(1.0, -3.0, 2.0), &[1.0, 2.0], 1e-15);
         assert_roots(&quadratic_roots(2.0, -4.0, 2.0), &[1.0], 1e-15);
         assert_roots(&quadratic_roots(1.0, 0.0, 1.0), &[], 0.0);
+        // A double root whose discriminant rounds below zero (−1.1e-13:
+        // a·(x − 5.2755)², the coefficients rounded): still one root.
+        let (a, b, c) = (2.6251833548202748, -27.698269566458695, 73.06100501204187);
+        assert!(b * b - 4.0 * a * c < 0.0);
+        assert_roots(&quadratic_roots(a, b, c), &[5.275492379532281], 1e-6);
         // The textbook formula loses the small root to cancellation here.
         let r = quadratic_roots(1.0, -1e9, 1.0);
         assert_roots(&r, &[1e-9, 1e9], 1e-15);
