@@ -94,6 +94,17 @@ mod tests {
     }
 
     #[test]
+    fn from_exactly_on_the_surface_the_start_is_no_hit() {
+        // Distances are open at 0: a ray starting on the sphere and going
+        // in meets its far side, not its own starting point.
+        let s = unit();
+        let inward = Ray::new(Vec3::X, -Vec3::X);
+        assert_eq!(s.intersect(&inward, f32::INFINITY), Some(2.0));
+        let outward = Ray::new(Vec3::X, Vec3::X);
+        assert_eq!(s.intersect(&outward, f32::INFINITY), None);
+    }
+
+    #[test]
     fn miss_behind_and_beyond_t_max() {
         let s = unit();
         let away = Ray::new(Vec3::new(0.0, 0.0, -5.0), -Vec3::Z);
