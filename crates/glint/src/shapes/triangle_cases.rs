@@ -35,6 +35,12 @@ pub fn misses(hit: UnitTest) {
     assert_eq!(hit(&short, 0.5), None);
     let in_plane = Ray::new(Vec3::new(-1.0, 0.2, 0.0), Vec3::X);
     assert_eq!(hit(&in_plane, f32::INFINITY), None);
+    // Starting on the triangle itself: distances are open at 0, so a ray
+    // leaving a surface does not meet its own start, either way.
+    for dir in [Vec3::Z, -Vec3::Z, Vec3::new(0.3, 0.2, 1.0)] {
+        let from_on = Ray::new(Vec3::new(0.25, 0.25, 0.0), dir);
+        assert_eq!(hit(&from_on, f32::INFINITY), None, "{dir}");
+    }
 }
 
 /// Triangles are hit from behind too (one-sidedness is shading's business).
