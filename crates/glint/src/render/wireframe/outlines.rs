@@ -337,6 +337,57 @@ mod tests {
     }
 
     #[test]
+    fn a_box_has_its_twelve_edges_each_as_long_as_the_box_along_it() {
+        let (lo, hi) = (Vec3::new(-1.0, 0.5, 2.0), Vec3::new(3.0, 1.5, 2.25));
+        let b = crate::shapes::AxisBox::new(lo, hi).unwrap();
+        let edges = collect(&Shape::AxisBox(b), DVec3::splat(9.0));
+        assert_eq!(edges.len(), 12);
+        let size = f64s(hi - lo);
+        let mut per_axis = [0; 3];
+        for (a, b) in &edges {
+            let d = (*b - *a).abs();
+            let axis = (0..3).find(|&k| d[k] > 1e-9).unwrap();
+            assert!((d[axis] - size[axis]).abs() < 1e-6, "{a} {b}");
+            per_axis[axis] += 1;
+            // Both ends are corners of the box.
+            for p in [*a, *b] {
+                for k in 0..3 {
+                    let on =
+                        (p[k] - lo[k] as f64).abs() < 1e-6 || (p[k] - hi[k] as f64).abs() < 1e-6;
+                    assert!(on, "{p}");
+                }
+            }
+        }
+        assert_eq!(per_axis, [4, 4, 4]);
+    }
+
+    #[test]
+    fn an_octahedron_of_planes_has_its_edges_between_its_six_corners() {
+        // |x| + |y| + |z| <= 1: faces whose normals lie off every axis.
+        let mut planes = Vec::new();
+        for sx in [-1.0f32, 1.0] {
+            for sy in [-1.0f32, 1.0] {
+                for sz in [-1.0f32, 1.0] {
+                    let n = Vec3::new(sx, sy, sz);
+                    planes.push(Plane::new(n.normalize(), 1.0 / 3f32.sqrt()));
+                }
+            }
+        }
+        let mut edges = Vec::new();
+        polyhedron(&planes, &mut |a, b| edges.push((a, b)));
+        assert_eq!(edges.len(), 12, "{edges:?}");
+        let corner = |p: DVec3| {
+            let mut sorted = p.abs().to_array();
+            sorted.sort_by(f64::total_cmp);
+            sorted[0] < 1e-5 && sorted[1] < 1e-5 && (sorted[2] - 1.0).abs() < 1e-5
+        };
+        for (a, b) in edges {
+            assert!(corner(a) && corner(b), "{a} {b}");
+            assert!(((a - b).length() - 2f64.sqrt()).abs() < 1e-5, "{a} {b}");
+        }
+    }
+
+    #[test]
     fn an_edge_cut_away_by_a_parallel_face_is_not_drawn() {
         // A cube with the edge at x = y = 1 bevelled off by x + y <= 1.5,
         // a face parallel to it: 15 edges, none where the old edge was.
