@@ -18,7 +18,8 @@ pub(crate) struct PixelJob<'a> {
     /// Image size (the edges are always sampled fully).
     pub width: u32,
     pub height: u32,
-    /// With adaptive sampling: the first samples and the contrast.
+    /// With adaptive sampling: the first samples, tested against the
+    /// contrast.
     pub adaptive: Option<&'a FirstSamples>,
 }
 

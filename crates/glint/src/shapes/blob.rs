@@ -91,10 +91,7 @@ impl Met {
             s * g2 * g2,
         ]
     }
-}
 
-/// Where the ray enters or leaves ball `met` (an index into the met balls).
-impl Met {
     /// The ball's density at its largest over `[from, to]`: where the
     /// ray comes nearest its centre there.
     fn density_at_most_within(&self, from: f64, to: f64) -> f64 {
@@ -104,6 +101,7 @@ impl Met {
     }
 }
 
+/// Where the ray enters or leaves ball `met` (an index into the met balls).
 #[derive(Clone, Copy, Debug, Default)]
 struct Crossing {
     tau: f64,
@@ -295,6 +293,8 @@ impl Blob {
             }
             let mut density = [0.0f64; 5];
             let mut reach = 0.0;
+            let mut peak = 0.0;
+            let (from, to) = (start - END_SLACK, end + END_SLACK);
             for m in inside
                 .iter()
                 .take(n_inside)
@@ -304,6 +304,7 @@ impl Blob {
                     *sum += c;
                 }
                 reach += m.strength;
+                peak += m.density_at_most_within(from, to);
             }
             // Each ball gives at most its strength.
             if reach < threshold {
@@ -315,13 +316,6 @@ impl Blob {
             // to solve (most rays that miss the surface pass such
             // intervals only). The margin keeps every interval whose
             // quartic could, by rounding, report a root.
-            let (from, to) = (start - END_SLACK, end + END_SLACK);
-            let peak: f64 = inside
-                .iter()
-                .take(n_inside)
-                .filter_map(|&i| met.get(i as usize))
-                .map(|m| m.density_at_most_within(from, to))
-                .sum();
             if peak < threshold * (1.0 - PEAK_MARGIN) {
                 continue;
             }

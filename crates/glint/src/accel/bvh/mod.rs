@@ -165,12 +165,7 @@ impl Bvh {
                 continue;
             }
             if count > 0 {
-                for &id in self.leaf(child, count) {
-                    if let Some(h) = geom.intersect(id, ray, t_max, s) {
-                        t_max = h.t;
-                        best = Some(h);
-                    }
-                }
+                self.nearest_in_leaf(geom, ray, child, count, &mut t_max, &mut best, s);
                 continue;
             }
             let node = &self.nodes[child as usize];
@@ -215,14 +210,34 @@ impl Bvh {
             if t_entry >= t_max {
                 continue;
             }
-            for &id in self.leaf(node.child[slot], node.count[slot]) {
-                if let Some(h) = geom.intersect(id, ray, t_max, s) {
-                    t_max = h.t;
-                    best = Some(h);
-                }
-            }
+            let (first, count) = (node.child[slot], node.count[slot]);
+            self.nearest_in_leaf(geom, ray, first, count, &mut t_max, &mut best, s);
         }
         best
+    }
+
+    /// Tests a leaf's primitives, keeping in `best` the nearest hit below
+    /// `t_max` (and lowering `t_max` to it). Out-parameters on purpose:
+    /// returning the leaf's own best instead cost csg.ray 3 % more
+    /// instructions.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn nearest_in_leaf(
+        &self,
+        geom: &Geometry,
+        ray: &Ray,
+        first: u32,
+        count: u8,
+        t_max: &mut f32,
+        best: &mut Option<Hit>,
+        s: &mut Scratch,
+    ) {
+        for &id in self.leaf(first, count) {
+            if let Some(h) = geom.intersect(id, ray, *t_max, s) {
+                *t_max = h.t;
+                *best = Some(h);
+            }
+        }
     }
 }
 
