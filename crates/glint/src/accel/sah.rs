@@ -8,11 +8,13 @@
 //! Each split costs two passes over the group's items: one fills the bins
 //! (over both cores for big groups), one partitions the items and gathers
 //! the two halves' boxes and centroid boxes, so the halves need no pass of
-//! their own before they are split in turn.
+//! their own before they are split in turn. Groups of up to eight items,
+//! the most numerous in a big build, are split exactly instead: every
+//! split between their centroids in order, found without bins.
 
 use crate::geometry::PrimBox;
 use crate::math::{Aabb, Vec3};
-use glam::{UVec3, Vec3A};
+use glam::Vec3A;
 use rayon::prelude::*;
 
 /// Estimated cost of visiting a node, relative to one primitive test.
@@ -22,6 +24,11 @@ use rayon::prelude::*;
 const TRAVERSAL_COST: f32 = 1.0;
 const INTERSECTION_COST: f32 = 1.2;
 const BINS: usize = 16;
+/// Groups of at most this many items are split exactly, not binned
+/// (measured: 16 costs more than it saves; ranks are kept in bytes and
+/// masked, hence a power of two).
+const EXACT_MAX: usize = 8;
+const _: () = assert!(EXACT_MAX.is_power_of_two() && EXACT_MAX < 256);
 /// Leaves hold at most this many primitives unless they cannot be split.
 pub const MAX_LEAF: usize = 8;
 /// Deeper than this, groups are halved without the SAH.
@@ -194,11 +201,12 @@ impl Binning {
         let min = Vec3A::from(item.bounds.min);
         let max = Vec3A::from(item.bounds.max);
         let centroid = (min + max) * 0.5;
-        let bin = ((centroid - self.lo) * self.scale)
-            .as_uvec3()
-            .min(UVec3::splat(BINS as u32 - 1));
+        // Not negative, `lo` being the least centroid: truncated through
+        // i32, whose conversion is shorter than u32's.
+        let at = (centroid - self.lo) * self.scale;
         for (axis, axis_bins) in bins.iter_mut().enumerate() {
-            let b = &mut axis_bins[bin[axis] as usize];
+            let bin = (at[axis] as i32 as u32).min(BINS as u32 - 1);
+            let b = &mut axis_bins[bin as usize];
             b.min = b.min.min(min);
             b.max = b.max.max(max);
             b.count += 1;
@@ -221,6 +229,9 @@ fn merge(a: &mut Bins, b: &Bins) {
 fn best_split(items: &[PrimBox], g: &Group) -> Option<(usize, f32, f32)> {
     let extent = g.centroids.extent();
     let parent_area = g.bounds.surface_area().max(f32::MIN_POSITIVE);
+    if items.len() <= EXACT_MAX {
+        return best_split_exact(items, extent, parent_area);
+    }
     let lo = g.centroids.min;
     // Bins per unit of centroid extent, per axis; 0 for a flat axis.
     let scale = Vec3::select(
@@ -252,61 +263,155 @@ fn best_split(items: &[PrimBox], g: &Group) -> Option<(usize, f32, f32)> {
     cheapest(&bins, lo, scale, parent_area)
 }
 
-/// The cheapest split between the bins: (axis, centroid position, cost).
-fn cheapest(bins: &Bins, lo: Vec3, scale: Vec3, parent_area: f32) -> Option<(usize, f32, f32)> {
-    // Splits are compared by the sum of area × count over both sides,
-    // which orders them as their cost does.
+/// The cheapest split of a small group (at most `EXACT_MAX` items) between
+/// any two of its centroids in order along an axis: (axis, centroid
+/// position, cost). Exact, and for so few items cheaper than filling and
+/// sweeping 48 bins, which most splits of a big build would otherwise do.
+fn best_split_exact(
+    items: &[PrimBox],
+    extent: Vec3,
+    parent_area: f32,
+) -> Option<(usize, f32, f32)> {
+    let n = items.len();
+    debug_assert!(n <= EXACT_MAX);
+    let mut boxes = [Span::EMPTY; EXACT_MAX];
+    let mut centroids = [Vec3A::ZERO; EXACT_MAX];
+    for (k, item) in items.iter().enumerate() {
+        let (min, max) = (Vec3A::from(item.bounds.min), Vec3A::from(item.bounds.max));
+        boxes[k] = Span { min, max };
+        // As `Aabb::centroid` works it out, to the bit.
+        centroids[k] = (min + max) * 0.5;
+    }
+    // Each item's rank along each axis, counted for the three axes at
+    // once and without branches (a sort's unpredictable branches cost
+    // more than these few comparisons): one byte an axis, ties broken by
+    // the items' order.
+    let mut ranks = [0u32; EXACT_MAX];
+    for k in 0..n {
+        for j in 0..n {
+            let before = if j < k {
+                centroids[j].cmple(centroids[k])
+            } else {
+                centroids[j].cmplt(centroids[k])
+            };
+            ranks[k] += SPREAD[before.bitmask() as usize];
+        }
+    }
     let mut best: Option<(usize, f32, f32)> = None;
-    for (axis, bins) in bins.iter().enumerate() {
-        if scale[axis] == 0.0 {
+    for axis in 0..3 {
+        if extent[axis] <= 0.0 {
             continue;
         }
-        // Sweep from the right to know each suffix, then from the left.
-        let mut right_area = [0f32; BINS];
-        let mut right_count = [0u32; BINS];
-        let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
-        let mut count = 0;
-        // Small groups leave most bins empty; an empty bin changes
-        // neither side, so the areas are worked out only past full ones.
-        let mut last_area = 0.0;
-        for i in (1..BINS).rev() {
-            if bins[i].count > 0 {
-                min = min.min(bins[i].min);
-                max = max.max(bins[i].max);
-                count += bins[i].count;
-                last_area = area(min, max);
-            }
-            right_area[i] = last_area;
-            right_count[i] = count;
+        // The items in order of their centroids along the axis.
+        let mut order = [0u8; EXACT_MAX];
+        let mut key = [0f32; EXACT_MAX];
+        for k in 0..n {
+            let rank = (ranks[k] >> (8 * axis)) as usize & (EXACT_MAX - 1);
+            order[rank] = k as u8;
+            key[rank] = centroids[k][axis];
         }
-        let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
-        let mut count = 0;
-        for i in 0..BINS - 1 {
-            // A split after an empty bin divides as the one before it.
-            if bins[i].count == 0 {
-                continue;
-            }
-            min = min.min(bins[i].min);
-            max = max.max(bins[i].max);
-            count += bins[i].count;
-            // The right side only shrinks as the sweep goes on.
-            let (nl, nr) = (count, right_count[i + 1]);
-            if nr == 0 {
-                break;
-            }
-            let weight = area(min, max) * nl as f32 + right_area[i + 1] * nr as f32;
-            if best.is_none_or(|(_, _, w)| weight < w) {
-                best = Some((axis, lo[axis] + (i + 1) as f32 / scale[axis], weight));
+        // From the right, the area of everything past each item; then
+        // from the left, each split between two different centroids
+        // (`position` the right one's: `partition` sends exactly the
+        // items below it left).
+        let mut right_area = [0f32; EXACT_MAX];
+        let mut right = Span::EMPTY;
+        for j in (0..n - 1).rev() {
+            let b = &boxes[order[j + 1] as usize];
+            right.grow(b.min, b.max);
+            right_area[j] = area(right.min, right.max);
+        }
+        let mut left = Span::EMPTY;
+        for j in 0..n - 1 {
+            let b = &boxes[order[j] as usize];
+            left.grow(b.min, b.max);
+            if key[j] < key[j + 1] {
+                let weight =
+                    area(left.min, left.max) * (j + 1) as f32 + right_area[j] * (n - j - 1) as f32;
+                if best.is_none_or(|(_, _, w)| weight < w) {
+                    best = Some((axis, key[j + 1], weight));
+                }
             }
         }
     }
-    best.map(|(axis, position, weight)| {
-        (
-            axis,
-            position,
-            TRAVERSAL_COST + INTERSECTION_COST * weight / parent_area,
-        )
-    })
+    best.map(|(axis, position, weight)| (axis, position, cost(weight, parent_area)))
+}
+
+/// A comparison's three axes (bits 0 to 2) spread one to a byte.
+const SPREAD: [u32; 8] = {
+    let mut t = [0u32; 8];
+    let mut m = 0;
+    while m < 8 {
+        t[m] = (m as u32 & 1) | (m as u32 & 2) << 7 | (m as u32 & 4) << 14;
+        m += 1;
+    }
+    t
+};
+
+/// The cheapest split between the bins: (axis, centroid position, cost).
+fn cheapest(bins: &Bins, lo: Vec3, scale: Vec3, parent_area: f32) -> Option<(usize, f32, f32)> {
+    let mut best = None;
+    for (axis, bins) in bins.iter().enumerate() {
+        if scale[axis] != 0.0 {
+            sweep(bins, axis, lo[axis], scale[axis], &mut best);
+        }
+    }
+    best.map(|(axis, position, weight)| (axis, position, cost(weight, parent_area)))
+}
+
+/// The estimated cost of a split of weight `weight` (see `sweep`) of a
+/// group whose box has area `parent_area`.
+fn cost(weight: f32, parent_area: f32) -> f32 {
+    TRAVERSAL_COST + INTERSECTION_COST * weight / parent_area
+}
+
+/// Sweeps the bins of `axis` (centroids from `lo`, `scale` bins a unit)
+/// for a split lighter than `best`'s: (axis, centroid position, weight).
+/// Splits are compared by their weight, the sum of area × count over both
+/// sides, which orders them as their cost does.
+fn sweep(
+    bins: &[Bin; BINS],
+    axis: usize,
+    lo: f32,
+    scale: f32,
+    best: &mut Option<(usize, f32, f32)>,
+) {
+    // Only bins that hold something matter: a split after an empty bin
+    // divides as the one before it. Small groups, the most numerous,
+    // leave most bins empty, so the sweeps go over the full ones only.
+    let mut full = [0u8; BINS];
+    let mut k = 0;
+    for (i, bin) in bins.iter().enumerate() {
+        full[k] = i as u8;
+        k += (bin.count > 0) as usize;
+    }
+    let full = &full[..k];
+    // From the right, the area and count of everything past each full
+    // bin; then from the left, each split after a full bin but the last.
+    let mut right_area = [0f32; BINS];
+    let mut right_count = [0u32; BINS];
+    let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
+    let mut count = 0;
+    for j in (1..k).rev() {
+        let bin = &bins[full[j] as usize];
+        min = min.min(bin.min);
+        max = max.max(bin.max);
+        count += bin.count;
+        right_area[j - 1] = area(min, max);
+        right_count[j - 1] = count;
+    }
+    let (mut min, mut max) = (Vec3A::INFINITY, Vec3A::NEG_INFINITY);
+    let mut count = 0;
+    for j in 0..k.saturating_sub(1) {
+        let i = full[j] as usize;
+        min = min.min(bins[i].min);
+        max = max.max(bins[i].max);
+        count += bins[i].count;
+        let weight = area(min, max) * count as f32 + right_area[j] * right_count[j] as f32;
+        if best.is_none_or(|(_, _, w)| weight < w) {
+            *best = Some((axis, lo + (i + 1) as f32 / scale, weight));
+        }
+    }
 }
 
 /// The surface area of the box from `min` to `max`, which holds something
@@ -324,26 +429,66 @@ fn area(min: Vec3A, max: Vec3A) -> f32 {
 /// are hit at exactly the same distance the hierarchy finds the one the
 /// list of all primitives finds.
 fn partition(items: &mut [PrimBox], axis: usize, position: f32) -> (usize, [(Aabb, Aabb); 2]) {
-    let (mut lb, mut lc) = (Aabb::EMPTY, Aabb::EMPTY);
-    let (mut rb, mut rc) = (Aabb::EMPTY, Aabb::EMPTY);
+    // The axis fixed at compile time: the comparison reads one lane.
+    match axis {
+        0 => partition_along::<0>(items, position),
+        1 => partition_along::<1>(items, position),
+        _ => partition_along::<2>(items, position),
+    }
+}
+
+fn partition_along<const AXIS: usize>(
+    items: &mut [PrimBox],
+    position: f32,
+) -> (usize, [(Aabb, Aabb); 2]) {
+    let (mut lb, mut lc) = (Span::EMPTY, Span::EMPTY);
+    let (mut rb, mut rc) = (Span::EMPTY, Span::EMPTY);
     let mut i = 0;
     for j in 0..items.len() {
-        let b = items[j].bounds;
-        let c = b.centroid();
-        if c[axis] < position {
-            lb = lb.union(&b);
-            lc = lc.grow_point(c);
+        let b = &items[j].bounds;
+        let (min, max) = (Vec3A::from(b.min), Vec3A::from(b.max));
+        // As `Aabb::centroid` works it out, to the bit.
+        let c = (min + max) * 0.5;
+        if c[AXIS] < position {
+            lb.grow(min, max);
+            lc.grow(c, c);
             // Until the first item of the right side, each is in place.
             if i != j {
                 items.swap(i, j);
             }
             i += 1;
         } else {
-            rb = rb.union(&b);
-            rc = rc.grow_point(c);
+            rb.grow(min, max);
+            rc.grow(c, c);
         }
     }
-    (i, [(lb, lc), (rb, rc)])
+    (i, [(lb.aabb(), lc.aabb()), (rb.aabb(), rc.aabb())])
+}
+
+/// A box grown in SIMD registers. The boxes of a build are finite, so
+/// `minps`/`maxps` do (`f32::min` takes four instructions a lane to
+/// mind NaN; in the partition's two boxes that was a third of its time).
+#[derive(Clone, Copy)]
+struct Span {
+    min: Vec3A,
+    max: Vec3A,
+}
+
+impl Span {
+    const EMPTY: Span = Span {
+        min: Vec3A::INFINITY,
+        max: Vec3A::NEG_INFINITY,
+    };
+
+    #[inline(always)]
+    fn grow(&mut self, min: Vec3A, max: Vec3A) {
+        self.min = self.min.min(min);
+        self.max = self.max.max(max);
+    }
+
+    fn aabb(&self) -> Aabb {
+        Aabb::new(self.min.into(), self.max.into())
+    }
 }
 
 #[cfg(test)]
@@ -351,7 +496,7 @@ mod tests {
     use super::*;
     use crate::geometry::{PrimId, PrimKind};
 
-    fn boxes(n: u32, f: impl Fn(u32) -> Aabb) -> Vec<PrimBox> {
+    fn boxes(n: u32, mut f: impl FnMut(u32) -> Aabb) -> Vec<PrimBox> {
         (0..n)
             .map(|i| PrimBox {
                 id: PrimId::new(PrimKind::Sphere, i),
@@ -458,5 +603,158 @@ mod tests {
         let one_pass = cheapest(&bins, g.centroids.min, scale, g.bounds.surface_area());
         assert!(one_pass.is_some());
         assert_eq!(best_split(&items, &g), one_pass);
+    }
+
+    /// A small generator of boxes for the tests below (xorshift).
+    fn scattered(n: u32, seed: u64, grid: f32) -> Vec<PrimBox> {
+        let mut state = seed;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            // Coarse coordinates make coincident centroids common.
+            ((state >> 40) as f32 / (1u64 << 24) as f32 * grid).floor() / grid
+        };
+        boxes(n, |_| {
+            let c = Vec3::new(next(), next(), next()) * 4.0;
+            Aabb::new(c, c + Vec3::new(next(), next(), next()) + Vec3::splat(0.1))
+        })
+    }
+
+    /// The weight (area × count of each side) of the split of `items`
+    /// sending those whose centroid lies below `position` on `axis` left,
+    /// worked out from the items themselves.
+    fn weight_of(items: &[PrimBox], axis: usize, position: f32) -> (f32, usize) {
+        let (left, right): (Vec<_>, Vec<_>) = items
+            .iter()
+            .partition(|i| i.bounds.centroid()[axis] < position);
+        let side = |s: &[&PrimBox]| {
+            let b = s.iter().fold(Aabb::EMPTY, |b, i| b.union(&i.bounds));
+            b.surface_area() * s.len() as f32
+        };
+        (side(&left) + side(&right), left.len())
+    }
+
+    #[test]
+    fn a_small_group_splits_at_the_cheapest_of_all_its_splits() {
+        // Every split between two different centroids along each axis,
+        // tried one by one: the exact split finds the lightest.
+        for seed in 1..400u64 {
+            let n = 3 + (seed % 6) as u32;
+            let items = scattered(n, seed, if seed % 2 == 0 { 2.0 } else { 64.0 });
+            let g = Group::of(&items, 0, 0);
+            let area = g.bounds.surface_area();
+            let mut lightest = f32::INFINITY;
+            for axis in 0..3 {
+                for i in &items {
+                    let position = i.bounds.centroid()[axis];
+                    let (w, left) = weight_of(&items, axis, position);
+                    if left > 0 {
+                        lightest = lightest.min(w);
+                    }
+                }
+            }
+            let found = best_split_exact(&items, g.centroids.extent(), area);
+            if lightest == f32::INFINITY {
+                assert_eq!(found, None, "seed {seed}: all centroids coincide");
+                continue;
+            }
+            let (axis, position, c) = found.expect("a split exists");
+            let (w, left) = weight_of(&items, axis, position);
+            assert!(
+                left > 0 && left < items.len(),
+                "seed {seed}: both sides hold items"
+            );
+            let tolerance = 1e-5 * lightest.max(1.0);
+            assert!(
+                (w - lightest).abs() <= tolerance,
+                "seed {seed}: {w} against {lightest}"
+            );
+            assert!(
+                (c - cost(w, area)).abs() <= 1e-5 * c,
+                "seed {seed}: its cost"
+            );
+        }
+    }
+
+    #[test]
+    fn the_bins_sweep_finds_the_cheapest_split_between_bins() {
+        // Every split after each bin of each axis, the bins' boxes and
+        // counts summed directly, against the sweep over full bins only.
+        for seed in 1..200u64 {
+            let items = scattered(9 + (seed % 40) as u32, seed, 8.0);
+            let g = Group::of(&items, 0, 0);
+            let extent = g.centroids.extent();
+            let scale = Vec3::select(
+                extent.cmpgt(Vec3::ZERO),
+                Vec3::splat(BINS as f32) / extent,
+                Vec3::ZERO,
+            );
+            let binning = Binning {
+                lo: g.centroids.min.into(),
+                scale: scale.into(),
+            };
+            let mut bins = [[Bin::EMPTY; BINS]; 3];
+            binning.fill(&items, &mut bins);
+            let mut lightest: Option<(usize, usize, f32)> = None;
+            for axis in 0..3 {
+                if scale[axis] == 0.0 {
+                    continue;
+                }
+                for after in 0..BINS - 1 {
+                    let side = |range: std::ops::Range<usize>| {
+                        let mut s = Span::EMPTY;
+                        let mut count = 0;
+                        for b in &bins[axis][range] {
+                            if b.count > 0 {
+                                s.grow(b.min, b.max);
+                                count += b.count;
+                            }
+                        }
+                        (s, count)
+                    };
+                    let ((l, nl), (r, nr)) = (side(0..after + 1), side(after + 1..BINS));
+                    if nl == 0 || nr == 0 {
+                        continue;
+                    }
+                    let w = area(l.min, l.max) * nl as f32 + area(r.min, r.max) * nr as f32;
+                    if lightest.is_none_or(|(_, _, lw)| w < lw) {
+                        lightest = Some((axis, after, w));
+                    }
+                }
+            }
+            let found = cheapest(&bins, g.centroids.min, scale, g.bounds.surface_area());
+            match (lightest, found) {
+                (None, None) => {}
+                (Some((axis, after, w)), Some((found_axis, position, c))) => {
+                    assert_eq!(found_axis, axis, "seed {seed}");
+                    let expected = g.centroids.min[axis] + (after + 1) as f32 / scale[axis];
+                    assert_eq!(position, expected, "seed {seed}");
+                    assert_eq!(c, cost(w, g.bounds.surface_area()), "seed {seed}");
+                }
+                other => panic!("seed {seed}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn a_partition_keeps_the_front_in_order() {
+        for axis in 0..3 {
+            let mut items = scattered(500, 7 + axis as u64, 16.0);
+            let position = 2.0;
+            let expected: Vec<u32> = items
+                .iter()
+                .filter(|i| i.bounds.centroid()[axis] < position)
+                .map(|i| i.id.index() as u32)
+                .collect();
+            let (at, [(lb, lc), (rb, rc)]) = partition(&mut items, axis, position);
+            let front: Vec<u32> = items[..at].iter().map(|i| i.id.index() as u32).collect();
+            assert_eq!(front, expected);
+            assert!(items[at..]
+                .iter()
+                .all(|i| i.bounds.centroid()[axis] >= position));
+            assert_eq!((lb, lc), boxes_of(&items[..at]), "the front's boxes");
+            assert_eq!((rb, rc), boxes_of(&items[at..]), "the back's boxes");
+        }
     }
 }
