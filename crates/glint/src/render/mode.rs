@@ -141,5 +141,20 @@ mod tests {
         assert_eq!(brightest_light(&[]), None);
         let nan = [light(f32::NAN, 0.0, 0.0), light(0.1, 0.1, 0.1)];
         assert_eq!(brightest_light(&nan), Some(1));
+        // A grey of 0.7 looks brighter than full green (luma 0.587).
+        let lights = [light(0.0, 1.0, 0.0), light(0.7, 0.7, 0.7)];
+        assert_eq!(brightest_light(&lights), Some(1));
+    }
+
+    #[test]
+    fn luminance_weighs_the_channels_as_rec_601() {
+        for (c, y) in [
+            (Color::new(1.0, 0.0, 0.0), 0.299),
+            (Color::new(0.0, 1.0, 0.0), 0.587),
+            (Color::new(0.0, 0.0, 1.0), 0.114),
+            (Color::new(0.5, 0.5, 0.5), 0.5),
+        ] {
+            assert!((luminance(c) - y).abs() < 1e-6, "{c:?}: {}", luminance(c));
+        }
     }
 }

@@ -177,3 +177,55 @@ pub fn box_extent(b: &Aabb, n: Vec3) -> Extent {
     });
     Extent::of_points(&corners, n)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_shape_with_its_own_extent_is_measured_by_it_not_by_its_box() {
+        // Along a diagonal a box reaches past a round or slanted shape:
+        // each kind's own extent is what `Shape` must give (the slabs are
+        // made from it).
+        let n = Vec3::new(1.0, 1.0, 1.0).normalize();
+        let tri = vec![Vec3::ZERO, Vec3::X, Vec3::Y];
+        let shapes = [
+            Shape::Sphere(Sphere::new(Vec3::new(1.0, 2.0, 3.0), 2.0, false)),
+            Shape::Polygon(Polygon::new(tri.clone())),
+            Shape::Patch(Patch::new(tri, vec![Vec3::Z; 3])),
+            Shape::Cone(Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 0.5, false)),
+        ];
+        let own = [
+            Extent {
+                min: 6.0 / 3f32.sqrt() - 2.0,
+                max: 6.0 / 3f32.sqrt() + 2.0,
+            },
+            // The triangle's corners: 0, 1/√3, 1/√3.
+            Extent {
+                min: 0.0,
+                max: 1.0 / 3f32.sqrt(),
+            },
+            Extent {
+                min: 0.0,
+                max: 1.0 / 3f32.sqrt(),
+            },
+        ];
+        for (shape, own) in shapes.iter().zip(&own) {
+            let e = shape.extent_along(n);
+            assert!((e.min - own.min).abs() < 1e-5, "{}: {e:?}", shape.name());
+            assert!((e.max - own.max).abs() < 1e-5, "{}: {e:?}", shape.name());
+        }
+        let Shape::Cone(cone) = &shapes[3] else {
+            unreachable!()
+        };
+        let (e, by_box) = (
+            shapes[3].extent_along(n),
+            box_extent(&shapes[3].bounds(), n),
+        );
+        assert_eq!(e, cone.extent_along(n));
+        assert!(
+            e.min > by_box.min + 0.1 && e.max < by_box.max - 0.1,
+            "{e:?} {by_box:?}"
+        );
+    }
+}
