@@ -388,6 +388,8 @@ mod tests {
     fn modes_parse_by_name_and_voxel_needs_a_grid() {
         for m in ShadowCacheMode::ALL {
             assert_eq!(m.name().parse::<ShadowCacheMode>().unwrap(), m);
+            // As reports print it, and as it is read back.
+            assert_eq!(m.to_string().parse::<ShadowCacheMode>().unwrap(), m);
         }
         assert!("last".parse::<ShadowCacheMode>().is_err());
         let s = scene(&[Vec3::ZERO], &[]);

@@ -90,10 +90,9 @@ struct Padded<T>(T);
 fn paste(grid: Window, tiles: &[Window], results: &[(Vec<Color>, Counters)]) -> Image {
     let mut bands: Vec<(u32, u32, std::ops::Range<usize>)> = Vec::new();
     for (i, tile) in tiles.iter().enumerate() {
+        // The last band always ends at the tile before this one.
         match bands.last_mut() {
-            Some((y0, y1, range)) if (*y0, *y1) == (tile.y0, tile.y1) && range.end == i => {
-                range.end = i + 1
-            }
+            Some((y0, y1, range)) if (*y0, *y1) == (tile.y0, tile.y1) => range.end = i + 1,
             _ => bands.push((tile.y0, tile.y1, i..i + 1)),
         }
     }
