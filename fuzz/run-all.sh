@@ -17,7 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 seconds=${1:-30}
 shift || true
-targets=(nff rayshade_preprocess rayshade heightfield render_tiny rle off obj ply)
+targets=(nff rayshade_preprocess rayshade heightfield render_tiny rle off obj ply image)
 triple=$(rustc +nightly -vV | sed -n 's/^host: //p')
 
 ./seed-corpora.sh

@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 data=../crates/glint/tests/data
-mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny,rle,off,obj,ply}
+mkdir -p corpus/{nff,rayshade_preprocess,rayshade,heightfield,render_tiny,rle,off,obj,ply,image}
 
 # NFF: the size-1 and size-2 SPD scenes under 40 KB (the full-size ones
 # are hundreds of KB each) and scenes/glint.nff.
@@ -77,6 +77,21 @@ printf '\x02\xff\x05\x01\xff\x80\x02\0\x06\x01\x10\0\x02\x01\x05\x01\x01\x02\x02
 printf '\x52\xcc\0\0\0\0\x02\0\x01\0\x02\x01\x08\x03\x01\0' > $rle/palette.rle
 printf '\0\x10\0\x20\0\x30\0\x40\0\x50\0\xff''\x02\0\x05\x01\0\x01\x07\0' >> $rle/palette.rle
 printf '\x52\xcc\0\0\0\0\x01\0\x01\0\x02\x03\x08\0\x08\0''\x02\0\x06\0\x05\0' > $rle/no-eof.rle
+
+# Images, the first byte naming the format (fuzz_targets/image.rs: 0 PPM,
+# 1 PGM, 2 PFM, 3 PNG, 4 OpenEXR, 5 Utah RLE, 6 JPEG): raw and plain PPM
+# and PGM at 8 and 16 bits, PFM of both byte orders (with a NaN), a PNG of
+# the test data, and the RLE seeds above.
+im=corpus/image
+printf '\0P6\n2 1\n255\n\x10\x20\x30\xff\x00\x80' > $im/raw.ppm
+printf '\0P3\n# plain\n1 1\n15\n1 2 3\n' > $im/plain.ppm
+printf '\0P6\n1 1\n65535\n\x01\x02\x03\x04\x05\x06' > $im/sixteen.ppm
+printf '\1P5\n2 2\n255\n\x00\x40\x80\xff' > $im/raw.pgm
+printf '\1P2\n2 1\n255\n0 255\n' > $im/plain.pgm
+printf '\2PF\n1 1\n-1.0\n\x00\x00\x80\x3f\x00\x00\x00\x3f\x00\x00\xc0\x7f' > $im/le.pfm
+printf '\2Pf\n2 1\n1.0\n\x3f\x80\x00\x00\x40\x00\x00\x00' > $im/be.pfm
+{ printf '\3'; cat "$data"/glint-160x120.png; } > $im/glint.png
+for r in $rle/*.rle; do { printf '\5'; cat "$r"; } > "$im/$(basename "$r")"; done
 
 # Meshes: a tetrahedron in OFF (plain, with colours and normals, with
 # every prefix), OBJ (flat, smooth, with materials named but not read),
