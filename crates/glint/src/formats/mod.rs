@@ -2,6 +2,7 @@
 
 pub mod animation;
 pub mod atomic;
+pub mod decimal;
 mod exr;
 pub mod file_access;
 pub mod heightfield;

@@ -7,6 +7,7 @@
 use std::fmt;
 
 use super::{quote, Reader, Result};
+use crate::formats::decimal::short_decimal;
 use crate::formats::nff_tokens::Token;
 use crate::math::{Color, Vec3};
 
@@ -104,8 +105,13 @@ impl<'a> Reader<'a> {
             return Err(self.error_at_end(message));
         };
         // `f32::from_str` also takes `nan`, `inf`, `infinity` and turns
-        // `1e999` into infinity; none of them is a coordinate.
-        match token.text.parse::<f32>() {
+        // `1e999` into infinity; none of them is a coordinate. Most
+        // numerals are short, and read faster without it.
+        let value = match short_decimal(token.text) {
+            Some(value) => Ok(value),
+            None => token.text.parse::<f32>(),
+        };
+        match value {
             Ok(value) if value.is_finite() => Ok((value, token)),
             Ok(_) => {
                 let message = format!(
