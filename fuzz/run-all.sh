@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every fuzz target for SECONDS each (default 30) from its corpus,
-# with libFuzzer's per-input time limit (10 s) and memory limit (2 GiB),
+# with libFuzzer's per-input time limit (10 s; images 90 s) and memory
+# limit (2 GiB),
 # one after the other. Exits non-zero if any target crashed, hung or ran
 # out of memory; the input that did it is in fuzz/artifacts/TARGET/.
 # Extra arguments go to libFuzzer (e.g. -jobs=2). Needs the nightly
@@ -35,9 +36,15 @@ for target in "${targets[@]}"; do
     mkdir -p "artifacts/$target"
     # libFuzzer exits non-zero on a crash, a timeout (-timeout) or an
     # out-of-memory (-rss_limit_mb, also -malloc_limit_mb by default).
+    # A few bytes of image header may ask for up to glint's 2^26 pixels,
+    # which the instrumented build takes tens of seconds to fill (a
+    # 40-byte RLE file of 65,406 x 511: 26 s; glint itself 3 s): slow,
+    # not hung.
+    limit=10
+    [ "$target" = image ] && limit=90
     if ! "target/$triple/release/$target" "corpus/$target" \
         -artifact_prefix="artifacts/$target/" \
-        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 \
         -print_final_stats=1 "$@"; then
         failed+=("$target")
     fi

@@ -164,9 +164,15 @@ pub fn decode(bytes: &[u8], format: ImageFormat, name: &Path) -> Result<Image> {
             } else {
                 Channels::Rgb
             };
-            let values: Vec<f32> = raster.samples.iter().map(|&v| v as f32 / 255.0).collect();
-            Image::from_samples(raster.width, raster.height, channels, &values)
-                .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
+            let value = |v: u8| v as f32 / 255.0;
+            Image::from_samples_with(
+                raster.width,
+                raster.height,
+                channels,
+                &raster.samples,
+                value,
+            )
+            .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
         }
     }
 }

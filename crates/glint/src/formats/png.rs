@@ -48,14 +48,23 @@ pub fn decode(bytes: &[u8], name: &Path) -> Result<Image> {
     let image = DynamicImage::from_decoder(decoder).map_err(bad)?;
     let sixteen = color.bytes_per_pixel() / color.channel_count() > 1;
     let grey = !color.has_color();
-    let (channels, samples): (Channels, Vec<f32>) = match (grey, sixteen) {
-        (true, false) => (Channels::Grey, scale8(image.to_luma8().as_raw())),
-        (true, true) => (Channels::Grey, scale16(image.to_luma16().as_raw())),
-        (false, false) => (Channels::Rgb, scale8(image.to_rgb8().as_raw())),
-        (false, true) => (Channels::Rgb, scale16(image.to_rgb16().as_raw())),
-    };
-    Image::from_samples(width, height, channels, &samples)
-        .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
+    let channels = if grey { Channels::Grey } else { Channels::Rgb };
+    if sixteen {
+        let raw = if grey {
+            image.into_luma16().into_raw()
+        } else {
+            image.into_rgb16().into_raw()
+        };
+        Image::from_samples_with(width, height, channels, &raw, scale16)
+    } else {
+        let raw = if grey {
+            image.into_luma8().into_raw()
+        } else {
+            image.into_rgb8().into_raw()
+        };
+        Image::from_samples_with(width, height, channels, &raw, scale8)
+    }
+    .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
 }
 
 /// The alpha channel of a PNG (rows from the top, 0…1), `None` when it
@@ -86,10 +95,10 @@ pub(crate) fn decode_alpha(bytes: &[u8], name: &Path) -> Result<Option<Vec<f32>>
     }))
 }
 
-fn scale8(v: &[u8]) -> Vec<f32> {
-    v.iter().map(|&k| k as f32 / 255.0).collect()
+fn scale8(k: u8) -> f32 {
+    k as f32 / 255.0
 }
 
-fn scale16(v: &[u16]) -> Vec<f32> {
-    v.iter().map(|&k| k as f32 / 65535.0).collect()
+fn scale16(k: u16) -> f32 {
+    k as f32 / 65535.0
 }

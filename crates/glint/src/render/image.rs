@@ -60,15 +60,28 @@ impl Image {
         channels: Channels,
         samples: &[f32],
     ) -> Option<Image> {
+        Image::from_samples_with(width, height, channels, samples, |v| v)
+    }
+
+    /// As `from_samples`, each sample made a value by `value` on the way
+    /// (an 8-bit file's bytes, say): no list of values as long as the
+    /// image is made in between.
+    pub fn from_samples_with<T: Copy>(
+        width: u32,
+        height: u32,
+        channels: Channels,
+        samples: &[T],
+        value: impl Fn(T) -> f32,
+    ) -> Option<Image> {
         let n = width as usize * height as usize;
         if samples.len() != n * channels.count() {
             return None;
         }
         let pixels = match channels {
-            Channels::Grey => samples.iter().map(|&v| Color::splat(v)).collect(),
+            Channels::Grey => samples.iter().map(|&v| Color::splat(value(v))).collect(),
             Channels::Rgb => samples
                 .chunks_exact(3)
-                .map(|c| Color::new(c[0], c[1], c[2]))
+                .map(|c| Color::new(value(c[0]), value(c[1]), value(c[2])))
                 .collect(),
         };
         Some(Image {
