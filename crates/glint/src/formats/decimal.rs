@@ -24,24 +24,21 @@ pub fn short_decimal(text: &str) -> Option<f32> {
         Some(b'+') => (false, &bytes[1..]),
         _ => (false, bytes),
     };
-    let mut m: u32 = 0;
-    let mut count = 0;
+    // Nineteen digits cannot overflow a u64: the loop needs no check of
+    // its own, and what is past 2²⁴ is refused at the end.
+    if digits.len() > 19 {
+        return None;
+    }
+    let mut m: u64 = 0;
     let mut point = None;
     for (i, &b) in digits.iter().enumerate() {
         match b {
-            b'0'..=b'9' => {
-                // Past 2²⁴ the numeral is not short; before it, the next
-                // digit cannot overflow.
-                if m > 1 << 24 {
-                    return None;
-                }
-                m = m * 10 + u32::from(b - b'0');
-                count += 1;
-            }
+            b'0'..=b'9' => m = m * 10 + u64::from(b - b'0'),
             b'.' if point.is_none() => point = Some(i),
             _ => return None,
         }
     }
+    let count = digits.len() - usize::from(point.is_some());
     let after = point.map_or(0, |p| digits.len() - 1 - p);
     if count == 0 || m > 1 << 24 || after >= POW10.len() {
         return None;
