@@ -284,6 +284,17 @@ mod tests {
             let [a, b, c] = t.map(|i| v[i as usize]);
             (b - a).cross(c - a).length() > 0.0
         }));
+        // The same outline starting at the collinear corner: it is the
+        // first the search meets, and is dropped without a triangle; the
+        // rest is clipped from there, always into these (see the test
+        // above on why they are pinned).
+        let v: Vec<Vec3> = [(1., 0.), (2., 0.), (2., 2.), (0., 2.), (0., 0.)]
+            .iter()
+            .map(|&(x, y)| Vec3::new(x, y, 0.0))
+            .collect();
+        let tris = Polygon::triangulate(&v);
+        assert!((area(&v, &tris) - 4.0).abs() < 1e-6);
+        assert_eq!(tris, [[4, 1, 2], [2, 3, 4]]);
     }
 
     #[test]
