@@ -146,6 +146,19 @@ mod tests {
     }
 
     #[test]
+    fn a_hit_exactly_at_t_max_is_not_taken() {
+        // Hits lie in the open interval (0, t_max), for the near root and,
+        // from inside, the far one. Every number here is exact in f32.
+        let s = Sphere::new(Vec3::new(0.5, 0.0, 0.0), 1.0, false);
+        let inside = Ray::new(Vec3::ZERO, Vec3::X);
+        assert_eq!(s.intersect(&inside, 1.5), None);
+        assert_eq!(s.intersect(&inside, 1.75), Some(1.5));
+        let outside = Ray::new(Vec3::new(-2.5, 0.0, 0.0), Vec3::X);
+        assert_eq!(s.intersect(&outside, 2.0), None);
+        assert_eq!(s.intersect(&outside, 2.25), Some(2.0));
+    }
+
+    #[test]
     fn extent_along_a_diagonal() {
         let s = Sphere::new(Vec3::new(1.0, 1.0, 1.0), 0.5, false);
         let e = s.extent_along(Vec3::ONE.normalize());
