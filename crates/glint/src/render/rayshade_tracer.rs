@@ -38,7 +38,8 @@ pub struct RayshadeTracer<'a> {
     /// Eye rays have depth 0; a hit at this depth spawns no more rays.
     max_depth: u32,
     cutoff: Color,
-    /// Shadows through transparent surfaces (the default), or opaque.
+    /// Shadows through transparent surfaces (the default) where the scene
+    /// has any; else opaque, and a shadow ray stops at its first blocker.
     transparent_shadows: bool,
     /// The lights shaded: the scene's, or the brightest one (quick mode).
     lights: &'a [Light],
@@ -101,7 +102,13 @@ impl<'a> RayshadeTracer<'a> {
             default_surface: Surface::default_surface(),
             max_depth: mode.max_depth(max_depth).saturating_sub(1),
             cutoff,
-            transparent_shadows,
+            // Only a surface's own transparency lets light through (its
+            // textures modulate what passes, never open an opaque one), so
+            // with no transparent surface the first hit blocks: the walk
+            // through every crossing would find just that, at the cost of
+            // a nearest-hit search and a surface for each shadow ray.
+            transparent_shadows: transparent_shadows
+                && scene.surfaces.iter().any(Surface::is_transparent),
             lights: mode.lights(&scene.lights),
             shadows: mode.shadows(),
         }

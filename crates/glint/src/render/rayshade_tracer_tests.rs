@@ -92,3 +92,57 @@ fn light_through_a_transparent_slab_fades_by_its_extinction_over_its_thickness()
     let through = floor_under("transp 0.8 body 1 1 1", "", "");
     assert!((through - 0.64).abs() < 1e-5, "{through}");
 }
+
+#[test]
+fn with_no_transparent_surface_shadow_rays_stop_at_their_first_blocker() {
+    // Opaque spheres in a row along the light's way: a shadow ray that
+    // walks through every crossing (shadowtransp's default where anything
+    // is transparent) tests spheres beyond the first blocker; one that
+    // stops at the first blocker (shadowtransp toggled off) does not. With
+    // nothing transparent in the scene the default must take the shorter
+    // way: the same picture and the same tests as with it toggled off.
+    let scene = |extra: &str, slab: &str| {
+        format!(
+            "screen 8 8 eyep 0 -4 20 lookp 0 0 0 up 0 0 1 fov 8 sample 1 nojitter {extra}\n\
+             light 1 directional 0 0 1\n\
+             surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
+             surface ball ambient 0 0 0 diffuse 0.5 0.5 0.5\n\
+             surface slab {slab}\n\
+             plane floor 0 0 0 0 0 1\n\
+             sphere ball 0.4 0 0 2 sphere ball 0.4 0 0 3 sphere ball 0.4 0 0 4\n\
+             sphere ball 0.4 0.3 0 5 sphere ball 0.4 -0.3 0 6\n\
+             box slab 50 50 50 51 51 51\n"
+        )
+    };
+    let run = |text: &str| {
+        let scene = read_text(text, "t.ray", Path::new("."), &LoadOptions::default())
+            .unwrap_or_else(|e| panic!("{e}\n{text}"))
+            .scene;
+        let prepared = PreparedScene::from_scene(
+            &scene,
+            AccelKind::Bvh,
+            PolygonMode::Triangulate,
+            &AccelOptions::default(),
+        )
+        .unwrap();
+        let out = prepared
+            .render(&RenderSettings::for_scene(&scene), None, &NoProgress)
+            .unwrap();
+        (out.image.pixels, out.counters)
+    };
+    let (walked_pixels, walked) = run(&scene("", "transp 0.5"));
+    let (default_pixels, default) = run(&scene("", "diffuse 1 1 1"));
+    let (stopped_pixels, stopped) = run(&scene("shadowtransp", "diffuse 1 1 1"));
+    assert!(stopped.shadow_blocked > 0);
+    assert_eq!(default_pixels, stopped_pixels);
+    assert_eq!(default.shadow_blocked, stopped.shadow_blocked);
+    assert_eq!(default.sphere_tests, stopped.sphere_tests);
+    // The slab far away changes no pixel, but makes the shadow rays walk.
+    assert_eq!(walked_pixels, stopped_pixels);
+    assert!(
+        walked.sphere_tests > stopped.sphere_tests,
+        "{} {}",
+        walked.sphere_tests,
+        stopped.sphere_tests
+    );
+}
