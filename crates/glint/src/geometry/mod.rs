@@ -540,6 +540,22 @@ impl Geometry {
         Some(Hit::new(found.0, id, found.1, found.2, found.3))
     }
 
+    /// `intersect` as a call of its own, for walks that test few
+    /// primitives per call (a hierarchy of one node): inlined there, the
+    /// test's dispatch had every primitive kind's array loaded and spilled
+    /// at the walk's start, some 50 instructions a call, whether or not a
+    /// leaf was met.
+    #[inline(never)]
+    pub fn intersect_out_of_line(
+        &self,
+        id: PrimId,
+        ray: &Ray,
+        t_max: f32,
+        s: &mut Scratch,
+    ) -> Option<Hit> {
+        self.intersect(id, ray, t_max, s)
+    }
+
     /// Kept out of line so that the primitive loop stays small.
     #[inline(never)]
     fn intersect_instance(&self, i: usize, ray: &Ray, t_max: f32, s: &mut Scratch) -> Option<Hit> {

@@ -211,7 +211,12 @@ impl Bvh {
                 continue;
             }
             let (first, count) = (node.child[slot], node.count[slot]);
-            self.nearest_in_leaf(geom, ray, first, count, &mut t_max, &mut best, s);
+            for &id in self.leaf(first, count) {
+                if let Some(h) = geom.intersect_out_of_line(id, ray, t_max, s) {
+                    t_max = h.t;
+                    best = Some(h);
+                }
+            }
         }
         best
     }
@@ -233,7 +238,7 @@ impl Bvh {
         s: &mut Scratch,
     ) {
         for &id in self.leaf(first, count) {
-            if let Some(h) = geom.intersect(id, ray, *t_max, s) {
+            if let Some(h) = geom.intersect_out_of_line(id, ray, *t_max, s) {
                 *t_max = h.t;
                 *best = Some(h);
             }
@@ -275,7 +280,7 @@ impl Accelerator for Bvh {
                     let leaf = self.leaf(node.child[slot], count);
                     if let Some(&prim) = leaf
                         .iter()
-                        .find(|&&id| geom.intersect(id, ray, t_max, s).is_some())
+                        .find(|&&id| geom.intersect_out_of_line(id, ray, t_max, s).is_some())
                     {
                         found = Some(Blocker { prim, cell: None });
                         break 'walk;
