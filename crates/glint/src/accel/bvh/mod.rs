@@ -171,7 +171,15 @@ impl Bvh {
             let node = &self.nodes[child as usize];
             s.counters.bbox_tests += node.slots as u64;
             let (near, met) = slab.test(node, t_max);
-            if !met.any() {
+            let mask = met.bitmask();
+            if mask == 0 {
+                continue;
+            }
+            if mask & (mask - 1) == 0 {
+                // One child met (about a third of the nodes that meet any,
+                // on the SPD scenes): no order to work out.
+                let slot = mask.trailing_zeros() as usize;
+                next = Some((node.child[slot], node.count[slot], near[slot]));
                 continue;
             }
             // The farthest pushed first, the nearest visited next.
