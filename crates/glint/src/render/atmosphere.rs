@@ -176,6 +176,30 @@ mod tests {
     }
 
     #[test]
+    fn fog_deck_turbulence_is_taken_at_the_crossing_times_the_scale() {
+        // As above with scale (2, 0.5, 1): the turbulence is that of
+        // (0.74, 0.305, 0), the crossing scaled (where the crossing divided
+        // by the scale, (0.185, 1.22, 0), has another).
+        let deck = [AtmosphereEffect::FogDeck {
+            altitude: 0.0,
+            offset: 1.0,
+            scale: [2.0, 0.5, 1.0],
+            chaoscale: 2.0,
+            octaves: 2,
+            color: Color::ONE,
+            thinness: Color::splat(1.0),
+        }];
+        let (x, y) = (0.37f32 as f64, 0.61f32 as f64);
+        let t = turbulence(DVec3::new(x * 2.0, y * 0.5, 0.0), 2);
+        let divided = turbulence(DVec3::new(x / 2.0, y / 0.5, 0.0), 2);
+        assert!((t - divided).abs() > 0.01, "{t} {divided}");
+        let from = Ray::new(Vec3::new(0.37, 0.61, 1.0), -Vec3::Z);
+        let c = apply(&deck, Color::ZERO, &from, 2.0);
+        let expected = 1.0 - 0.5f64.powf(1.0 + 2.0 * t);
+        assert!((c.x as f64 - expected).abs() < 1e-6, "{c} {expected}");
+    }
+
+    #[test]
     fn effects_apply_last_written_first() {
         let fog = |c: f32| AtmosphereEffect::Fog {
             color: Color::splat(c),

@@ -419,3 +419,19 @@ pub fn render_resuming(
         tiles_resumed,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thread_count_is_the_asked_number_or_every_core() {
+        let mut settings = RenderSettings::for_scene(&Scene::default());
+        settings.threads = 3;
+        assert_eq!(settings.thread_count(), 3);
+        settings.threads = 0;
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        assert_eq!(settings.thread_count(), cores);
+        assert!(cores >= 1);
+    }
+}

@@ -254,6 +254,15 @@ fn strict_mode_refuses_the_extension() {
         read.warnings,
         ["t.nff:9:3: skipped glint's extension 'ph' (polyhedron), which strict mode (--strict) refuses"]
     );
+    // Another unknown keyword is named as such in strict mode too.
+    let other = format!("{VIEW}s 0 0 0 1\n  xyz 1 2\n");
+    match parse(&other, "t.nff", &strict()) {
+        Err(e) => assert_eq!(
+            e.to_string(),
+            "t.nff:9:3: expected a keyword (v, b, l, f, s, c, p, pp), found unknown keyword 'xyz'"
+        ),
+        Ok(_) => panic!("strict mode read an unknown keyword"),
+    }
     // Plain NFF reads the same either way.
     let plain = format!("{VIEW}s 0 0 0 1\n");
     assert_eq!(
