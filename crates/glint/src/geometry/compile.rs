@@ -183,6 +183,12 @@ impl<'a> Compiler<'a> {
             height,
         } = c;
         let built = &mut *built;
+        // Most nodes of a big scene are primitives of the world itself
+        // (5.4 million in balls:7): no stack allocated for them.
+        if let Node::Primitive(p) = node {
+            geometry.add_shape(&p.shape, p.surface.unwrap_or(NO_SURFACE), built);
+            return Ok(());
+        }
         // Explicit stack: aggregates nest to any depth without recursion.
         let mut stack: Vec<(&Node, u32)> = vec![(node, NO_SURFACE)];
         while let Some((node, inherited)) = stack.pop() {
