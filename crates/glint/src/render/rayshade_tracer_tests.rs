@@ -94,6 +94,32 @@ fn light_through_a_transparent_slab_fades_by_its_extinction_over_its_thickness()
 }
 
 #[test]
+fn a_shadow_ray_through_glass_stops_at_its_point_light() {
+    // A point light at height 3 over the floor, a transparent slab below it
+    // (z 1 to 1.5) and one above it (z 3.5 to 4): the light passes the
+    // lower one only, 0.8 at each of its faces. The ray's remaining way is
+    // shortened at each crossing, so the upper slab, 2 beyond the lower
+    // one's top face, lies past the light.
+    let floor_with = |slabs: &str| {
+        render(&format!(
+            "screen 1 1 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 1 sample 1 nojitter\n\
+             light 1 point 0 0 3\n\
+             surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
+             surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0 transp 0.8 body 1 1 1\n\
+             plane floor 0 0 0 0 0 1\n\
+             {slabs}\n"
+        ))[0]
+            .x
+    };
+    let open = floor_with("");
+    assert!(open > 0.5, "{open}");
+    let lower = floor_with("box slab -100 -100 1 100 100 1.5");
+    assert!((lower / open - 0.64).abs() < 1e-5, "{lower} {open}");
+    let both = floor_with("box slab -100 -100 1 100 100 1.5 box slab -100 -100 3.5 100 100 4");
+    assert_eq!(both, lower);
+}
+
+#[test]
 fn with_no_transparent_surface_shadow_rays_stop_at_their_first_blocker() {
     // Opaque spheres in a row along the light's way: a shadow ray that
     // walks through every crossing (shadowtransp's default where anything
