@@ -35,6 +35,11 @@ fn floor_under(slab: &str, light: &str, floor: &str) -> f32 {
 
 /// The pixels of the scene `text`, rendered at its own settings.
 fn render(text: &str) -> Vec<crate::math::Color> {
+    render_counted(text).0
+}
+
+/// `render`, with the render's counters.
+fn render_counted(text: &str) -> (Vec<crate::math::Color>, crate::stats::Counters) {
     let scene = read_text(text, "t.ray", Path::new("."), &LoadOptions::default())
         .unwrap_or_else(|e| panic!("{e}\n{text}"))
         .scene;
@@ -46,11 +51,22 @@ fn render(text: &str) -> Vec<crate::math::Color> {
     )
     .unwrap();
     let settings = RenderSettings::for_scene(&scene);
-    prepared
-        .render(&settings, None, &NoProgress)
-        .unwrap()
-        .image
-        .pixels
+    let out = prepared.render(&settings, None, &NoProgress).unwrap();
+    (out.image.pixels, out.counters)
+}
+
+/// One pixel of the floor under a point light at height 3, with `slabs`
+/// of surface `slab` (its attributes after the black ones).
+fn floor_under_point_light(slab: &str, slabs: &str) -> f32 {
+    render(&format!(
+        "screen 1 1 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 1 sample 1 nojitter\n\
+         light 1 point 0 0 3\n\
+         surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
+         surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0 {slab}\n\
+         plane floor 0 0 0 0 0 1\n\
+         {slabs}\n"
+    ))[0]
+        .x
 }
 
 #[test]
@@ -58,17 +74,7 @@ fn a_point_light_is_shadowed_only_by_what_lies_between_it_and_the_point() {
     // One pixel of the floor under a point light at height 3: a slab
     // above the light casts no shadow (the floor as lit as with no slab at
     // all); the same slab between light and floor does.
-    let floor_with = |slab: &str| {
-        render(&format!(
-            "screen 1 1 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 1 sample 1 nojitter\n\
-             light 1 point 0 0 3\n\
-             surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
-             surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0\n\
-             plane floor 0 0 0 0 0 1\n\
-             {slab}\n"
-        ))[0]
-            .x
-    };
+    let floor_with = |slabs: &str| floor_under_point_light("", slabs);
     let open = floor_with("");
     assert!(open > 0.5, "{open}");
     assert_eq!(floor_with("box slab -100 -100 4 100 100 5"), open);
@@ -100,17 +106,7 @@ fn a_shadow_ray_through_glass_stops_at_its_point_light() {
     // lower one only, 0.8 at each of its faces. The ray's remaining way is
     // shortened at each crossing, so the upper slab, 2 beyond the lower
     // one's top face, lies past the light.
-    let floor_with = |slabs: &str| {
-        render(&format!(
-            "screen 1 1 eyep 0 -10 0.5 lookp 0 0 0 up 0 0 1 fov 1 sample 1 nojitter\n\
-             light 1 point 0 0 3\n\
-             surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
-             surface slab ambient 0 0 0 diffuse 0 0 0 specular 0 0 0 transp 0.8 body 1 1 1\n\
-             plane floor 0 0 0 0 0 1\n\
-             {slabs}\n"
-        ))[0]
-            .x
-    };
+    let floor_with = |slabs: &str| floor_under_point_light("transp 0.8 body 1 1 1", slabs);
     let open = floor_with("");
     assert!(open > 0.5, "{open}");
     let lower = floor_with("box slab -100 -100 1 100 100 1.5");
@@ -140,25 +136,9 @@ fn with_no_transparent_surface_shadow_rays_stop_at_their_first_blocker() {
              box slab 50 50 50 51 51 51\n"
         )
     };
-    let run = |text: &str| {
-        let scene = read_text(text, "t.ray", Path::new("."), &LoadOptions::default())
-            .unwrap_or_else(|e| panic!("{e}\n{text}"))
-            .scene;
-        let prepared = PreparedScene::from_scene(
-            &scene,
-            AccelKind::Bvh,
-            PolygonMode::Triangulate,
-            &AccelOptions::default(),
-        )
-        .unwrap();
-        let out = prepared
-            .render(&RenderSettings::for_scene(&scene), None, &NoProgress)
-            .unwrap();
-        (out.image.pixels, out.counters)
-    };
-    let (walked_pixels, walked) = run(&scene("", "transp 0.5"));
-    let (default_pixels, default) = run(&scene("", "diffuse 1 1 1"));
-    let (stopped_pixels, stopped) = run(&scene("shadowtransp", "diffuse 1 1 1"));
+    let (walked_pixels, walked) = render_counted(&scene("", "transp 0.5"));
+    let (default_pixels, default) = render_counted(&scene("", "diffuse 1 1 1"));
+    let (stopped_pixels, stopped) = render_counted(&scene("shadowtransp", "diffuse 1 1 1"));
     assert!(stopped.shadow_blocked > 0);
     assert_eq!(default_pixels, stopped_pixels);
     assert_eq!(default.shadow_blocked, stopped.shadow_blocked);
