@@ -447,3 +447,20 @@ fn a_balls_largest_density_over_an_interval_bounds_it_everywhere_there() {
     }
     assert!(reached.iter().all(|&n| n > 20), "{reached:?}");
 }
+
+#[test]
+fn the_final_newton_steps_settle_on_the_root_from_near_it() {
+    // One ball (size 1.5): along base + τ·1.5·x̂ from 5 before its centre
+    // the surface lies at τ = (5 − R) / 1.5. Started 10⁻³ off, on either
+    // side, the polish lands on it to the last digits.
+    let (s, r, thr) = (2.0f32, 1.5f32, 0.5f32);
+    let c = Vec3::new(1.0, -2.0, 0.5);
+    let b = Blob::new(thr, vec![ball(s, r, c)]).unwrap();
+    let big_r = r as f64 * (1.0 - (thr as f64 / s as f64).sqrt()).sqrt();
+    let base = c.as_dvec3() - DVec3::X * 5.0;
+    let root = (5.0 - big_r) / 1.5;
+    for off in [1e-3, -1e-3] {
+        let x = b.polish(base, DVec3::X, root + off, 0.0, 10.0);
+        assert!((x - root).abs() < 1e-9, "{off}: {x} vs {root}");
+    }
+}

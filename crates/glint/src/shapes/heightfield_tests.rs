@@ -480,3 +480,38 @@ fn a_hit_on_a_hole_cell_is_shaded_flat_not_with_a_slope_of_holes() {
     // The walk itself does not stop there.
     assert!(f.intersect(&ray, f32::INFINITY).is_none());
 }
+
+#[test]
+fn a_flat_field_big_enough_for_blocks_is_met_through_them() {
+    // 128 × 128 cells: three levels of blocks above the cells (16², 2²,
+    // 1), each block's range one height (lo = hi), which the walk must
+    // enter.
+    let f = field(129, |_, _| 0.5);
+    assert_eq!(f.levels.len(), 3);
+    for (origin, dir) in [
+        (Vec3::new(0.3, 0.6, 2.0), -Vec3::Z),
+        (Vec3::new(0.1, 0.2, 1.5), Vec3::new(0.3, 0.4, -1.0)),
+    ] {
+        let r = Ray::new(origin, dir);
+        let hit = f.intersect(&r, f32::INFINITY);
+        let expected = (origin.z - 0.5) / -r.dir.z;
+        assert!(
+            hit.is_some_and(|h| (h.t - expected).abs() < 1e-6),
+            "{origin:?}: {hit:?}"
+        );
+    }
+}
+
+#[test]
+fn heap_bytes_counts_the_heights_and_the_blocks() {
+    let f = field(129, |x, y| x * y);
+    let heights = 129 * 129 * std::mem::size_of::<f32>();
+    // Blocks: 16 × 16, 2 × 2 and 1 ranges of two f32 each.
+    let blocks = (16 * 16 + 2 * 2 + 1) * 2 * std::mem::size_of::<f32>();
+    assert!(f.heap_bytes() >= heights + blocks, "{}", f.heap_bytes());
+    assert!(
+        f.heap_bytes() < (heights + blocks) * 2,
+        "{}",
+        f.heap_bytes()
+    );
+}
