@@ -11,7 +11,7 @@ use std::path::Path;
 
 use super::atomic::write_atomically;
 use super::{exr, netpbm, pfm, png, rle};
-use crate::render::{Channels, Image};
+use crate::render::{unit8, Channels, Image};
 use crate::{Error, Result};
 
 /// The most pixels an image read from a file may have: 8192 × 8192. A
@@ -164,13 +164,12 @@ pub fn decode(bytes: &[u8], format: ImageFormat, name: &Path) -> Result<Image> {
             } else {
                 Channels::Rgb
             };
-            let value = |v: u8| v as f32 / 255.0;
             Image::from_samples_with(
                 raster.width,
                 raster.height,
                 channels,
                 &raster.samples,
-                value,
+                unit8,
             )
             .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
         }

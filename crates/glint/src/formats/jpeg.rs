@@ -9,7 +9,7 @@ use ::image::codecs::jpeg::JpegDecoder;
 use ::image::{DynamicImage, ImageDecoder};
 
 use super::image::{check_size, image_error};
-use crate::render::{Channels, Image};
+use crate::render::{unit8, Channels, Image};
 use crate::Result;
 
 /// Whether `path` names a JPEG file (`.jpg`, `.jpeg`, any case).
@@ -36,8 +36,7 @@ pub fn decode(bytes: &[u8], name: &Path) -> Result<Image> {
     } else {
         (Channels::Rgb, image.to_rgb8().into_raw())
     };
-    let samples: Vec<f32> = raw.iter().map(|&k| k as f32 / 255.0).collect();
-    Image::from_samples(width, height, channels, &samples)
+    Image::from_samples_with(width, height, channels, &raw, unit8)
         .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
 }
 

@@ -8,7 +8,7 @@ use ::image::codecs::png::{PngDecoder, PngEncoder};
 use ::image::{DynamicImage, ExtendedColorType, ImageDecoder, ImageEncoder};
 
 use super::image::{check_size, image_error};
-use crate::render::{quantize, quantize16, Channels, Image};
+use crate::render::{quantize, quantize16, unit16, unit8, Channels, Image};
 use crate::{Error, Result};
 
 pub fn encode(image: &Image, channels: Channels, sixteen: bool) -> Result<Vec<u8>> {
@@ -55,14 +55,14 @@ pub fn decode(bytes: &[u8], name: &Path) -> Result<Image> {
         } else {
             image.into_rgb16().into_raw()
         };
-        Image::from_samples_with(width, height, channels, &raw, scale16)
+        Image::from_samples_with(width, height, channels, &raw, unit16)
     } else {
         let raw = if grey {
             image.into_luma8().into_raw()
         } else {
             image.into_rgb8().into_raw()
         };
-        Image::from_samples_with(width, height, channels, &raw, scale8)
+        Image::from_samples_with(width, height, channels, &raw, unit8)
     }
     .ok_or_else(|| image_error(name, "the decoded samples do not fill the image"))
 }
@@ -84,21 +84,10 @@ pub(crate) fn decode_alpha(bytes: &[u8], name: &Path) -> Result<Option<Vec<f32>>
         let rgba = image.to_rgba16();
         rgba.as_raw()
             .chunks_exact(4)
-            .map(|p| p[3] as f32 / 65535.0)
+            .map(|p| unit16(p[3]))
             .collect()
     } else {
         let rgba = image.to_rgba8();
-        rgba.as_raw()
-            .chunks_exact(4)
-            .map(|p| p[3] as f32 / 255.0)
-            .collect()
+        rgba.as_raw().chunks_exact(4).map(|p| unit8(p[3])).collect()
     }))
-}
-
-fn scale8(k: u8) -> f32 {
-    k as f32 / 255.0
-}
-
-fn scale16(k: u16) -> f32 {
-    k as f32 / 65535.0
 }

@@ -128,6 +128,18 @@ pub fn quantize(v: f32) -> u8 {
     (v * 255.0 + 0.5) as u8
 }
 
+/// An 8-bit file's sample as a value in [0, 1] (`quantize` undone).
+#[inline]
+pub fn unit8(k: u8) -> f32 {
+    k as f32 / 255.0
+}
+
+/// A 16-bit file's sample as a value in [0, 1] (`quantize16` undone).
+#[inline]
+pub fn unit16(k: u16) -> f32 {
+    k as f32 / 65535.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

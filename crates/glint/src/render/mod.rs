@@ -35,7 +35,7 @@ pub mod wireframe;
 
 pub use camera::EyeRays;
 pub use checkpoint::{Checkpoint, CheckpointSpec};
-pub use image::{luminance, quantize, quantize16, Channels, Image};
+pub use image::{luminance, quantize, quantize16, unit16, unit8, Channels, Image};
 pub use mode::{brightest_light, RenderMode};
 pub use pixel_sampler::{PixelFilter, PixelSampler};
 pub use rayshade_lights::spot_factor;
