@@ -540,11 +540,11 @@ impl Geometry {
         Some(Hit::new(found.0, id, found.1, found.2, found.3))
     }
 
-    /// `intersect` as a call of its own, for walks that test few
-    /// primitives per call (a hierarchy of one node): inlined there, the
-    /// test's dispatch had every primitive kind's array loaded and spilled
-    /// at the walk's start, some 50 instructions a call, whether or not a
-    /// leaf was met.
+    /// `intersect` as a call of its own, for the hierarchy's walks: inlined
+    /// there, the test's dispatch had every primitive kind's array loaded
+    /// and spilled at the walk's start, some 50 instructions a walk whether
+    /// or not a leaf was met (a CSG operand or instanced object is walked
+    /// at every crossing).
     #[inline(never)]
     pub fn intersect_out_of_line(
         &self,

@@ -219,12 +219,7 @@ impl Bvh {
                 continue;
             }
             let (first, count) = (node.child[slot], node.count[slot]);
-            for &id in self.leaf(first, count) {
-                if let Some(h) = geom.intersect_out_of_line(id, ray, t_max, s) {
-                    t_max = h.t;
-                    best = Some(h);
-                }
-            }
+            self.nearest_in_leaf(geom, ray, first, count, &mut t_max, &mut best, s);
         }
         best
     }
