@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every fuzz target for SECONDS each (default 30) from its corpus,
-# with libFuzzer's per-input time limit (10 s; images 90 s) and memory
+# with libFuzzer's per-input time limit (10 s; image and rle 90 s) and memory
 # limit (2 GiB),
 # one after the other. Exits non-zero if any target crashed, hung or ran
 # out of memory; the input that did it is in fuzz/artifacts/TARGET/.
@@ -38,10 +38,11 @@ for target in "${targets[@]}"; do
     # out-of-memory (-rss_limit_mb, also -malloc_limit_mb by default).
     # A few bytes of image header may ask for up to glint's 2^26 pixels,
     # which the instrumented build takes tens of seconds to fill (a
-    # 40-byte RLE file of 65,406 x 511: 26 s; glint itself 3 s): slow,
-    # not hung.
+    # 40-byte RLE file of 65,406 x 511: 26 s; a 20-byte one of 3,072 x
+    # 20,483 through the rle target: 20 s; glint itself 3 s): slow, not
+    # hung. The targets that read such headers get 90 s.
     limit=10
-    [ "$target" = image ] && limit=90
+    case $target in image | rle) limit=90 ;; esac
     if ! "target/$triple/release/$target" "corpus/$target" \
         -artifact_prefix="artifacts/$target/" \
         -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 \
