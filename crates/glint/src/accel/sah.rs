@@ -37,6 +37,10 @@ pub const MAX_DEPTH: u32 = 60;
 const PARALLEL_BINNING: usize = 1 << 16;
 /// The pieces they are binned in.
 const BINNING_CHUNK: usize = 1 << 14;
+/// Groups of at least this many items are partitioned over every core...
+const PARALLEL_PARTITION: usize = 1 << 18;
+/// ...in pieces of this many (each partitioned on one thread).
+const PARTITION_PIECE: usize = 1 << 16;
 
 /// A range of the build's items (`start..start + len`, in the final
 /// primitive order), with the box of their boxes and of their centroids,
@@ -426,12 +430,53 @@ fn area(min: Vec3A, max: Vec3A) -> f32 {
 /// are hit at exactly the same distance the hierarchy finds the one the
 /// list of all primitives finds.
 fn partition(items: &mut [PrimBox], axis: usize, position: f32) -> (usize, [(Aabb, Aabb); 2]) {
+    if items.len() >= PARALLEL_PARTITION {
+        return partition_in_pieces(items, axis, position);
+    }
     // The axis fixed at compile time: the comparison reads one lane.
     match axis {
         0 => partition_along::<0>(items, position),
         1 => partition_along::<1>(items, position),
         _ => partition_along::<2>(items, position),
     }
+}
+
+/// `partition` of a big group over every core: its pieces are partitioned
+/// at once, and then each piece's front is moved down to follow the
+/// fronts before it, in order (the backs between them make way, their
+/// order not kept). The pieces are of a fixed size, so the result does
+/// not depend on the number of threads.
+fn partition_in_pieces(
+    items: &mut [PrimBox],
+    axis: usize,
+    position: f32,
+) -> (usize, [(Aabb, Aabb); 2]) {
+    let pieces: Vec<(usize, [(Aabb, Aabb); 2])> = items
+        .par_chunks_mut(PARTITION_PIECE)
+        .map(|piece| partition(piece, axis, position))
+        .collect();
+    let mut halves = [(Aabb::EMPTY, Aabb::EMPTY); 2];
+    // The front gathered so far is `..front`; the backs of the pieces
+    // gathered so far lie between it and the next piece's start.
+    let mut front = 0;
+    for (k, (len, piece_halves)) in pieces.into_iter().enumerate() {
+        for (half, (b, c)) in halves.iter_mut().zip(piece_halves) {
+            *half = (half.0.union(&b), half.1.union(&c));
+        }
+        let start = k * PARTITION_PIECE;
+        let gap = start - front;
+        if len <= gap {
+            // The piece's front swaps places with as many back items.
+            let (before, from) = items.split_at_mut(start);
+            before[front..front + len].swap_with_slice(&mut from[..len]);
+        } else {
+            // Less back than front to move past: rotate, at most twice
+            // the piece's front in moves.
+            items[front..start + len].rotate_left(gap);
+        }
+        front += len;
+    }
+    (front, halves)
 }
 
 fn partition_along<const AXIS: usize>(

@@ -246,21 +246,27 @@ fn the_bins_sweep_finds_the_cheapest_split_between_bins() {
 
 #[test]
 fn a_partition_keeps_the_front_in_order() {
-    for axis in 0..3 {
-        let mut items = scattered(500, 7 + axis as u64, 16.0);
-        let position = 2.0;
-        let expected: Vec<u32> = items
-            .iter()
-            .filter(|i| i.bounds.centroid()[axis] < position)
-            .map(|i| i.id.index() as u32)
-            .collect();
-        let (at, [(lb, lc), (rb, rc)]) = partition(&mut items, axis, position);
-        let front: Vec<u32> = items[..at].iter().map(|i| i.id.index() as u32).collect();
-        assert_eq!(front, expected);
-        assert!(items[at..]
-            .iter()
-            .all(|i| i.bounds.centroid()[axis] >= position));
-        assert_eq!((lb, lc), boxes_of(&items[..at]), "the front's boxes");
-        assert_eq!((rb, rc), boxes_of(&items[at..]), "the back's boxes");
+    // 500 items are partitioned in one piece, the big group in pieces
+    // (whose fronts are swapped past the backs before them where the
+    // front is small, rotated where it is large).
+    for n in [500, PARALLEL_PARTITION as u32 + 12_345] {
+        for axis in 0..3 {
+            for position in [0.5, 2.0, 4.0] {
+                let mut items = scattered(n, 7 + axis as u64, 16.0);
+                let (expected, mut expected_back): (Vec<u32>, Vec<u32>) = items
+                    .iter()
+                    .map(|i| i.id.index() as u32)
+                    .partition(|&k| items[k as usize].bounds.centroid()[axis] < position);
+                let (at, [(lb, lc), (rb, rc)]) = partition(&mut items, axis, position);
+                let front: Vec<u32> = items[..at].iter().map(|i| i.id.index() as u32).collect();
+                assert_eq!(front, expected, "{n} items, axis {axis}, at {position}");
+                let mut back: Vec<u32> = items[at..].iter().map(|i| i.id.index() as u32).collect();
+                back.sort_unstable();
+                expected_back.sort_unstable();
+                assert_eq!(back, expected_back, "every other item behind");
+                assert_eq!((lb, lc), boxes_of(&items[..at]), "the front's boxes");
+                assert_eq!((rb, rc), boxes_of(&items[at..]), "the back's boxes");
+            }
+        }
     }
 }
