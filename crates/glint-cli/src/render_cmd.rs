@@ -112,13 +112,17 @@ pub fn run(args: &RenderArgs) -> Result<(), crate::Failure> {
         ))
         .into());
     }
-    for &frame in &frames {
-        loaded
-            .scene
-            .check_frame(frame)
-            .map_err(|e| Error::Invalid(format!("{name}: {e}")))?;
-    }
+    // Only animated transforms can fail at a frame: a still scene (5.4
+    // million spheres in balls:7) is not walked once per frame for them.
     let still = !loaded.scene.is_animated();
+    if !still {
+        for &frame in &frames {
+            loaded
+                .scene
+                .check_frame(frame)
+                .map_err(|e| Error::Invalid(format!("{name}: {e}")))?;
+        }
+    }
     for (k, &frame) in frames.iter().enumerate() {
         // A still scene is every frame; an animated one is evaluated at
         // each. The last frame of a still scene takes the scene itself: a

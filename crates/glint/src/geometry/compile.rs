@@ -12,13 +12,14 @@
 
 use std::sync::Arc;
 
+use rayon::prelude::*;
+
 use super::csg::CsgPrim;
 use super::hit::MAX_NESTING;
 use super::instance::InstancePrim;
 use super::object::CompiledObject;
-use super::{Built, CompileOptions, Geometry, NO_SURFACE};
+use super::{Built, CompileOptions, Geometry, PrimBox, NO_SURFACE};
 use crate::accel::{Accel, AccelKind, AccelOptions};
-use crate::math::Aabb;
 use crate::scene::{Node, ObjectId, Scene};
 use crate::shapes::is_unbounded;
 use crate::texture::{TextureFiles, TextureList};
@@ -285,7 +286,12 @@ fn finish(
     let (mut boxes, mut extents) = (boxes, extents);
     let mut unbounded = Vec::new();
     // Rare (Rayshade's planes): split the unbounded out, keeping order.
-    if boxes.iter().any(|b| is_unbounded(&b.bounds)) {
+    let any_unbounded = if boxes.len() >= 1 << 16 {
+        boxes.par_iter().any(|b| is_unbounded(&b.bounds))
+    } else {
+        boxes.iter().any(|b| is_unbounded(&b.bounds))
+    };
+    if any_unbounded {
         let mut kept = Vec::with_capacity(boxes.len());
         let mut kept_extents = Vec::with_capacity(extents.len());
         for (i, b) in boxes.into_iter().enumerate() {
@@ -302,7 +308,7 @@ fn finish(
         extents = kept_extents;
     }
     let bounds = if unbounded.is_empty() {
-        boxes.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds))
+        PrimBox::union_of(&boxes)
     } else {
         crate::shapes::UNBOUNDED
     };

@@ -66,6 +66,7 @@ use crate::shapes::{
     SnyderBarrTriangle, Sphere, Triangle,
 };
 use glam::Vec2;
+use rayon::prelude::*;
 
 /// A primitive with no surface of its own (it takes its holder's).
 pub const NO_SURFACE: u32 = u32::MAX;
@@ -83,6 +84,21 @@ fn counted<T>(tests: &mut u64, hits: &mut u64, found: Option<T>) -> Option<T> {
 pub struct PrimBox {
     pub id: PrimId,
     pub bounds: Aabb,
+}
+
+impl PrimBox {
+    /// The box around all of `prims`' boxes, over every core for many.
+    pub fn union_of(prims: &[PrimBox]) -> Aabb {
+        let fold = |b: Aabb, p: &PrimBox| b.union(&p.bounds);
+        if prims.len() >= 1 << 16 {
+            prims
+                .par_chunks(1 << 14)
+                .map(|chunk| chunk.iter().fold(Aabb::EMPTY, fold))
+                .reduce(|| Aabb::EMPTY, |a, b| a.union(&b))
+        } else {
+            prims.iter().fold(Aabb::EMPTY, fold)
+        }
+    }
 }
 
 #[derive(Clone, Debug, Default)]

@@ -12,6 +12,8 @@
 
 use std::fmt;
 
+use rayon::prelude::*;
+
 use super::node::{Instance, Node};
 use super::transform::{check, Transform};
 use super::Scene;
@@ -46,15 +48,13 @@ impl Scene {
 
     /// Whether any transform varies with time or frame.
     pub fn is_animated(&self) -> bool {
-        let mut animated = false;
-        let mut look = |t: &Transform| animated |= t.animated.is_some();
-        for o in &self.objects {
-            visit(&o.root, &mut look);
-        }
-        for n in &self.world {
-            visit(n, &mut look);
-        }
-        animated
+        let animated = |node: &Node| {
+            let mut animated = false;
+            visit(node, &mut |t: &Transform| animated |= t.animated.is_some());
+            animated
+        };
+        // A big world is looked through over every core.
+        self.objects.iter().any(|o| animated(&o.root)) || self.world.par_iter().any(animated)
     }
 
     /// Whether every transform can be used at frame `frame` (what

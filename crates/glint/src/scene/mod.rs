@@ -36,6 +36,8 @@ pub use transform::Transform;
 
 use std::collections::BTreeMap;
 
+use rayon::prelude::*;
+
 use crate::math::{Aabb, Color, Vec3};
 use crate::shapes::Shape;
 
@@ -131,6 +133,54 @@ pub struct TreeCounts {
     pub definitions: u64,
 }
 
+impl TreeCounts {
+    /// What `tops` and everything under them hold (no definitions).
+    fn of<'a>(tops: impl Iterator<Item = &'a Node>) -> TreeCounts {
+        let mut c = TreeCounts::default();
+        // The stack holds what aggregates and CSG operations contain, not
+        // the top nodes (a flat world of millions of primitives would
+        // copy a pointer to each first).
+        let mut stack: Vec<&Node> = Vec::new();
+        for top in tops {
+            stack.push(top);
+            while let Some(node) = stack.pop() {
+                match node {
+                    Node::Primitive(p) => c.primitives.add(&p.shape, 1),
+                    Node::Aggregate(a) => {
+                        c.aggregates += 1;
+                        stack.extend(&a.children);
+                    }
+                    Node::Csg(g) => {
+                        c.csg += 1;
+                        stack.extend(&g.operands);
+                    }
+                    Node::Instance(_) => c.instances += 1,
+                }
+            }
+        }
+        c
+    }
+
+    /// Both counts added up.
+    fn merged(mut self, other: TreeCounts) -> TreeCounts {
+        let (p, q) = (&mut self.primitives, other.primitives);
+        p.sphere += q.sphere;
+        p.polygon += q.polygon;
+        p.patch += q.patch;
+        p.cone += q.cone;
+        p.polyhedron += q.polyhedron;
+        for (name, n) in q.others {
+            *p.others.entry(name).or_default() += n;
+        }
+        p.total += q.total;
+        self.instances += other.instances;
+        self.csg += other.csg;
+        self.aggregates += other.aggregates;
+        self.definitions += other.definitions;
+        self
+    }
+}
+
 impl Scene {
     /// Primitives as stored: each definition counted once, however often it
     /// is instanced.
@@ -139,26 +189,14 @@ impl Scene {
     }
 
     pub fn tree_counts(&self) -> TreeCounts {
-        let mut c = TreeCounts {
-            definitions: self.objects.len() as u64,
-            ..TreeCounts::default()
-        };
-        let mut stack: Vec<&Node> = self.world.iter().collect();
-        stack.extend(self.objects.iter().map(|o| &o.root));
-        while let Some(node) = stack.pop() {
-            match node {
-                Node::Primitive(p) => c.primitives.add(&p.shape, 1),
-                Node::Aggregate(a) => {
-                    c.aggregates += 1;
-                    stack.extend(&a.children);
-                }
-                Node::Csg(g) => {
-                    c.csg += 1;
-                    stack.extend(&g.operands);
-                }
-                Node::Instance(_) => c.instances += 1,
-            }
-        }
+        // A big world is counted over every core, in pieces.
+        let mut c = self
+            .world
+            .par_chunks(1 << 15)
+            .map(|chunk| TreeCounts::of(chunk.iter()))
+            .reduce(TreeCounts::default, TreeCounts::merged);
+        c = c.merged(TreeCounts::of(self.objects.iter().map(|o| &o.root)));
+        c.definitions = self.objects.len() as u64;
         c
     }
 

@@ -27,10 +27,6 @@ const MAX_OUTSIZED: usize = 16;
 /// (the product of the ratios of the extents).
 const OUTSIZED_SHRINK: f32 = 0.125;
 
-fn union_of(prims: &[PrimBox]) -> Aabb {
-    prims.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds))
-}
-
 /// Removes from `prims` and returns the few outsized objects under which
 /// the rest of the scene sits in a small part of the box: the floor under
 /// the SPD sphereflake or tree. Voxelising their box would spend nearly all
@@ -41,7 +37,7 @@ fn union_of(prims: &[PrimBox]) -> Aabb {
 /// (the jittered polygons) is left alone: the field fills the room, so the
 /// box would hardly shrink.
 fn take_outsized(prims: &mut Vec<PrimBox>) -> Vec<PrimId> {
-    let extent = union_of(prims).extent();
+    let extent = PrimBox::union_of(prims).extent();
     let spans = |b: &Aabb| {
         let e = b.extent();
         (0..3)
@@ -81,7 +77,7 @@ impl UniformGrid {
             prims.into_iter().partition(|p| is_finite_box(&p.bounds));
         let mut outside: Vec<PrimId> = unbounded.into_iter().map(|p| p.id).collect();
         outside.extend(take_outsized(&mut bounded));
-        let scene = union_of(&bounded);
+        let scene = PrimBox::union_of(&bounded);
         if bounded.is_empty() {
             return UniformGrid {
                 bounds: Aabb::EMPTY,
