@@ -263,11 +263,11 @@ impl PyScene {
         }
         let surface = self.surface_id("surface", surface)?;
         let (children, deepest) = self.members(what, nodes, surface)?;
-        let node = Node::Aggregate(Aggregate {
+        let node = Node::Aggregate(Box::new(Aggregate {
             kind,
             children,
             surface: None,
-        });
+        }));
         self.push(node, what, deepest + 1)
     }
 

@@ -245,7 +245,7 @@ fn a_wireframe_cube_shows_all_twelve_edges_hidden_or_not() {
     let mut scene = triangle_scene(96);
     scene.camera.from = Vec3::new(6.0, 5.0, 9.0);
     let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
-    scene.world = vec![Node::primitive(Shape::Polyhedron(cube), 0)];
+    scene.world = vec![Node::primitive(Shape::Polyhedron(Box::new(cube)), 0)];
     let (image, counters) = render(&scene, &settings_of(&scene, RenderMode::Wireframe), None);
     let corner = |i: u32| {
         Vec3::new(
@@ -349,7 +349,7 @@ fn hidden_line_finds_the_creases_of_a_cube() {
     let mut scene = triangle_scene(96);
     scene.camera.from = Vec3::new(6.0, 5.0, 9.0);
     let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
-    scene.world = vec![Node::primitive(Shape::Polyhedron(cube), 0)];
+    scene.world = vec![Node::primitive(Shape::Polyhedron(Box::new(cube)), 0)];
     let (image, _) = render(&scene, &settings_of(&scene, RenderMode::HiddenLine), None);
     let black = Color::ZERO;
     let at = |x: f32, y: f32, z: f32| pixel_of(&scene, Vec3::new(x, y, z));

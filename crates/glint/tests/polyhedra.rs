@@ -41,7 +41,7 @@ fn scene(material: Material, as_planes: bool) -> Scene {
     let (planes, faces) = cube(Vec3::new(0.2, -0.1, 0.0), turn);
     let objects = if as_planes {
         vec![Node::primitive(
-            Shape::Polyhedron(Polyhedron::new(&planes).unwrap()),
+            Shape::Polyhedron(Box::new(Polyhedron::new(&planes).unwrap())),
             1,
         )]
     } else {

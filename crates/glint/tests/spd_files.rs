@@ -142,7 +142,7 @@ fn cones_spheres_and_patches_keep_their_values() {
         .flat_primitives()
         .into_iter()
         .find_map(|o| match &o.shape {
-            Shape::Cone(c) => Some(*c),
+            Shape::Cone(c) => Some(**c),
             _ => None,
         })
         .unwrap();

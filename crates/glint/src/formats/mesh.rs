@@ -158,11 +158,11 @@ impl MeshBuilder {
         let made = match units {
             Some(normals) if normals.len() == vertices.len() => {
                 primitive_rules::polygon(vertices.clone()).map(|_| {
-                    Made::One(Shape::Patch(Patch {
+                    Made::One(Shape::Patch(Box::new(Patch {
                         vertices,
                         normals,
                         uvs: None,
-                    }))
+                    })))
                 })
             }
             _ => primitive_rules::polygon(vertices),
@@ -199,11 +199,11 @@ impl MeshBuilder {
         } else {
             AggregateKind::List
         };
-        let root = Node::Aggregate(Aggregate {
+        let root = Node::Aggregate(Box::new(Aggregate {
             kind,
             children: std::mem::take(&mut self.faces),
             surface: None,
-        });
+        }));
         let object = self.builder.define(Some(name), root);
         self.builder.add(Node::Instance(Box::new(Instance {
             object,

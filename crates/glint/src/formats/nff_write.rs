@@ -376,13 +376,13 @@ mod tests {
                 0,
             ),
             Node::primitive(
-                Shape::Cone(Cone::new(
+                Shape::Cone(Box::new(Cone::new(
                     Vec3::ZERO,
                     1.0,
                     Vec3::new(0.0, 1.0 / 3.0, 2.0),
                     0.0,
                     true,
-                )),
+                ))),
                 0,
             ),
             Node::primitive(
@@ -394,10 +394,10 @@ mod tests {
                 1,
             ),
             Node::primitive(
-                Shape::Patch(Patch::new(
+                Shape::Patch(Box::new(Patch::new(
                     vec![Vec3::ZERO, Vec3::X, Vec3::Y],
                     vec![Vec3::new(0.3, 0.1, 1.0), Vec3::Z, Vec3::new(-0.2, 0.4, 0.9)],
-                )),
+                ))),
                 1,
             ),
             Node::primitive(Shape::Sphere(Sphere::new(Vec3::ZERO, 0.1, false)), 0),

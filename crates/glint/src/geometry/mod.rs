@@ -211,7 +211,7 @@ impl Geometry {
                     c.bounds(),
                     &|n| c.extent_along(n),
                 );
-                self.cones.push(*c);
+                self.cones.push(**c);
                 self.cone_surface.push(m);
             }
             Shape::Polygon(p) => {

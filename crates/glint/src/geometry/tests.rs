@@ -73,10 +73,10 @@ fn huge_polygons_use_the_crossing_test() {
 #[test]
 fn patch_hit_interpolates_the_shading_normal() {
     let n0 = Vec3::new(-1.0, 0.0, 1.0).normalize();
-    let patch = Shape::Patch(Patch::new(
+    let patch = Shape::Patch(Box::new(Patch::new(
         vec![Vec3::ZERO, Vec3::X, Vec3::Y],
         vec![n0, Vec3::Z, Vec3::Z],
-    ));
+    )));
     let (g, boxes) = Geometry::compile(&scene_with(vec![patch]), PolygonMode::Triangulate);
     let ray = Ray::new(Vec3::new(0.0, 0.0, 1.0), -Vec3::Z);
     let mut scratch = Scratch::new();
@@ -105,18 +105,18 @@ fn slots_number_every_primitive_once_and_materials_follow() {
             Vec3::Y,
         ])),
         Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0, false)),
-        Shape::Patch(Patch::new(
+        Shape::Patch(Box::new(Patch::new(
             vec![Vec3::ZERO, Vec3::X, Vec3::Y],
             vec![Vec3::Z; 3],
-        )),
+        ))),
         Shape::Sphere(Sphere::new(Vec3::X, 1.0, false)),
-        Shape::Polyhedron(
+        Shape::Polyhedron(Box::new(
             crate::shapes::Polyhedron::new(
                 &[Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z]
                     .map(|n| crate::shapes::Plane::new(n, 1.0)),
             )
             .unwrap(),
-        ),
+        )),
     ]);
     for test in TriangleTest::ALL {
         let (g, boxes) = Geometry::compile(&scene, test);
@@ -158,10 +158,10 @@ fn each_triangle_test_has_its_own_kinds_and_the_same_boxes() {
             Vec3::new(1.0, 1.0, 0.0),
             Vec3::Y,
         ])),
-        Shape::Patch(Patch::new(
+        Shape::Patch(Box::new(Patch::new(
             vec![Vec3::Z, Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)],
             vec![Vec3::Z; 3],
-        )),
+        ))),
     ]);
     let kinds = |test| {
         let (g, boxes) = Geometry::compile(&scene, with_test(test));
@@ -208,10 +208,10 @@ fn each_triangle_test_has_its_own_kinds_and_the_same_boxes() {
 #[test]
 fn every_test_hits_and_shades_a_patch_the_same() {
     let n0 = Vec3::new(-1.0, 0.0, 1.0).normalize();
-    let patch = Shape::Patch(Patch::new(
+    let patch = Shape::Patch(Box::new(Patch::new(
         vec![Vec3::ZERO, Vec3::X, Vec3::Y],
         vec![n0, Vec3::Z, Vec3::Z],
-    ));
+    )));
     let flat = Shape::Polygon(Polygon::new(vec![
         Vec3::new(0.0, 0.0, -1.0),
         Vec3::new(0.0, 1.0, -1.0),
@@ -261,9 +261,9 @@ fn triangle_tests_parse_by_name() {
 fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
     let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
     let scene = scene_with(vec![
-        Shape::Polyhedron(cube.clone()),
+        Shape::Polyhedron(Box::new(cube.clone())),
         Shape::Sphere(Sphere::new(Vec3::new(5.0, 0.0, 0.0), 1.0, false)),
-        Shape::Polyhedron(cube.clone()),
+        Shape::Polyhedron(Box::new(cube.clone())),
     ]);
     let (g, boxes) = Geometry::compile(&scene, CompileOptions::default());
     assert_eq!(g.len(), 3);
@@ -305,7 +305,9 @@ fn polyhedra_compile_to_plane_ranges_with_counted_tests_and_face_normals() {
 #[test]
 fn a_tree_node_stays_as_small_as_the_flat_object_it_replaced() {
     // The world of a 5-million-sphere SPD scene is a list of these while
-    // it is compiled: big primitives are boxed inside `Shape`.
+    // it is compiled: primitives bigger than a disc are boxed inside
+    // `Shape` (each node written, scanned and read again costs its size
+    // 5.4 million times over).
     let node = std::mem::size_of::<crate::scene::Node>();
     let shape = std::mem::size_of::<Shape>();
     use std::mem::size_of;
@@ -319,7 +321,7 @@ fn a_tree_node_stays_as_small_as_the_flat_object_it_replaced() {
         ("patch", size_of::<Patch>()),
     ];
     assert!(
-        shape <= 64 && node <= 72,
+        shape <= 32 && node <= 40,
         "Shape {shape} bytes, Node {node}: {each:?}"
     );
 }

@@ -23,7 +23,7 @@ pub struct ObjectId(pub u32);
 #[derive(Clone, Debug, PartialEq)]
 pub enum Node {
     Primitive(PrimitiveNode),
-    Aggregate(Aggregate),
+    Aggregate(Box<Aggregate>),
     Csg(Box<Csg>),
     Instance(Box<Instance>),
 }
@@ -115,11 +115,11 @@ impl Node {
     }
 
     pub fn list(children: Vec<Node>) -> Node {
-        Node::Aggregate(Aggregate {
+        Node::Aggregate(Box::new(Aggregate {
             kind: AggregateKind::List,
             children,
             surface: None,
-        })
+        }))
     }
 
     /// The surface this node itself carries.

@@ -86,7 +86,7 @@ pub fn axis_box(corner: Vec3, opposite: Vec3) -> Result<Made, Degenerate> {
 
 pub fn plane(point: Vec3, normal: Vec3) -> Result<Made, Degenerate> {
     match InfinitePlane::new(point, normal) {
-        Some(p) => Ok(Made::One(Shape::InfinitePlane(p))),
+        Some(p) => Ok(Made::One(Shape::InfinitePlane(Box::new(p)))),
         None => dropped("its normal is zero"),
     }
 }
@@ -140,10 +140,10 @@ fn cone_or_cylinder(
         Cone::new(a, ra, b, rb2, false)
     };
     if !capped {
-        return Ok(Made::One(Shape::Cone(shape)));
+        return Ok(Made::One(Shape::Cone(Box::new(shape))));
     }
     let rt = if (rb - rt).abs() < EPS { rb } else { rt };
-    let mut shapes = vec![Shape::Cone(shape)];
+    let mut shapes = vec![Shape::Cone(Box::new(shape))];
     shapes.extend(caps(bottom, rb, top, rt));
     Ok(Made::Capped(shapes))
 }
@@ -262,7 +262,7 @@ pub fn triangle(
         patch.uvs = Some(Box::new(order.map(|i| uvs[i]).to_vec()));
     }
     Ok(MadeTriangle {
-        made: Made::One(Shape::Patch(patch)),
+        made: Made::One(Shape::Patch(Box::new(patch))),
         reversed,
     })
 }

@@ -64,7 +64,7 @@ macro_rules! simple_primitives {
     ($then:ident) => {
         $then! {
             AxisBox(AxisBox) = "box",
-            InfinitePlane(InfinitePlane) = "plane",
+            InfinitePlane(Box<InfinitePlane>) = "plane",
             Disc(Disc) = "disc",
             Heightfield(Box<Heightfield>) = "heightfield",
             Hyperboloid(Box<Hyperboloid>) = "hyperboloid",
@@ -80,10 +80,10 @@ macro_rules! shape_enum {
         pub enum Shape {
             Sphere(Sphere),
             Polygon(Polygon),
-            Patch(Patch),
-            Cone(Cone),
+            Patch(Box<Patch>),
+            Cone(Box<Cone>),
             /// A convex polyhedron as planes: glint's NFF extension `ph`.
-            Polyhedron(Polyhedron),
+            Polyhedron(Box<Polyhedron>),
             $($variant($ty),)*
         }
 
@@ -192,8 +192,8 @@ mod tests {
         let shapes = [
             Shape::Sphere(Sphere::new(Vec3::new(1.0, 2.0, 3.0), 2.0, false)),
             Shape::Polygon(Polygon::new(tri.clone())),
-            Shape::Patch(Patch::new(tri, vec![Vec3::Z; 3])),
-            Shape::Cone(Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 0.5, false)),
+            Shape::Patch(Box::new(Patch::new(tri, vec![Vec3::Z; 3]))),
+            Shape::Cone(Box::new(Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 0.5, false))),
         ];
         let own = [
             Extent {

@@ -92,13 +92,13 @@ impl DatabaseSink for SceneOutput<'_> {
     }
 
     fn cone(&mut self, base: DVec3, base_radius: f64, apex: DVec3, apex_radius: f64) {
-        self.sink.object(Shape::Cone(Cone::new(
+        self.sink.object(Shape::Cone(Box::new(Cone::new(
             out(base),
             base_radius as f32,
             out(apex),
             apex_radius as f32,
             false,
-        )));
+        ))));
     }
 
     fn polygon(&mut self, vertices: &[DVec3]) {
@@ -107,9 +107,9 @@ impl DatabaseSink for SceneOutput<'_> {
     }
 
     fn patch(&mut self, positions: &[DVec3; 3], normals: &[DVec3; 3]) {
-        self.sink.object(Shape::Patch(Patch::new(
+        self.sink.object(Shape::Patch(Box::new(Patch::new(
             positions.map(out).to_vec(),
             normals.map(out).to_vec(),
-        )));
+        ))));
     }
 }

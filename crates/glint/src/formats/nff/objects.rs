@@ -94,13 +94,13 @@ impl<'a> Reader<'a> {
             return Err(self.error_at(&radius_token, message));
         }
         let inside_only = base_radius < 0.0 || apex_radius < 0.0;
-        Ok(Shape::Cone(Cone::new(
+        Ok(Shape::Cone(Box::new(Cone::new(
             base,
             base_radius.abs(),
             apex,
             apex_radius.abs(),
             inside_only,
-        )))
+        ))))
     }
 
     /// `p n` and `n` vertices; the first corner must fix a plane.
@@ -148,11 +148,11 @@ impl<'a> Reader<'a> {
         }
         // Not `Patch::new`: it would normalise again, and a second rounding
         // would break exact write/read round trips.
-        Ok(Shape::Patch(Patch {
+        Ok(Shape::Patch(Box::new(Patch {
             vertices,
             normals,
             uvs: None,
-        }))
+        })))
     }
 
     /// `ph n` and `n` planes `nx ny nz d` (glint's extension): the solid
@@ -176,7 +176,7 @@ impl<'a> Reader<'a> {
             first_tokens.push(token);
         }
         match Polyhedron::new(&planes) {
-            Ok(p) => Ok(Shape::Polyhedron(p)),
+            Ok(p) => Ok(Shape::Polyhedron(Box::new(p))),
             Err(e) => {
                 let (token, message) = match e {
                     PolyhedronError::ZeroNormal(i) | PolyhedronError::NotFinite(i) => {

@@ -153,11 +153,11 @@ impl Parser<'_> {
             return Ok(None);
         }
         let depth = 1 + children.iter().map(|c| c.depth).max().unwrap_or(0);
-        let node = Node::Aggregate(Aggregate {
+        let node = Node::Aggregate(Box::new(Aggregate {
             kind,
             children: children.into_iter().map(|c| c.node).collect(),
             surface: self.current_surface(),
-        });
+        }));
         Ok(Some(Item {
             node,
             depth,

@@ -38,8 +38,10 @@ pub(super) fn primitive_statement(
             )
         }
         Shape::InfinitePlane(p) => {
-            let n = preimage(p.normal(), |v| InfinitePlane::new(p.point(), v) == Some(*p))
-                .ok_or("a plane whose normal the reader cannot make again")?;
+            let n = preimage(p.normal(), |v| {
+                InfinitePlane::new(p.point(), v) == Some(**p)
+            })
+            .ok_or("a plane whose normal the reader cannot make again")?;
             format!(
                 "plane{s} {} {}",
                 triple(p.point(), "point")?,
@@ -208,7 +210,7 @@ impl ConeForm {
     /// The cone the statement makes, or why the reader drops it.
     fn made(&self) -> Result<Cone, String> {
         match self.rule(false) {
-            Ok(Made::One(Shape::Cone(c))) => Ok(c),
+            Ok(Made::One(Shape::Cone(c))) => Ok(*c),
             Ok(_) => Err("it makes no single cone".into()),
             Err(d) => Err(d.why),
         }
@@ -275,7 +277,7 @@ fn patch_text(p: &Patch, s: &str) -> Result<String, String> {
                 None
             },
         );
-        matches!(made, Ok(t) if t.made == Made::One(Shape::Patch(p.clone())))
+        matches!(made, Ok(t) if t.made == Made::One(Shape::Patch(Box::new(p.clone()))))
     };
     let forms = [
         ([0, 1, 2], false),

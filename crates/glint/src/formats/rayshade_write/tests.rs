@@ -270,23 +270,31 @@ pub(super) fn built_scene() -> Scene {
     let shapes = vec![
         Shape::Sphere(Sphere::new(odd, 0.7, false)),
         Shape::AxisBox(AxisBox::new(Vec3::new(3.0, 2.0, 1.0), -odd).unwrap()),
-        Shape::InfinitePlane(InfinitePlane::new(odd, Vec3::new(1.0, 1.0, 1.0)).unwrap()),
+        Shape::InfinitePlane(Box::new(
+            InfinitePlane::new(odd, Vec3::new(1.0, 1.0, 1.0)).unwrap(),
+        )),
         Shape::Disc(Disc::new(0.3, odd, Vec3::new(0.3, 0.4, 1.7)).unwrap()),
-        Shape::Cone(Cone::new(
+        Shape::Cone(Box::new(Cone::new(
             Vec3::ZERO,
             0.5,
             Vec3::new(0.1, 0.2, 2.0),
             1.5,
             false,
-        )),
-        Shape::Cone(Cone::new(
+        ))),
+        Shape::Cone(Box::new(Cone::new(
             Vec3::ZERO,
             0.0,
             Vec3::new(0.0, 0.2, 2.0),
             1.5,
             false,
-        )),
-        Shape::Cone(Cone::new(odd, 0.25, Vec3::new(1.0, 0.2, 2.0), 0.25, false)),
+        ))),
+        Shape::Cone(Box::new(Cone::new(
+            odd,
+            0.25,
+            Vec3::new(1.0, 0.2, 2.0),
+            0.25,
+            false,
+        ))),
         Shape::Torus(Box::new(
             Torus::new(odd, Vec3::new(0.123, 0.456, 0.789), 1.5, 0.2).unwrap(),
         )),
@@ -317,17 +325,17 @@ pub(super) fn built_scene() -> Scene {
             Vec3::new(1.0, 0.5, 0.0),
             Vec3::new(0.0, 2.0, 0.1),
         ])),
-        Shape::Patch(Patch::new(
+        Shape::Patch(Box::new(Patch::new(
             vec![Vec3::ZERO, Vec3::X, Vec3::Y],
             vec![Vec3::new(0.3, 0.1, 1.0), Vec3::Z, Vec3::new(-0.2, 0.4, 0.9)],
-        )),
-        Shape::Patch(Patch {
+        ))),
+        Shape::Patch(Box::new(Patch {
             uvs: Some(Box::new(vec![Vec2::ZERO, Vec2::new(0.7, 0.1), Vec2::Y])),
             ..Patch::new(
                 vec![Vec3::ZERO, Vec3::X, Vec3::new(0.1, 1.0, 0.0)],
                 vec![Vec3::new(0.3, 0.1, 1.0), Vec3::Z, Vec3::new(-0.2, 0.4, 0.9)],
             )
-        }),
+        })),
     ];
     let prims: Vec<Node> = shapes
         .into_iter()
@@ -355,7 +363,7 @@ pub(super) fn built_scene() -> Scene {
         },
         ObjectDef {
             name: None,
-            root: Node::Aggregate(Aggregate {
+            root: Node::Aggregate(Box::new(Aggregate {
                 kind: AggregateKind::Grid([2, 3, 1]),
                 children: vec![
                     instance(0, squash.clone(), Some(1), Vec::new()),
@@ -363,7 +371,7 @@ pub(super) fn built_scene() -> Scene {
                     ball.clone(),
                 ],
                 surface: None,
-            }),
+            })),
         },
         ObjectDef {
             name: Some("nest".into()),

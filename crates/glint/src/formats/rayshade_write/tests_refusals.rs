@@ -76,14 +76,14 @@ fn nff_scenes_and_animated_transforms_are_refused() {
 #[test]
 fn shapes_without_a_rayshade_statement_are_refused() {
     let cube = Polyhedron::cuboid(Vec3::ZERO, Vec3::ONE).unwrap();
-    let s = with_world_node(Node::primitive(Shape::Polyhedron(cube), None));
+    let s = with_world_node(Node::primitive(Shape::Polyhedron(Box::new(cube)), None));
     assert_refused(&s, &["world node 5", "polyhedron"]);
     let quad = Patch::new(
         vec![Vec3::ZERO, Vec3::X, Vec3::ONE, Vec3::Y],
         vec![Vec3::Z; 4],
     );
     assert_refused(
-        &with_world_node(Node::primitive(Shape::Patch(quad), None)),
+        &with_world_node(Node::primitive(Shape::Patch(Box::new(quad)), None)),
         &["a patch of 4 vertices"],
     );
     let inside = Sphere::new(Vec3::ZERO, 1.0, true);
@@ -93,18 +93,18 @@ fn shapes_without_a_rayshade_statement_are_refused() {
     );
     let wide = Cone::new(Vec3::ZERO, 2.0, Vec3::Z, 1.0, false);
     assert_refused(
-        &with_world_node(Node::primitive(Shape::Cone(wide), Some(0))),
+        &with_world_node(Node::primitive(Shape::Cone(Box::new(wide)), Some(0))),
         &["wider at its base"],
     );
     let almost = Cone::new(Vec3::ZERO, 1.0, Vec3::Z, 1.000001, false);
     assert_refused(
-        &with_world_node(Node::primitive(Shape::Cone(almost), Some(0))),
+        &with_world_node(Node::primitive(Shape::Cone(Box::new(almost)), Some(0))),
         &["cylinder"],
     );
     // Its vertex normals reverse the order, and it has no uv to keep it.
     let against = Patch::new(vec![Vec3::ZERO, Vec3::X, Vec3::Y], vec![-Vec3::Z; 3]);
     assert_refused(
-        &with_world_node(Node::primitive(Shape::Patch(against), Some(0))),
+        &with_world_node(Node::primitive(Shape::Patch(Box::new(against)), Some(0))),
         &["no triangle statement"],
     );
     let tiny = Sphere::new(Vec3::ZERO, 1e-6, false);
@@ -141,11 +141,11 @@ fn heightfields_need_the_file_writer() {
 
 #[test]
 fn trees_the_reader_cannot_build_are_refused() {
-    let empty = Node::Aggregate(Aggregate {
+    let empty = Node::Aggregate(Box::new(Aggregate {
         kind: AggregateKind::List,
         children: Vec::new(),
         surface: None,
-    });
+    }));
     assert_refused(
         &with_world_node(empty),
         &["world node 5", "empty aggregate"],
@@ -154,11 +154,11 @@ fn trees_the_reader_cannot_build_are_refused() {
     // applysurf cannot be unset.
     let mut s = built_scene();
     s.world = vec![
-        Node::Aggregate(Aggregate {
+        Node::Aggregate(Box::new(Aggregate {
             kind: AggregateKind::List,
             children: vec![ball()],
             surface: Some(0),
-        }),
+        })),
         ball(),
     ];
     assert_refused(&s, &["world node 1", "applysurf"]);

@@ -304,7 +304,7 @@ mod tests {
         let w = (apex - base) / length;
         // The side's lines run from the base circle to the top one; the
         // circles' pieces stay at one height.
-        let sides: Vec<(DVec3, DVec3)> = collect(&Shape::Cone(cone), eye)
+        let sides: Vec<(DVec3, DVec3)> = collect(&Shape::Cone(Box::new(cone)), eye)
             .into_iter()
             .filter(|(a, b)| ((b - a).dot(w) - length).abs() < 1e-6)
             .collect();
@@ -325,7 +325,7 @@ mod tests {
     #[test]
     fn a_cube_of_planes_has_the_twelve_edges_of_a_box() {
         let cube = Polyhedron::cuboid(Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
-        let edges = collect(&Shape::Polyhedron(cube), DVec3::splat(9.0));
+        let edges = collect(&Shape::Polyhedron(Box::new(cube)), DVec3::splat(9.0));
         assert_eq!(edges.len(), 12);
         for (a, b) in edges {
             assert!(((a - b).length() - 2.0).abs() < 1e-5, "{a} {b}");
@@ -400,7 +400,7 @@ mod tests {
             1.5 / 2f32.sqrt(),
         ));
         let bevelled = Polyhedron::new(&planes).unwrap();
-        let edges = collect(&Shape::Polyhedron(bevelled), DVec3::splat(9.0));
+        let edges = collect(&Shape::Polyhedron(Box::new(bevelled)), DVec3::splat(9.0));
         assert_eq!(edges.len(), 15, "{edges:?}");
         for (a, b) in edges {
             for p in [a, b] {
@@ -443,7 +443,7 @@ mod tests {
     fn a_cylinder_seen_from_the_side_has_two_silhouette_lines() {
         let cylinder = Cone::new(Vec3::ZERO, 1.0, Vec3::new(0.0, 0.0, 3.0), 1.0, false);
         let eye = DVec3::new(10.0, 0.0, 1.5);
-        let segments = collect(&Shape::Cone(cylinder), eye);
+        let segments = collect(&Shape::Cone(Box::new(cylinder)), eye);
         let sides: Vec<_> = segments.iter().skip(2 * CIRCLE).collect();
         assert_eq!(sides.len(), 2);
         for (a, b) in sides {
