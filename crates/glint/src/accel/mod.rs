@@ -10,6 +10,7 @@ mod list;
 mod options;
 mod sah;
 mod scratch;
+mod simd;
 pub mod slabs;
 
 pub use bvh::Bvh;

@@ -12,6 +12,7 @@
 //! the most numerous in a big build, are split exactly instead: every
 //! split between their centroids in order, found without bins.
 
+use super::simd::truncate_lanes;
 use crate::geometry::PrimBox;
 use crate::math::{Aabb, Vec3};
 use glam::Vec3A;
@@ -205,12 +206,12 @@ impl Binning {
         let min = Vec3A::from(item.bounds.min);
         let max = Vec3A::from(item.bounds.max);
         let centroid = (min + max) * 0.5;
-        // Not negative, `lo` being the least centroid: truncated through
-        // i32, whose conversion is shorter than u32's.
+        // Not negative, `lo` being the least centroid.
         let at = (centroid - self.lo) * self.scale;
+        // Clamped as floats, the conversion needs no checks (`simd.rs`).
+        let at = truncate_lanes(at.min(Vec3A::splat(BINS as f32 - 1.0)));
         for (axis, axis_bins) in bins.iter_mut().enumerate() {
-            let bin = (at[axis] as i32 as u32).min(BINS as u32 - 1);
-            let b = &mut axis_bins[bin as usize];
+            let b = &mut axis_bins[at[axis] & (BINS - 1)];
             b.min = b.min.min(min);
             b.max = b.max.max(max);
             b.count += 1;
