@@ -37,7 +37,9 @@ impl Ray {
 
 /// An axis-aligned bounding box; `Aabb::EMPTY` contains nothing and is the
 /// identity of `union`.
+/// Laid out as six `f32`s in order (`accel/simd.rs` loads four at a time).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Aabb {
     pub min: Vec3,
     pub max: Vec3,

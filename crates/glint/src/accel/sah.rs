@@ -12,7 +12,7 @@
 //! the most numerous in a big build, are split exactly instead: every
 //! split between their centroids in order, found without bins.
 
-use super::simd::truncate_lanes;
+use super::simd::{box_corners, truncate_lanes};
 use crate::geometry::PrimBox;
 use crate::math::{Aabb, Vec3};
 use glam::Vec3A;
@@ -203,8 +203,7 @@ impl Binning {
 
     #[inline(always)]
     fn add(&self, bins: &mut Bins, item: &PrimBox) {
-        let min = Vec3A::from(item.bounds.min);
-        let max = Vec3A::from(item.bounds.max);
+        let (min, max) = box_corners(&item.bounds);
         let centroid = (min + max) * 0.5;
         // Not negative, `lo` being the least centroid.
         let at = (centroid - self.lo) * self.scale;
@@ -282,7 +281,7 @@ fn best_split_exact(
     let mut boxes = [Span::EMPTY; EXACT_MAX];
     let mut centroids = [Vec3A::ZERO; EXACT_MAX];
     for (k, item) in items.iter().enumerate() {
-        let (min, max) = (Vec3A::from(item.bounds.min), Vec3A::from(item.bounds.max));
+        let (min, max) = box_corners(&item.bounds);
         boxes[k] = Span { min, max };
         // As `Aabb::centroid` works it out, to the bit.
         centroids[k] = (min + max) * 0.5;
@@ -489,7 +488,7 @@ fn partition_along<const AXIS: usize>(
     let mut i = 0;
     for j in 0..items.len() {
         let b = &items[j].bounds;
-        let (min, max) = (Vec3A::from(b.min), Vec3A::from(b.max));
+        let (min, max) = box_corners(b);
         // As `Aabb::centroid` works it out, to the bit.
         let c = (min + max) * 0.5;
         if c[AXIS] < position {
