@@ -239,6 +239,22 @@ mod tests {
     }
 
     #[test]
+    fn first_samples_fall_in_every_sub_cell_alike() {
+        // 900 pixels over 9 sub-cells: about 100 each.
+        let p = PixelSampler::new(&settings(9, PixelFilter::BOX, true), true, None);
+        let mut counts = [0u32; 9];
+        for y in 0..30 {
+            for x in 0..30 {
+                counts[p.first_cell(x, y) as usize] += 1;
+            }
+        }
+        assert!(
+            counts.iter().all(|&n| (65..=135).contains(&n)),
+            "{counts:?}"
+        );
+    }
+
+    #[test]
     fn strata_are_shuffled_per_pixel_and_times_fill_the_shutter() {
         let p = PixelSampler::new(&settings(9, PixelFilter::BOX, true), true, Some((2.0, 0.5)));
         let strata = |x| (0..9).map(|c| p.stream(x, 0, c)).collect::<Vec<_>>();

@@ -125,6 +125,31 @@ mod tests {
     }
 
     #[test]
+    fn a_spotlight_gives_no_incidence_outside_its_cone() {
+        // At the origin, pointing down -z with a 30° outer cone.
+        let spot = Light {
+            kind: LightKind::Spot {
+                position: Vec3::ZERO,
+                at: -Vec3::Z,
+                alpha: 1.0,
+                inner: 10.0,
+                outer: 30.0,
+            },
+            color: Color::ONE,
+            casts_shadows: true,
+        };
+        let mut state = TraceState::new(Default::default(), 1, 5);
+        // Straight below: lit, at full colour (cos 1, inside the inner cone).
+        let (l, d, c) = incidence(&spot, Vec3::new(0.0, 0.0, -2.0), &mut state).unwrap();
+        assert_eq!((l, d, c), (Vec3::Z, 2.0, Color::ONE));
+        // 45° off the axis, and beside the light: nothing at all, so that
+        // no shadow ray is traced for a light that cannot add to the point.
+        for p in [Vec3::new(2.0, 0.0, -2.0), Vec3::new(1.0, 0.0, 0.0)] {
+            assert_eq!(incidence(&spot, p, &mut state), None, "{p}");
+        }
+    }
+
+    #[test]
     fn extended_shadow_rays_cross_a_square_across_the_light() {
         let l = Vec3::new(0.0, 0.0, 10.0);
         // The centre of the square is the light's centre.
