@@ -25,3 +25,4 @@ pub mod rayshade;
 pub mod rayshade_write;
 pub mod rle;
 pub mod showcase;
+mod whole_file;

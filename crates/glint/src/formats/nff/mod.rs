@@ -25,6 +25,7 @@
 mod entities;
 mod numbers;
 mod objects;
+mod pieces;
 
 pub(crate) use objects::unit_normal;
 #[cfg(test)]
@@ -35,7 +36,7 @@ use std::path::Path;
 use super::nff_tokens::{Lexer, Token};
 use crate::error::Error;
 use crate::math::Vec3;
-use crate::scene::{Scene, TreeBuilder};
+use crate::scene::{Scene, SceneSink, TreeBuilder};
 
 #[derive(Clone, Debug, Default)]
 pub struct NffOptions {
@@ -55,22 +56,34 @@ pub struct NffScene {
 }
 
 /// Reads NFF `text`; `file` names it in messages and becomes `scene.name`.
+/// A big text is read in pieces on every core (`pieces.rs`), with the same
+/// scene, or the same error, as reading it whole.
 pub fn parse(text: &str, file: &str, options: &NffOptions) -> crate::Result<NffScene> {
+    pieces::parse(text, file, options)
+}
+
+/// `parse` on one thread, from the start of the text to its end.
+fn parse_whole(text: &str, file: &str, options: &NffOptions) -> crate::Result<NffScene> {
     Reader::new(text, file, options).read()
 }
 
 /// Reads the NFF file at `path`, named in messages as given.
 pub fn read_path(path: &Path, options: &NffOptions) -> crate::Result<NffScene> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    // Old files may carry Latin-1 in comments; invalid bytes become U+FFFD,
-    // which is harmless in a comment and an error anywhere else. Checking
-    // for valid UTF-8 first is the quicker pass over a file that is (the
-    // usual case: 5 % of reading balls:6 went into the lossy one).
-    let text = match std::str::from_utf8(&bytes) {
+    let bytes = super::whole_file::read_whole(path).map_err(|e| Error::io(path, e))?;
+    pieces::parse_bytes(&bytes, &path.display().to_string(), options)
+}
+
+/// `parse_whole` of `bytes`. Old files may carry Latin-1 in comments;
+/// invalid bytes become U+FFFD, which is harmless in a comment and an
+/// error anywhere else. Checking for valid UTF-8 first is the quicker
+/// pass over a file that is (the usual case: 5 % of reading balls:6 went
+/// into the lossy one).
+fn parse_whole_bytes(bytes: &[u8], file: &str, options: &NffOptions) -> crate::Result<NffScene> {
+    let text = match std::str::from_utf8(bytes) {
         Ok(text) => std::borrow::Cow::Borrowed(text),
-        Err(_) => String::from_utf8_lossy(&bytes),
+        Err(_) => String::from_utf8_lossy(bytes),
     };
-    parse(&text, &path.display().to_string(), options)
+    parse_whole(&text, file, options)
 }
 
 const KEYWORDS: &str = "v, b, l, f, s, c, p, pp";
@@ -109,6 +122,10 @@ struct Reader<'a> {
     view_line: Option<usize>,
     background_line: Option<usize>,
     first_object_line: Option<usize>,
+    /// A piece after the first of a text read in pieces (`pieces.rs`):
+    /// it starts at an object, after the view, and may hold only objects
+    /// and materials.
+    continuation: bool,
 }
 
 type Result<T> = crate::Result<T>;
@@ -126,11 +143,29 @@ impl<'a> Reader<'a> {
             view_line: None,
             background_line: None,
             first_object_line: None,
+            continuation: false,
         }
+    }
+
+    /// A reader of a piece that continues a text after its first object
+    /// (`pieces.rs`). Its material 0 stands for the one current where the
+    /// piece starts; its own follow.
+    fn continuing(text: &'a str, file: &'a str, options: &NffOptions) -> Reader<'a> {
+        let mut reader = Reader::new(text, file, options);
+        reader.view_line = Some(0);
+        reader.first_object_line = Some(0);
+        reader.continuation = true;
+        reader.builder.material(&crate::scene::Material::default());
+        reader
     }
 
     fn read(mut self) -> Result<NffScene> {
         while let Some(keyword) = self.lexer.next_token() {
+            if self.continuation && matches!(keyword.text, "v" | "b" | "l") {
+                // Not for a piece: the whole text is read again, which
+                // places or refuses it.
+                return Err(self.error_at(&keyword, "expected an object or material".into()));
+            }
             self.entity(keyword)?;
         }
         if self.view_line.is_none() {
