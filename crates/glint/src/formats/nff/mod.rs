@@ -62,6 +62,18 @@ pub fn parse(text: &str, file: &str, options: &NffOptions) -> crate::Result<NffS
     pieces::parse(text, file, options)
 }
 
+/// `parse` of `text` in pieces of about `piece` bytes whatever its size:
+/// for tests and the fuzzer, which hold it to `parse` on small inputs.
+#[doc(hidden)]
+pub fn parse_in_pieces_of(
+    text: &str,
+    piece: usize,
+    file: &str,
+    options: &NffOptions,
+) -> crate::Result<NffScene> {
+    pieces::parse_in_pieces(text.as_bytes(), file, options, piece)
+}
+
 /// `parse` on one thread, from the start of the text to its end.
 fn parse_whole(text: &str, file: &str, options: &NffOptions) -> crate::Result<NffScene> {
     Reader::new(text, file, options).read()

@@ -36,22 +36,23 @@ pub(super) fn parse_bytes(
     file: &str,
     options: &NffOptions,
 ) -> crate::Result<NffScene> {
-    if bytes.len() < PARALLEL_MIN || options.lenient {
+    if bytes.len() < PARALLEL_MIN {
         return parse_whole_bytes(bytes, file, options);
     }
     parse_in_pieces(bytes, file, options, PIECE)
 }
 
 /// `parse_bytes` with pieces of about `piece` bytes, whatever their size.
-fn parse_in_pieces(
+pub(super) fn parse_in_pieces(
     bytes: &[u8],
     file: &str,
     options: &NffOptions,
     piece: usize,
 ) -> crate::Result<NffScene> {
     let whole = || parse_whole_bytes(bytes, file, options);
+    // Lenient mode's warnings are the whole read's to give.
     let cuts = cuts(bytes, piece);
-    if cuts.len() < 3 {
+    if cuts.len() < 3 || options.lenient {
         return whole();
     }
     // Each piece ends after a newline, so none splits a character; one
