@@ -10,6 +10,7 @@ use crate::accel::{AccelKind, AccelOptions};
 use crate::formats::load::LoadOptions;
 use crate::formats::rayshade::read_text;
 use crate::geometry::PolygonMode;
+use crate::math::Color;
 use crate::prepared::PreparedScene;
 use crate::render::{NoProgress, RenderSettings};
 
@@ -151,4 +152,35 @@ fn with_no_transparent_surface_shadow_rays_stop_at_their_first_blocker() {
         walked.sphere_tests,
         stopped.sphere_tests
     );
+}
+
+#[test]
+fn light_from_behind_comes_through_by_the_translucency_times_minus_cos() {
+    // The floor seen from above, lit only from below at 60° from its
+    // normal: cos θ = −0.5, so 1 · 1 · 0.5 · t with t = 0.4 (spec 10.1).
+    let pixels = render(
+        "screen 2 2 eyep 0 0 10 lookp 0 0 0 up 0 1 0 fov 10 sample 1 nojitter\n\
+         light 1 directional 0 0.8660254 -0.5 noshadow\n\
+         surface floor ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 translu 0.4 1 1 1 0\n\
+         plane floor 0 0 0 0 0 1\n",
+    );
+    for p in &pixels {
+        assert!((*p - Color::splat(0.2)).abs().max_element() < 1e-5, "{p}");
+    }
+}
+
+#[test]
+fn a_smooth_triangle_is_lit_by_its_shading_normal_where_that_faces_the_light() {
+    // Flat in z = 0, counter-clockwise from above (geometric normal +z),
+    // its vertex normals tilted to (0, 0.6, 0.8); lit straight from
+    // above: N·L = 0.8 from the shading normal, not the geometric 1.
+    let pixels = render(
+        "screen 2 2 eyep 0 0 10 lookp 0 0 0 up 0 1 0 fov 10 sample 1 nojitter\n\
+         light 1 directional 0 0 1 noshadow\n\
+         surface s ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n\
+         triangle s -10 -10 0 0 0.6 0.8  10 -10 0 0 0.6 0.8  0 10 0 0 0.6 0.8\n",
+    );
+    for p in &pixels {
+        assert!((*p - Color::splat(0.8)).abs().max_element() < 1e-5, "{p}");
+    }
 }

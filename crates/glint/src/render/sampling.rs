@@ -101,6 +101,13 @@ mod tests {
         let b: Vec<u32> = (0..16).map(|i| permute(i, 16, 2)).collect();
         assert_ne!(a, b);
         assert_ne!(a, (0..16).collect::<Vec<_>>());
+        // Over many keys one index lands everywhere: the key reaches every
+        // bit of the shuffle (its first xor among them).
+        let mut reached = [false; 16];
+        for key in 0..256 {
+            reached[permute(0, 16, key) as usize] = true;
+        }
+        assert!(reached.iter().all(|&r| r), "{reached:?}");
     }
 
     #[test]
