@@ -168,6 +168,35 @@ mod tests {
     }
 
     #[test]
+    fn a_segment_through_the_eye_plane_is_cut_at_the_near_plane_from_either_end() {
+        // The eye at z = 10 looking down -z: depth is 10 - z.
+        let camera = crate::scene::Camera {
+            from: Vec3::new(0.0, 0.0, 10.0),
+            at: Vec3::ZERO,
+            up: Vec3::Y,
+            angle: 45.0,
+            ..crate::scene::Camera::default()
+        };
+        let eye = EyeRays::new(&camera, 10, 10);
+        let (front, behind) = (Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, 2.0, 20.0));
+        let cut = |(a, b): (Vec3, Vec3)| [a, b];
+        for (a, b) in [(front, behind), (behind, front)] {
+            let ends = cut(clip_near(&eye, a, b).unwrap());
+            // The end in front is kept; the other lies on the near plane,
+            // on the segment.
+            assert!(ends.contains(&front), "{ends:?}");
+            let new = if ends[0] == front { ends[1] } else { ends[0] };
+            assert!((eye.depth(new) - NEAR).abs() < 1e-4, "{new}");
+            let t = (new.z - front.z) / (behind.z - front.z);
+            assert!(
+                (new - (front + (behind - front) * t)).length() < 1e-4,
+                "{new}"
+            );
+        }
+        assert!(clip_near(&eye, behind, behind + Vec3::X).is_none());
+    }
+
+    #[test]
     fn image_clipping_keeps_the_inside_part() {
         let image = (10.0, 10.0);
         let (p, q) = clip_to_image((-5.0, 5.0), (15.0, 5.0), image).unwrap();
