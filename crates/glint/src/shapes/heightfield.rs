@@ -144,11 +144,6 @@ impl Heightfield {
         Some(field)
     }
 
-    /// Samples per side.
-    pub fn size(&self) -> u32 {
-        self.size as u32
-    }
-
     /// The heights as `new` kept them (non-finite ones made holes): what a
     /// heightfield file must hold to be read back as this field.
     pub fn samples(&self) -> HeightSamples {
