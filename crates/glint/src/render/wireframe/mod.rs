@@ -143,11 +143,8 @@ fn clip_to_image(
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_segment_with_an_end_not_finite_is_not_drawn() {
-        // Points at infinity (an unbounded shape's outline, a degenerate
-        // transform) would project to NaN: such a segment is dropped
-        // whole, whichever end it is.
+    /// The eye rays of a 10 × 10 image from z = 10, looking down −z.
+    fn eye_above_origin() -> EyeRays {
         let camera = crate::scene::Camera {
             from: Vec3::new(0.0, 0.0, 10.0),
             at: Vec3::ZERO,
@@ -155,7 +152,15 @@ mod tests {
             angle: 45.0,
             ..crate::scene::Camera::default()
         };
-        let eye = EyeRays::new(&camera, 10, 10);
+        EyeRays::new(&camera, 10, 10)
+    }
+
+    #[test]
+    fn a_segment_with_an_end_not_finite_is_not_drawn() {
+        // Points at infinity (an unbounded shape's outline, a degenerate
+        // transform) would project to NaN: such a segment is dropped
+        // whole, whichever end it is.
+        let eye = eye_above_origin();
         let (a, far) = (Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0));
         assert!(clip_near(&eye, a, far).is_some());
         for bad in [
@@ -169,15 +174,8 @@ mod tests {
 
     #[test]
     fn a_segment_through_the_eye_plane_is_cut_at_the_near_plane_from_either_end() {
-        // The eye at z = 10 looking down -z: depth is 10 - z.
-        let camera = crate::scene::Camera {
-            from: Vec3::new(0.0, 0.0, 10.0),
-            at: Vec3::ZERO,
-            up: Vec3::Y,
-            angle: 45.0,
-            ..crate::scene::Camera::default()
-        };
-        let eye = EyeRays::new(&camera, 10, 10);
+        // Depth is 10 - z.
+        let eye = eye_above_origin();
         let (front, behind) = (Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, 2.0, 20.0));
         let cut = |(a, b): (Vec3, Vec3)| [a, b];
         for (a, b) in [(front, behind), (behind, front)] {
