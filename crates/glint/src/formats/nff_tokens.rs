@@ -53,8 +53,9 @@ fn is_blank(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | 0x0b | 0x0c)
 }
 
+/// Whether `b` ends a token (or comes between two).
 #[inline]
-fn ends_token(b: u8) -> bool {
+pub(super) fn ends_token(b: u8) -> bool {
     is_blank(b) || matches!(b, b'\n' | b'\r' | b'#')
 }
 

@@ -16,6 +16,7 @@
 
 use rayon::prelude::*;
 
+use super::super::nff_tokens::ends_token;
 use super::{parse_whole_bytes, NffOptions, NffScene, Reader};
 use crate::scene::{Material, Node, Scene};
 
@@ -51,8 +52,11 @@ pub(super) fn parse_in_pieces(
 ) -> crate::Result<NffScene> {
     let whole = || parse_whole_bytes(bytes, file, options);
     // Lenient mode's warnings are the whole read's to give.
+    if options.lenient {
+        return whole();
+    }
     let cuts = cuts(bytes, piece);
-    if cuts.len() < 3 || options.lenient {
+    if cuts.len() < 3 {
         return whole();
     }
     // Each piece ends after a newline, so none splits a character; one
@@ -75,11 +79,7 @@ pub(super) fn parse_in_pieces(
     else {
         return whole();
     };
-    let mut pieces = pieces.into_iter().map(|p| p.scene);
-    let Some(first) = pieces.next() else {
-        return whole();
-    };
-    match join(first, pieces) {
+    match join(pieces.into_iter().map(|p| p.scene).collect()) {
         Some(scene) => Ok(NffScene {
             scene,
             warnings: Vec::new(),
@@ -116,7 +116,7 @@ fn next_object_line(bytes: &[u8], from: usize) -> Option<usize> {
         let line = newline + 1;
         let word_end = bytes[line..]
             .iter()
-            .position(|&b| matches!(b, b' ' | b'\t' | 0x0b | 0x0c | b'\n' | b'\r' | b'#'))
+            .position(|&b| ends_token(b))
             .map_or(bytes.len(), |n| line + n);
         if matches!(&bytes[line..word_end], b"s" | b"c" | b"p" | b"pp" | b"ph") {
             return Some(line);
@@ -126,9 +126,11 @@ fn next_object_line(bytes: &[u8], from: usize) -> Option<usize> {
 }
 
 /// The scene of the first piece with the objects and materials of the
-/// others after it, in order; `None` past 2^32 materials.
-fn join(mut scene: Scene, rest: impl Iterator<Item = Scene>) -> Option<Scene> {
-    let mut rest: Vec<Scene> = rest.collect();
+/// others after it, in order; `None` without pieces or past 2^32
+/// materials.
+fn join(mut pieces: Vec<Scene>) -> Option<Scene> {
+    let mut rest = pieces.split_off(pieces.len().min(1));
+    let mut scene = pieces.pop()?;
     // Which pieces have objects before their first material (which take
     // the material current where the piece starts), over every core.
     let uses_current: Vec<bool> = rest
