@@ -63,7 +63,7 @@ pub(crate) fn box_corners(b: &Aabb) -> (Vec3A, Vec3A) {
 }
 
 /// `box_corners` in plain Rust (fourth lanes as `Vec3A` fills them).
-#[allow(dead_code)]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 pub(crate) fn box_corners_scalar(b: &Aabb) -> (Vec3A, Vec3A) {
     (Vec3A::from(b.min), Vec3A::from(b.max))
 }
@@ -97,7 +97,7 @@ pub(crate) fn truncate_lanes(v: Vec3A) -> [usize; 3] {
 }
 
 /// `truncate_lanes` in plain Rust.
-#[allow(dead_code)]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 pub(crate) fn truncate_lanes_scalar(v: Vec3A) -> [usize; 3] {
     [v.x as usize, v.y as usize, v.z as usize]
 }

@@ -12,8 +12,6 @@
 
 use std::sync::Arc;
 
-use rayon::prelude::*;
-
 use super::csg::CsgPrim;
 use super::hit::MAX_NESTING;
 use super::instance::InstancePrim;
@@ -286,12 +284,7 @@ fn finish(
     let (mut boxes, mut extents) = (boxes, extents);
     let mut unbounded = Vec::new();
     // Rare (Rayshade's planes): split the unbounded out, keeping order.
-    let any_unbounded = if boxes.len() >= 1 << 16 {
-        boxes.par_iter().any(|b| is_unbounded(&b.bounds))
-    } else {
-        boxes.iter().any(|b| is_unbounded(&b.bounds))
-    };
-    if any_unbounded {
+    if PrimBox::any_unbounded(&boxes) {
         let mut kept = Vec::with_capacity(boxes.len());
         let mut kept_extents = Vec::with_capacity(extents.len());
         for (i, b) in boxes.into_iter().enumerate() {

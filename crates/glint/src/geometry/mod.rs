@@ -87,16 +87,29 @@ pub struct PrimBox {
 }
 
 impl PrimBox {
+    /// Lists of at least this many boxes are looked through on every core.
+    const PARALLEL_MIN: usize = 1 << 16;
+
     /// The box around all of `prims`' boxes, over every core for many.
     pub fn union_of(prims: &[PrimBox]) -> Aabb {
         let fold = |b: Aabb, p: &PrimBox| b.union(&p.bounds);
-        if prims.len() >= 1 << 16 {
+        if prims.len() >= Self::PARALLEL_MIN {
             prims
                 .par_chunks(1 << 14)
                 .map(|chunk| chunk.iter().fold(Aabb::EMPTY, fold))
                 .reduce(|| Aabb::EMPTY, |a, b| a.union(&b))
         } else {
             prims.iter().fold(Aabb::EMPTY, fold)
+        }
+    }
+
+    /// Whether any of `prims` is unbounded, over every core for many.
+    pub fn any_unbounded(prims: &[PrimBox]) -> bool {
+        let unbounded = |p: &PrimBox| crate::shapes::is_unbounded(&p.bounds);
+        if prims.len() >= Self::PARALLEL_MIN {
+            prims.par_iter().any(unbounded)
+        } else {
+            prims.iter().any(unbounded)
         }
     }
 }

@@ -119,6 +119,19 @@ impl PrimitiveCounts {
         }
         self.total += n;
     }
+
+    /// Adds `other`'s counts to these.
+    fn merge(&mut self, other: PrimitiveCounts) {
+        self.sphere += other.sphere;
+        self.polygon += other.polygon;
+        self.patch += other.patch;
+        self.cone += other.cone;
+        self.polyhedron += other.polyhedron;
+        for (name, n) in other.others {
+            *self.others.entry(name).or_default() += n;
+        }
+        self.total += other.total;
+    }
 }
 
 /// What a scene tree holds as written: primitives stored (each definition
@@ -163,16 +176,7 @@ impl TreeCounts {
 
     /// Both counts added up.
     fn merged(mut self, other: TreeCounts) -> TreeCounts {
-        let (p, q) = (&mut self.primitives, other.primitives);
-        p.sphere += q.sphere;
-        p.polygon += q.polygon;
-        p.patch += q.patch;
-        p.cone += q.cone;
-        p.polyhedron += q.polyhedron;
-        for (name, n) in q.others {
-            *p.others.entry(name).or_default() += n;
-        }
-        p.total += q.total;
+        self.primitives.merge(other.primitives);
         self.instances += other.instances;
         self.csg += other.csg;
         self.aggregates += other.aggregates;
