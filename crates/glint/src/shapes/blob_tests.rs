@@ -98,13 +98,20 @@ fn degenerate_blobs_are_refused() {
     assert!(b.is_closed() && b.inside_test() == InsideTest::Normal);
 }
 
-#[test]
-fn a_single_ball_is_a_sphere_of_the_predicted_radius() {
-    // s(1 − R²/r²)² = T at R = r·sqrt(1 − sqrt(T/s)).
+/// One ball of strength 2 and radius 1.5 at threshold 0.5: the blob, its
+/// centre, and the radius R of its surface, where s(1 − R²/r²)² = T, so
+/// R = r·sqrt(1 − sqrt(T/s)).
+fn one_ball() -> (Blob, Vec3, f64) {
     let (s, r, thr) = (2.0f32, 1.5f32, 0.5f32);
     let c = Vec3::new(1.0, -2.0, 0.5);
     let b = Blob::new(thr, vec![ball(s, r, c)]).unwrap();
     let big_r = r as f64 * (1.0 - (thr as f64 / s as f64).sqrt()).sqrt();
+    (b, c, big_r)
+}
+
+#[test]
+fn a_single_ball_is_a_sphere_of_the_predicted_radius() {
+    let (b, c, big_r) = one_ball();
     let ray = Ray::new(c - Vec3::X * 5.0, Vec3::X);
     let h = b.intersect(&ray, f32::INFINITY).unwrap();
     assert!((h.t as f64 - (5.0 - big_r)).abs() < 1e-5, "{}", h.t);
@@ -453,10 +460,7 @@ fn the_final_newton_steps_settle_on_the_root_from_near_it() {
     // One ball (size 1.5): along base + τ·1.5·x̂ from 5 before its centre
     // the surface lies at τ = (5 − R) / 1.5. Started 10⁻³ off, on either
     // side, the polish lands on it to the last digits.
-    let (s, r, thr) = (2.0f32, 1.5f32, 0.5f32);
-    let c = Vec3::new(1.0, -2.0, 0.5);
-    let b = Blob::new(thr, vec![ball(s, r, c)]).unwrap();
-    let big_r = r as f64 * (1.0 - (thr as f64 / s as f64).sqrt()).sqrt();
+    let (b, c, big_r) = one_ball();
     let base = c.as_dvec3() - DVec3::X * 5.0;
     let root = (5.0 - big_r) / 1.5;
     for off in [1e-3, -1e-3] {
